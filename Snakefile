@@ -1,0 +1,25 @@
+# Shear-thickening fluid workflow: LAMMPS/YADE micro-rheology -> viscosity law -> plate model.
+# Run:  snakemake --cores 2          (defaults from config.yaml, profile from profiles/default/)
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/plugin.smk"
+include: "workflow/rules/packing.smk"
+include: "workflow/rules/periodic.smk"
+include: "workflow/rules/cone_plate.smk"
+include: "workflow/rules/crosscheck.smk"
+include: "workflow/rules/fit.smk"
+include: "workflow/rules/rmm.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        FINAL_TARGETS,

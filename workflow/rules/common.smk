@@ -1,0 +1,16 @@
+# Shared by every rule file: config validation (before any job starts), paths, targets.
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
+
+from stf.config import check_config  # noqa: E402
+
+config = check_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+
+ROOT = Path(workflow.basedir)
+LMP_INPUTS = ROOT / "lammps_inputs"
+PLUGIN_SO = "results/plugin/lubricate_stf_plugin.so"
+
+# Each rule file appends the files its stage contributes to the default target.
+FINAL_TARGETS = []

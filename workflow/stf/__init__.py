@@ -1,0 +1,1 @@
+"""Helpers shared by the workflow's rules: paths, LAMMPS runner, units, analysis, fits."""
