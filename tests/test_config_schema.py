@@ -1,0 +1,89 @@
+"""The config schema rejects bad values before any job starts, naming key and range."""
+
+from __future__ import annotations
+
+import copy
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from stf.config import ConfigError, check_config
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+@pytest.fixture(scope="module")
+def default_config() -> dict:
+    return yaml.safe_load((ROOT / "config.yaml").read_text())
+
+
+def test_default_config_is_valid(default_config: dict) -> None:
+    checked = check_config(default_config, SCHEMA)
+    assert checked["suspension"]["solid_fraction"] == pytest.approx(0.57)
+
+
+def test_tiny_config_is_valid() -> None:
+    check_config(yaml.safe_load((ROOT / "tests" / "config" / "tiny.yaml").read_text()), SCHEMA)
+
+
+def test_defaults_are_filled() -> None:
+    checked = check_config({}, SCHEMA)
+    assert checked["suspension"]["particle_diameter_m"] == pytest.approx(5.0e-7)
+    assert checked["packing"]["n_particles"] == 500
+
+
+@pytest.mark.parametrize(
+    ("section", "key", "value", "expected"),
+    [
+        ("suspension", "fluid_viscosity_pa_s", -0.05, "in (0, 1000]"),
+        ("suspension", "solid_fraction", 0.74, "in (0, 0.64)"),
+        ("suspension", "solid_fraction", "dense", "number"),
+        ("packing", "n_particles", 12.5, "integer"),
+    ],
+)
+def test_bad_value_names_key_and_range(
+    default_config: dict, section: str, key: str, value: object, expected: str
+) -> None:
+    bad = copy.deepcopy(default_config)
+    bad[section][key] = value
+    with pytest.raises(ConfigError) as info:
+        check_config(bad, SCHEMA)
+    message = str(info.value)
+    assert f"{section}.{key}" in message
+    assert expected in message
+
+
+def test_typo_key_is_rejected(default_config: dict) -> None:
+    bad = copy.deepcopy(default_config)
+    bad["suspension"]["solid_fration"] = 0.5
+    with pytest.raises(ConfigError, match=r"unknown key\(s\) 'solid_fration'.*solid_fraction"):
+        check_config(bad, SCHEMA)
+
+
+def test_unknown_section_is_rejected(default_config: dict) -> None:
+    bad = copy.deepcopy(default_config)
+    bad["suspensoin"] = {}
+    with pytest.raises(ConfigError, match="suspensoin"):
+        check_config(bad, SCHEMA)
+
+
+def test_snakemake_stops_before_any_job(tmp_path: Path, default_config: dict) -> None:
+    bad = copy.deepcopy(default_config)
+    bad["suspension"]["fluid_viscosity_pa_s"] = -1.0
+    configfile = tmp_path / "bad.yaml"
+    configfile.write_text(yaml.safe_dump(bad))
+    proc = subprocess.run(
+        [str(Path(sys.executable).parent / "snakemake"), "-n", "--configfile", str(configfile)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode != 0
+    output = proc.stdout + proc.stderr
+    assert "suspension.fluid_viscosity_pa_s" in output
+    assert "in (0, 1000]" in output
+    assert "Job stats" not in output

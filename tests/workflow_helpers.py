@@ -1,0 +1,42 @@
+"""Run the workflow in a scratch copy of the repository (for end-to-end tests)."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
+SOURCES = ("Snakefile", "config.yaml", "workflow", "lammps_inputs", "plugins", "profiles", "tests")
+IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache", "build")
+
+
+def copy_workflow(dest: Path) -> Path:
+    """Copy the workflow's sources (no results, logs or environment) into ``dest``."""
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in SOURCES:
+        source = ROOT / name
+        if source.is_dir():
+            shutil.copytree(source, dest / name, ignore=IGNORE, dirs_exist_ok=True)
+        else:
+            shutil.copy2(source, dest / name)
+    return dest
+
+
+def snakemake(
+    workdir: Path, *args: str, check: bool = True, timeout: float = 1200
+) -> subprocess.CompletedProcess[str]:
+    """Run the environment's snakemake in ``workdir`` and return the finished process."""
+    proc = subprocess.run(
+        [SNAKEMAKE, *args], cwd=workdir, capture_output=True, text=True, timeout=timeout
+    )
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout}\n{proc.stderr}")
+    return proc
+
+
+def tiny_args(cores: int = 2) -> list[str]:
+    """Arguments of a tiny end-to-end run."""
+    return ["--cores", str(cores), "--configfile", "tests/config/tiny.yaml"]
