@@ -1,0 +1,34 @@
+/* ----------------------------------------------------------------------
+   Registration of pair style lubricate/stf as a LAMMPS plugin.
+
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin_abi.h"
+
+#include "lammps.h"
+#include "pair_lubricate_stf.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *lubricate_stf_creator(LAMMPS *lmp)
+{
+  return new PairLubricateSTF(lmp);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  lammpsplugin_t plugin;
+  auto register_plugin = (lammpsplugin_regfunc)regfunc;
+  auto *instance = (LAMMPS *)lmp;
+
+  plugin.version = (instance && instance->version) ? instance->version : "22 Jul 2025";
+  plugin.style = "pair";
+  plugin.name = "lubricate/stf";
+  plugin.info = "Regularised pairwise lubrication (squeeze, optional log(1/h) shear) for "
+                "polydisperse spheres";
+  plugin.author = "stf-workflow plugin owner";
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&lubricate_stf_creator;
+  plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+}

@@ -1,0 +1,618 @@
+/* ----------------------------------------------------------------------
+   Pair style lubricate/stf (see README.md in this folder for the equations).
+
+   Normal squeeze (Jeffrey & Onishi 1984 leading term X^A ~ 1/xi):
+     F_i = -6 pi eta R*^2 ((v_i - v_j) . n) n / max(h, hmin a_m),  R* = a_i a_j / (a_i + a_j)
+   Optional tangential terms (leading log(1/xi) parts of Y^A, Y^B, Y^C), written for the whole
+   pair at once so that they are symmetric under i <-> j for unequal radii.
+
+   SPDX-License-Identifier: GPL-2.0-or-later
+------------------------------------------------------------------------- */
+
+#include "pair_lubricate_stf.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+
+static constexpr double PI = 3.14159265358979323846;
+
+/* ---------------------------------------------------------------------- */
+
+PairLubricateSTF::PairLubricateSTF(LAMMPS *lmp)
+    : Pair(lmp), eta_global(0.0), hmin_global(0.0), hmax_global(0.0), tangential(0),
+      form(FORM_STANDARD), study_hcut(0.01), eta(nullptr), hmin(nullptr), hmax(nullptr),
+      cut(nullptr), maxrad(nullptr)
+{
+  single_enable = 1;
+  single_extra = 3;
+  svector = new double[single_extra];
+  restartinfo = 0;
+  writedata = 0;
+  one_coeff = 0;
+  comm_forward = 0;
+  comm_reverse = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairLubricateSTF::~PairLubricateSTF()
+{
+  delete[] svector;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(eta);
+    memory->destroy(hmin);
+    memory->destroy(hmax);
+    memory->destroy(cut);
+    delete[] maxrad;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairLubricateSTF::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  for (int i = 1; i < np1; i++)
+    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(eta, np1, np1, "pair:eta");
+  memory->create(hmin, np1, np1, "pair:hmin");
+  memory->create(hmax, np1, np1, "pair:hmax");
+  memory->create(cut, np1, np1, "pair:cut");
+  maxrad = new double[np1];
+  for (int i = 0; i < np1; i++) maxrad[i] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   Squeeze coefficient per unit viscosity times the regularised gap:
+   standard: 6 pi R*^2; study: 6 pi a_m^2 (the original study's R, symmetrised as the mean radius)
+------------------------------------------------------------------------- */
+
+double PairLubricateSTF::squeeze_coeff(double radi, double radj, int form)
+{
+  if (form == FORM_STUDY) {
+    const double am = 0.5 * (radi + radj);
+    return 6.0 * PI * am * am;
+  }
+  const double rstar = radi * radj / (radi + radj);
+  return 6.0 * PI * rstar * rstar;
+}
+
+/* ----------------------------------------------------------------------
+   Tangential log(1/xi) coefficients per unit viscosity and per unit log(1/xi).
+   With s = a_i + a_j and D = 2 a_i^2 + a_i a_j + 2 a_j^2 (all symmetric in i, j):
+     k    = (8 pi / 5) a_i a_j D / s^3                  (= 6 pi a_i Y^A_11)
+     lam_i = r a_i (4 a_i + a_j) / (2 D),  lam_i + lam_j = r   (lever arms)
+     kp   = 6 pi a_i^3 a_j^3 / (s D)                    (rotation-difference "pumping")
+   These reproduce the Jeffrey & Onishi log terms of Y^A_11, Y^B_11, Y^C_11 and Y^C_12 for any
+   radius ratio at contact (r = s).
+------------------------------------------------------------------------- */
+
+static inline void shear_coeffs_inline(double radi, double radj, double r, double &k, double &lami,
+                                       double &lamj, double &kp)
+{
+  const double s = radi + radj;
+  const double p = radi * radj;
+  const double d = 2.0 * radi * radi + p + 2.0 * radj * radj;
+  const double inv_sd = 1.0 / (s * d); // one division for 1/s and 1/d
+  const double inv_s = d * inv_sd;
+  const double half_r_inv_d = 0.5 * r * s * inv_sd;
+  k = 1.6 * PI * p * d * inv_s * inv_s * inv_s;
+  lami = half_r_inv_d * radi * (4.0 * radi + radj);
+  lamj = half_r_inv_d * radj * (4.0 * radj + radi);
+  kp = 6.0 * PI * p * p * p * inv_sd;
+}
+
+void PairLubricateSTF::shear_coeffs(double radi, double radj, double r, double &k, double &lami,
+                                    double &lamj, double &kp)
+{
+  shear_coeffs_inline(radi, radj, r, k, lami, lamj, kp);
+}
+
+/* ----------------------------------------------------------------------
+   Force on i (fij; -fij acts on j), torques on i and j, gap h and normal force component fn
+   (along n = (x_i - x_j)/r, positive = repulsive) of one pair inside the cutoff.
+------------------------------------------------------------------------- */
+
+void PairLubricateSTF::pair_terms(int i, int j, double delx, double dely, double delz, double rsq,
+                                  int itype, int jtype, double *fij, double *ti, double *tj,
+                                  double &h, double &fn)
+{
+  double **v = atom->v;
+  double *radius = atom->radius;
+
+  fij[0] = fij[1] = fij[2] = 0.0;
+  ti[0] = ti[1] = ti[2] = 0.0;
+  tj[0] = tj[1] = tj[2] = 0.0;
+  fn = 0.0;
+
+  const double radi = radius[i];
+  const double radj = radius[j];
+  const double r = sqrt(rsq);
+  const double am = 0.5 * (radi + radj);
+  h = r - radi - radj;
+  if (h >= hmax[itype][jtype] * am) return;
+  if (r <= 1.0e-12 * am || radi <= 0.0 || radj <= 0.0) return; // no direction: no force
+
+  const double rinv = 1.0 / r;
+  const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv; // from j to i
+  const double hreg = (h > hmin[itype][jtype] * am) ? h : hmin[itype][jtype] * am;
+  const double mu = eta[itype][jtype];
+
+  const double vrx = v[i][0] - v[j][0];
+  const double vry = v[i][1] - v[j][1];
+  const double vrz = v[i][2] - v[j][2];
+  const double vn = vrx * nx + vry * ny + vrz * nz;
+
+  double cn = mu * squeeze_coeff(radi, radj, form) / hreg;
+  if (form == FORM_STUDY && h < study_hcut * am) cn = 0.0;
+  fn = -cn * vn;
+  fij[0] = fn * nx;
+  fij[1] = fn * ny;
+  fij[2] = fn * nz;
+
+  if (!tangential) return;
+
+  // log(1/xi) with xi = h_reg / a_m, never negative (no negative dissipation for hmax > 1)
+  const double lg = log(am / hreg);
+  if (lg <= 0.0) return;
+  double k, lami, lamj, kp;
+  shear_coeffs(radi, radj, r, k, lami, lamj, kp);
+  k *= mu * lg;
+  kp *= mu * lg;
+
+  double **omega = atom->omega;
+  // unit vector from i to j: e = -n
+  const double ex = -nx, ey = -ny, ez = -nz;
+  const double *wi = omega[i];
+  const double *wj = omega[j];
+  // effective slip w = v_i - v_j + lam_i (w_i x e) + lam_j (w_j x e)
+  const double cx = lami * wi[0] + lamj * wj[0];
+  const double cy = lami * wi[1] + lamj * wj[1];
+  const double cz = lami * wi[2] + lamj * wj[2];
+  double sx = vrx + (cy * ez - cz * ey);
+  double sy = vry + (cz * ex - cx * ez);
+  double sz = vrz + (cx * ey - cy * ex);
+  const double se = sx * ex + sy * ey + sz * ez;
+  sx -= se * ex;
+  sy -= se * ey;
+  sz -= se * ez;
+  const double ftx = -k * sx, fty = -k * sy, ftz = -k * sz;
+  fij[0] += ftx;
+  fij[1] += fty;
+  fij[2] += ftz;
+
+  // e x F_t (the torque of the tangential force about each centre, per unit lever arm)
+  const double qx = ey * ftz - ez * fty;
+  const double qy = ez * ftx - ex * ftz;
+  const double qz = ex * fty - ey * ftx;
+  // tangential part of the rotation difference
+  double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
+  const double de = dx * ex + dy * ey + dz * ez;
+  dx -= de * ex;
+  dy -= de * ey;
+  dz -= de * ez;
+  ti[0] = lami * qx - kp * dx;
+  ti[1] = lami * qy - kp * dy;
+  ti[2] = lami * qz - kp * dz;
+  tj[0] = lamj * qx + kp * dx;
+  tj[1] = lamj * qy + kp * dy;
+  tj[2] = lamj * qz + kp * dz;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairLubricateSTF::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  const int newton_pair = force->newton_pair;
+  const int study = (form == FORM_STUDY) ? 1 : 0;
+  // dispatch to a kernel specialised for the options (no per-pair branches on them)
+  if (evflag) {
+    if (tangential) {
+      if (study)
+        eval<1, 1, 1>(newton_pair);
+      else
+        eval<1, 0, 1>(newton_pair);
+    } else {
+      if (study)
+        eval<0, 1, 1>(newton_pair);
+      else
+        eval<0, 0, 1>(newton_pair);
+    }
+  } else {
+    if (tangential) {
+      if (study)
+        eval<1, 1, 0>(newton_pair);
+      else
+        eval<1, 0, 0>(newton_pair);
+    } else {
+      if (study)
+        eval<0, 1, 0>(newton_pair);
+      else
+        eval<0, 0, 0>(newton_pair);
+    }
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   Force kernel. The squeeze force on i is fpair * del (del = x_i - x_j) with
+     fpair = -6 pi eta (a_i a_j)^2 / (a_i + a_j)^2 * (v_rel . del) / (r^2 h_reg)
+   (one division per pair); the tangential part follows pair_terms() exactly.
+------------------------------------------------------------------------- */
+
+template <int TANG, int STUDY, int EVFLAG> void PairLubricateSTF::eval(int newton_pair)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const double hcut = study_hcut;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xtmp = x[i][0];
+    const double ytmp = x[i][1];
+    const double ztmp = x[i][2];
+    const double vxi = v[i][0];
+    const double vyi = v[i][1];
+    const double vzi = v[i][2];
+    const double radi = radius[i];
+    const int itype = type[i];
+    const double *cutsqi = cutsq[itype];
+    const double *etai = eta[itype];
+    const double *hmini = hmin[itype];
+    const double *hmaxi = hmax[itype];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+    double txi = 0.0, tyi = 0.0, tzi = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xtmp - x[j][0];
+      const double dely = ytmp - x[j][1];
+      const double delz = ztmp - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const int jtype = type[j];
+      if (rsq >= cutsqi[jtype]) continue;
+
+      // range check h < hmax a_m without a square root
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      const double am = 0.5 * radsum;
+      const double rlim = radsum + hmaxi[jtype] * am;
+      if (rsq >= rlim * rlim) continue;
+      if (radj <= 0.0 || radi <= 0.0 || rsq <= 1.0e-24 * am * am) continue;
+
+      const double r = sqrt(rsq);
+      const double h = r - radsum;
+      const double hfloor = hmini[jtype] * am;
+      const double hreg = (h > hfloor) ? h : hfloor;
+      const double mu = etai[jtype];
+
+      const double vrx = vxi - v[j][0];
+      const double vry = vyi - v[j][1];
+      const double vrz = vzi - v[j][2];
+      const double vdotd = vrx * delx + vry * dely + vrz * delz;
+
+      double fpair;
+      if (STUDY) {
+        fpair = (h < hcut * am) ? 0.0 : -6.0 * PI * mu * am * am * vdotd / (rsq * hreg);
+      } else {
+        const double pij = radi * radj;
+        fpair = -6.0 * PI * mu * pij * pij * vdotd / (radsum * radsum * rsq * hreg);
+      }
+      double fx = fpair * delx;
+      double fy = fpair * dely;
+      double fz = fpair * delz;
+
+      double tix = 0.0, tiy = 0.0, tiz = 0.0, tjx = 0.0, tjy = 0.0, tjz = 0.0;
+      if (TANG) {
+        const double lg = log(am / hreg);
+        if (lg > 0.0) {
+          double k, lami, lamj, kp;
+          shear_coeffs_inline(radi, radj, r, k, lami, lamj, kp);
+          k *= mu * lg;
+          kp *= mu * lg;
+          const double rinv = 1.0 / r;
+          const double ex = -delx * rinv, ey = -dely * rinv, ez = -delz * rinv;
+          const double *wi = omega[i];
+          const double *wj = omega[j];
+          const double cx = lami * wi[0] + lamj * wj[0];
+          const double cy = lami * wi[1] + lamj * wj[1];
+          const double cz = lami * wi[2] + lamj * wj[2];
+          double sx = vrx + (cy * ez - cz * ey);
+          double sy = vry + (cz * ex - cx * ez);
+          double sz = vrz + (cx * ey - cy * ex);
+          const double se = sx * ex + sy * ey + sz * ez;
+          sx -= se * ex;
+          sy -= se * ey;
+          sz -= se * ez;
+          const double ftx = -k * sx, fty = -k * sy, ftz = -k * sz;
+          fx += ftx;
+          fy += fty;
+          fz += ftz;
+          const double qx = ey * ftz - ez * fty;
+          const double qy = ez * ftx - ex * ftz;
+          const double qz = ex * fty - ey * ftx;
+          double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
+          const double de = dx * ex + dy * ey + dz * ez;
+          dx -= de * ex;
+          dy -= de * ey;
+          dz -= de * ez;
+          tix = lami * qx - kp * dx;
+          tiy = lami * qy - kp * dy;
+          tiz = lami * qz - kp * dz;
+          tjx = lamj * qx + kp * dx;
+          tjy = lamj * qy + kp * dy;
+          tjz = lamj * qz + kp * dz;
+        }
+      }
+
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      if (TANG) {
+        txi += tix;
+        tyi += tiy;
+        tzi += tiz;
+      }
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        if (TANG) {
+          torque[j][0] += tjx;
+          torque[j][1] += tjy;
+          torque[j][2] += tjz;
+        }
+      }
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    if (TANG) {
+      torque[i][0] += txi;
+      torque[i][1] += tyi;
+      torque[i][2] += tzi;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style lubricate/stf eta hmin hmax [tangential yes|no] [form standard|study]
+                            [study/hcut value]
+------------------------------------------------------------------------- */
+
+void PairLubricateSTF::settings(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR,
+               "Illegal pair_style lubricate/stf command: expected 'eta hmin hmax "
+               "[keyword value ...]', got {} argument(s)",
+               narg);
+
+  eta_global = utils::numeric(FLERR, arg[0], false, lmp);
+  hmin_global = utils::numeric(FLERR, arg[1], false, lmp);
+  hmax_global = utils::numeric(FLERR, arg[2], false, lmp);
+  tangential = 0;
+  form = FORM_STANDARD;
+  study_hcut = 0.01;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Illegal pair_style lubricate/stf command: keyword '{}' needs a value",
+                 arg[iarg]);
+    if (strcmp(arg[iarg], "tangential") == 0) {
+      tangential = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "form") == 0) {
+      if (strcmp(arg[iarg + 1], "standard") == 0)
+        form = FORM_STANDARD;
+      else if (strcmp(arg[iarg + 1], "study") == 0)
+        form = FORM_STUDY;
+      else
+        error->all(FLERR,
+                   "Illegal pair_style lubricate/stf command: form must be 'standard' or "
+                   "'study', got '{}'",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "study/hcut") == 0) {
+      study_hcut = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (study_hcut < 0.0)
+        error->all(FLERR, "Illegal pair_style lubricate/stf command: study/hcut must be >= 0");
+    } else {
+      error->all(FLERR, "Illegal pair_style lubricate/stf command: unknown keyword '{}'",
+                 arg[iarg]);
+    }
+    iarg += 2;
+  }
+
+  if (eta_global < 0.0)
+    error->all(FLERR, "Illegal pair_style lubricate/stf command: viscosity eta = {} is negative",
+               eta_global);
+  if (hmin_global <= 0.0)
+    error->all(FLERR, "Illegal pair_style lubricate/stf command: hmin = {} must be > 0",
+               hmin_global);
+  if (hmin_global >= hmax_global)
+    error->all(FLERR, "Illegal pair_style lubricate/stf command: hmin = {} >= hmax = {}",
+               hmin_global, hmax_global);
+
+  // reset per-type-pair values that were set explicitly before
+  if (allocated) {
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (setflag[i][j]) {
+          eta[i][j] = eta_global;
+          hmin[i][j] = hmin_global;
+          hmax[i][j] = hmax_global;
+        }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J [eta hmin hmax]
+------------------------------------------------------------------------- */
+
+void PairLubricateSTF::coeff(int narg, char **arg)
+{
+  if (narg != 2 && narg != 5)
+    error->all(FLERR,
+               "Incorrect args for pair_coeff lubricate/stf: expected 'I J' or 'I J eta hmin "
+               "hmax', got {} argument(s)",
+               narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  double eta_one = eta_global;
+  double hmin_one = hmin_global;
+  double hmax_one = hmax_global;
+  if (narg == 5) {
+    eta_one = utils::numeric(FLERR, arg[2], false, lmp);
+    hmin_one = utils::numeric(FLERR, arg[3], false, lmp);
+    hmax_one = utils::numeric(FLERR, arg[4], false, lmp);
+    if (eta_one < 0.0)
+      error->all(FLERR,
+                 "Incorrect args for pair_coeff lubricate/stf: viscosity eta = {} is "
+                 "negative",
+                 eta_one);
+    if (hmin_one <= 0.0)
+      error->all(FLERR, "Incorrect args for pair_coeff lubricate/stf: hmin = {} must be > 0",
+                 hmin_one);
+    if (hmin_one >= hmax_one)
+      error->all(FLERR, "Incorrect args for pair_coeff lubricate/stf: hmin = {} >= hmax = {}",
+                 hmin_one, hmax_one);
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      eta[i][j] = eta_one;
+      hmin[i][j] = hmin_one;
+      hmax[i][j] = hmax_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair_coeff lubricate/stf: no type pair");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairLubricateSTF::init_style()
+{
+  if (!atom->radius_flag)
+    error->all(FLERR, "Pair style lubricate/stf requires atom attribute radius (e.g. atom_style "
+                      "sphere)");
+  if (tangential && (!atom->omega_flag || !atom->torque_flag))
+    error->all(FLERR, "Pair style lubricate/stf with 'tangential yes' requires atom attributes "
+                      "omega and torque (e.g. atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style lubricate/stf requires ghost atoms store velocity: use "
+                      "'comm_modify vel yes'");
+
+  neighbor->add_request(this);
+
+  // largest radius of each type, for the neighbour cutoff
+  const int ntypes = atom->ntypes;
+  auto *onerad = new double[ntypes + 1];
+  for (int i = 0; i <= ntypes; i++) onerad[i] = 0.0;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (radius[i] > onerad[type[i]]) onerad[type[i]] = radius[i];
+  MPI_Allreduce(onerad, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  delete[] onerad;
+  double big = 0.0;
+  for (int i = 1; i <= ntypes; i++) big = MAX(big, maxrad[i]);
+  if (big <= 0.0) error->all(FLERR, "Pair style lubricate/stf: all atom radii are zero");
+  for (int i = 1; i <= ntypes; i++)
+    if (maxrad[i] <= 0.0) maxrad[i] = big; // type without atoms yet: be safe
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairLubricateSTF::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    // no mixing: the global values apply
+    eta[i][j] = eta_global;
+    hmin[i][j] = hmin_global;
+    hmax[i][j] = hmax_global;
+  }
+  eta[j][i] = eta[i][j];
+  hmin[j][i] = hmin[i][j];
+  hmax[j][i] = hmax[i][j];
+  const double rsum = maxrad[i] + maxrad[j];
+  cut[i][j] = rsum + hmax[i][j] * 0.5 * rsum;
+  cut[j][i] = cut[i][j];
+  return cut[i][j];
+}
+
+/* ----------------------------------------------------------------------
+   for compute pair/local: fforce * del = normal force on i; svector = gap h, normal force
+   component along n (positive = repulsive), magnitude of the tangential force
+------------------------------------------------------------------------- */
+
+double PairLubricateSTF::single(int i, int j, int itype, int jtype, double rsq,
+                                double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  double **x = atom->x;
+  const double delx = x[i][0] - x[j][0];
+  const double dely = x[i][1] - x[j][1];
+  const double delz = x[i][2] - x[j][2];
+  double fij[3], ti[3], tj[3], h, fn;
+  pair_terms(i, j, delx, dely, delz, rsq, itype, jtype, fij, ti, tj, h, fn);
+  const double r = sqrt(rsq);
+  fforce = (r > 0.0) ? fn / r : 0.0;
+  const double ftx = fij[0] - (r > 0.0 ? fn * delx / r : 0.0);
+  const double fty = fij[1] - (r > 0.0 ? fn * dely / r : 0.0);
+  const double ftz = fij[2] - (r > 0.0 ? fn * delz / r : 0.0);
+  svector[0] = h;
+  svector[1] = fn;
+  svector[2] = sqrt(ftx * ftx + fty * fty + ftz * ftz);
+  return 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairLubricateSTF::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "eta") == 0) return (void *)eta;
+  if (strcmp(str, "hmin") == 0) return (void *)hmin;
+  if (strcmp(str, "hmax") == 0) return (void *)hmax;
+  dim = 0;
+  if (strcmp(str, "tangential") == 0) return (void *)&tangential;
+  return nullptr;
+}

@@ -1,0 +1,217 @@
+"""Run tiny LAMMPS inputs with the lubricate/stf plugin and read per-atom results back.
+
+The input body is written after a short header that loads the plugin; per-atom data are
+written by ``write_dump`` (17 significant digits, sorted by id) and parsed with numpy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from stf.lammps_run import run_lammps
+
+DUMP_COLUMNS = ("id type radius x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz").split()
+
+
+@dataclass
+class AtomData:
+    """Per-atom arrays (sorted by atom id) read from a dump written at the end of a run."""
+
+    table: dict[str, np.ndarray]
+    log: str
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.table[name]
+
+    def vec(self, prefix: str) -> np.ndarray:
+        """(N, 3) array of ``prefix`` + x/y/z (``f``, ``v``, ``x``: use ``pos``) or tq."""
+        if prefix == "pos":
+            return np.column_stack([self.table[c] for c in ("x", "y", "z")])
+        return np.column_stack([self.table[prefix + c] for c in ("x", "y", "z")])
+
+
+def dump_command(path: Path, columns: tuple[str, ...] | list[str] = DUMP_COLUMNS) -> str:
+    """A ``write_dump`` line that writes ``columns`` with full precision, sorted by id."""
+    fmt = " ".join(["%d", "%d"] + ["%.17g"] * (len(columns) - 2))
+    return f'write_dump all custom {path} {" ".join(columns)} modify sort id format line "{fmt}"'
+
+
+def read_dump(path: Path) -> dict[str, np.ndarray]:
+    """Columns of a LAMMPS custom dump with one snapshot."""
+    lines = Path(path).read_text().splitlines()
+    start = next(k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
+    names = lines[start].split()[2:]
+    data = np.loadtxt(lines[start + 1 :], ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(names)}
+
+
+def run_plugin_input(
+    body: str,
+    plugin_so: Path,
+    workdir: Path,
+    *,
+    nprocs: int = 1,
+    name: str = "case",
+    newton: str = "on",
+    dump: bool = True,
+    variables: dict[str, object] | None = None,
+) -> AtomData:
+    """Run ``body`` (LAMMPS commands after ``plugin load``) and return the final per-atom data.
+
+    The header sets ``units lj``, ``atom_style sphere``, ``newton {newton}`` and
+    ``comm_modify vel yes`` is left to the body. A ``write_dump`` of :data:`DUMP_COLUMNS`
+    is appended unless ``dump`` is false.
+    """
+    workdir = Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    dump_file = workdir / f"{name}.dump"
+    text = "\n".join(
+        [
+            "plugin load ${plugin}",
+            "units lj",
+            "atom_style sphere",
+            "atom_modify map array",
+            f"newton {newton}",
+            body.strip(),
+            dump_command(dump_file) if dump else "",
+            "",
+        ]
+    )
+    infile = workdir / f"{name}.in"
+    infile.write_text(text)
+    log = run_lammps(
+        infile,
+        workdir / f"{name}.log",
+        variables,
+        nprocs=nprocs,
+        plugin=plugin_so,
+        cwd=workdir,
+        timeout_s=300,
+    )
+    table = read_dump(dump_file) if dump else {}
+    return AtomData(table, log)
+
+
+def squeeze_coefficient(
+    ai: float,
+    aj: float,
+    eta: float,
+    h: float,
+    hmin: float,
+    hmax: float,
+    form: str = "standard",
+    study_hcut: float = 0.01,
+) -> float:
+    """C_n with F_i = -C_n ((v_i - v_j) . n) n; hmin/hmax as fractions of a_m = (a_i+a_j)/2.
+
+    standard: 6 pi eta R*^2 / max(h, hmin a_m), R* = a_i a_j/(a_i+a_j);
+    study: 6 pi eta a_m^2 / max(h, hmin a_m), zero for h < study_hcut a_m.
+    """
+    am = 0.5 * (ai + aj)
+    if h >= hmax * am:
+        return 0.0
+    hreg = max(h, hmin * am)
+    if form == "study":
+        return 0.0 if h < study_hcut * am else 6 * np.pi * eta * am**2 / hreg
+    rstar = ai * aj / (ai + aj)
+    return 6 * np.pi * eta * rstar**2 / hreg
+
+
+def reference_pair(
+    xi,
+    xj,
+    vi,
+    vj,
+    wi,
+    wj,
+    ai: float,
+    aj: float,
+    eta: float,
+    hmin: float,
+    hmax: float,
+    tangential: bool = False,
+    form: str = "standard",
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Force on i and torques on i and j of one pair (independent numpy version of the plugin).
+
+    Tangential terms (leading log(1/xi) parts of Jeffrey & Onishi 1984, xi = h_reg/a_m):
+    slip s = (v_i - v_j) + lam_i w_i x e + lam_j w_j x e (e = (x_j - x_i)/r), projected on the
+    plane normal to e; F_t = -eta k L s_t; T_i = lam_i e x F_t - eta kp L (w_i - w_j)_t,
+    T_j = lam_j e x F_t + eta kp L (w_i - w_j)_t, with k, lam, kp from the README.
+    """
+    xi, xj, vi, vj, wi, wj = (np.asarray(a, dtype=float) for a in (xi, xj, vi, vj, wi, wj))
+    d = xi - xj
+    r = float(np.linalg.norm(d))
+    n = d / r
+    h = r - ai - aj
+    am = 0.5 * (ai + aj)
+    zero = np.zeros(3)
+    if h >= hmax * am:
+        return zero, zero, zero
+    cn = squeeze_coefficient(ai, aj, eta, h, hmin, hmax, form)
+    f = -cn * np.dot(vi - vj, n) * n
+    ti = np.zeros(3)
+    tj = np.zeros(3)
+    if tangential:
+        hreg = max(h, hmin * am)
+        lg = max(0.0, np.log(am / hreg))
+        s = ai + aj
+        dd = 2 * ai**2 + ai * aj + 2 * aj**2
+        k = 1.6 * np.pi * ai * aj * dd / s**3 * eta * lg
+        lami = r * ai * (4 * ai + aj) / (2 * dd)
+        lamj = r * aj * (4 * aj + ai) / (2 * dd)
+        kp = 6 * np.pi * ai**3 * aj**3 / (s * dd) * eta * lg
+        e = -n
+        slip = vi - vj + np.cross(lami * wi + lamj * wj, e)
+        slip -= np.dot(slip, e) * e
+        ft = -k * slip
+        dw = wi - wj
+        dw -= np.dot(dw, e) * e
+        q = np.cross(e, ft)
+        ti = lami * q - kp * dw
+        tj = lamj * q + kp * dw
+        f = f + ft
+    return f, ti, tj
+
+
+def write_sphere_data(
+    path: Path,
+    x: np.ndarray,
+    radius: np.ndarray,
+    v: np.ndarray | None = None,
+    omega: np.ndarray | None = None,
+    box: tuple[float, float, float, float, float, float] = (-50, 50, -50, 50, -50, 50),
+    tilt: tuple[float, float, float] | None = None,
+    types: np.ndarray | None = None,
+    density: float = 1.0,
+) -> Path:
+    """Write a LAMMPS data file (atom_style sphere) with exact positions and velocities."""
+    x = np.asarray(x, dtype=float)
+    n = len(x)
+    radius = np.broadcast_to(np.asarray(radius, dtype=float), (n,))
+    v = np.zeros((n, 3)) if v is None else np.asarray(v, dtype=float)
+    omega = np.zeros((n, 3)) if omega is None else np.asarray(omega, dtype=float)
+    if types is None:
+        sizes = sorted(set(radius.tolist()))
+        types = np.array([sizes.index(r) + 1 for r in radius])
+    ntypes = int(np.max(types))
+    g = "%.17g"
+    lines = ["LAMMPS data file (plugin tests)", "", f"{n} atoms", f"{ntypes} atom types", ""]
+    lines += [f"{g % box[0]} {g % box[1]} xlo xhi", f"{g % box[2]} {g % box[3]} ylo yhi"]
+    lines += [f"{g % box[4]} {g % box[5]} zlo zhi"]
+    if tilt is not None:
+        lines.append(" ".join(g % t for t in tilt) + " xy xz yz")
+    lines += ["", "Atoms # sphere", ""]
+    for k in range(n):
+        lines.append(
+            f"{k + 1} {types[k]} {g % (2 * radius[k])} {g % density} "
+            + " ".join(g % c for c in x[k])
+        )
+    lines += ["", "Velocities", ""]
+    for k in range(n):
+        lines.append(f"{k + 1} " + " ".join(g % c for c in (*v[k], *omega[k])))
+    Path(path).write_text("\n".join(lines) + "\n")
+    return Path(path)

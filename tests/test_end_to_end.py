@@ -1,0 +1,45 @@
+"""A tiny configuration runs the whole workflow end to end and gives sane tables."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from workflow_helpers import copy_workflow, snakemake, tiny_args
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    workdir = copy_workflow(tmp_path_factory.mktemp("tiny_workflow"))
+    snakemake(workdir, *tiny_args())
+    return workdir
+
+
+def test_nothing_left_to_do(tiny_run: Path) -> None:
+    proc = snakemake(tiny_run, "-n", *tiny_args())
+    assert "Nothing to be done" in proc.stdout + proc.stderr
+
+
+def test_packing_summary(tiny_run: Path) -> None:
+    summary = pd.read_json(tiny_run / "results/packing/packing.json", typ="series")
+    assert abs(summary["solid_fraction"] - summary["target_solid_fraction"]) < 0.002
+    assert summary["max_overlap"] < 0.01
+
+
+@pytest.mark.parametrize("geometry", ["periodic", "cone_plate"])
+def test_viscosity_tables_are_finite(tiny_run: Path, geometry: str) -> None:
+    table = pd.read_csv(tiny_run / f"results/micro/{geometry}/viscosity.csv")
+    assert len(table) >= 1
+    for column in ("shear_rate_1_per_s", "viscosity_pa_s", "viscosity_err_pa_s", "phi"):
+        assert np.all(np.isfinite(table[column])), column
+    assert np.all(table["viscosity_pa_s"] > 0)
+
+
+def test_every_log_exists(tiny_run: Path) -> None:
+    logs = list((tiny_run / "logs").rglob("*.log"))
+    assert logs, "no logs written"

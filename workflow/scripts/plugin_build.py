@@ -1,0 +1,16 @@
+"""Rule build_plugin: compile the lubricate/stf LAMMPS plugin (see stf.plugin_build)."""
+
+import tempfile
+from pathlib import Path
+
+from stf.lammps_run import fail_cleanly
+from stf.plugin_build import PluginBuildError, build_plugin
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    with tempfile.TemporaryDirectory(prefix="lubricate_stf_build_") as build_dir:
+        try:
+            build_plugin(Path(snakemake.output.so), Path(build_dir), log_file=snakemake.log[0])
+        except PluginBuildError as exc:
+            raise ValueError(str(exc)) from exc
