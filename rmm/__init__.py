@@ -1,0 +1,61 @@
+"""Reverberation-matrix model (RMM) of a layered elastic plate with STF interfaces.
+
+Plane strain, time factor exp(-i w t), spatial factor exp(i k x), z up, layers bottom to
+top (Pao, Su & Tian, J. Sound Vib. 230, 743 (2000)). Interfaces: bonded, frictionless
+slip, viscous (sigma_xz = C d(Delta u_x)/dt, Delta = above - below) and STF
+(C = eta(gd_eff) / h_f, equivalent-linear iteration). See README section "Plate model".
+
+Public API::
+
+    import numpy as np
+    import rmm
+
+    steel = rmm.Layer(0.02, 200e9, 0.30, 7850.0)
+    law = lambda gd: 1.992 - 0.0015 * gd + 4e-5 * gd**2          # any callable eta(gd)
+    plate = rmm.Plate.uniform(steel, 5, rmm.Interface("stf", film_thickness_m=1e-3, law=law))
+    res = rmm.frequency_response(plate, np.geomspace(100, 2e4, 40), rmm.Load(amplitude_n_per_m=1e6))
+    res.response_per_power, res.dissipated_fraction, res.c_eq, res.effective_rate, res.converged
+    blast = rmm.blast_response(plate, rmm.BlastSpec())            # energies: blast.summary()
+
+    cfg = rmm.validate_plate_config(yaml_section)                 # ValueError names the field
+    model = rmm.build_model(cfg)                                  # plate, load, frequencies, ...
+
+Lower level: rmm.system (node matrices, batched solve, determinant, Neumann/ray series with
+spectral-radius check), rmm.contour (k-contour), rmm.dispersion (Rayleigh-Lamb roots).
+"""
+
+from rmm.blast import BlastResult, BlastSpec, blast_response
+from rmm.config import build_model, validate_plate_config
+from rmm.contour import ContourSpec
+from rmm.plate import Interface, Layer, Plate
+from rmm.response import (
+    FrequencyResponse,
+    Load,
+    Numerics,
+    StfOptions,
+    frequency_response,
+    harmonic_solve,
+)
+from rmm.system import NeumannDivergenceError, neumann_solve, solve_fields, spectral_radius
+
+__all__ = [
+    "BlastResult",
+    "BlastSpec",
+    "ContourSpec",
+    "FrequencyResponse",
+    "Interface",
+    "Layer",
+    "Load",
+    "NeumannDivergenceError",
+    "Numerics",
+    "Plate",
+    "StfOptions",
+    "blast_response",
+    "build_model",
+    "frequency_response",
+    "harmonic_solve",
+    "neumann_solve",
+    "solve_fields",
+    "spectral_radius",
+    "validate_plate_config",
+]

@@ -1,1 +1,107 @@
-# Rules of the rmm stage.
+# Rules of the rmm stage (issue 8): the reverberation-matrix model of the layered plate.
+#   rmm_response:   results/rmm/response_{case}.csv   (bonded, stf_unit, newtonian_unit,
+#                   stf_thick, newtonian_thick, quadratic_thick; see rmm/workflow.py)
+#   rmm_blast:      results/rmm/blast_{case}.csv + blast_{case}.json  (bonded, stf, newtonian)
+#   rmm_dispersion: results/rmm/dispersion.csv   (determinant zeros vs Rayleigh-Lamb roots)
+#   rmm_summary:    results/rmm/summary.json     (numbers quoted in the README)
+# The STF films read the fitted law (results/fit/law.json, rule fit_viscosity) or whatever
+# law files config["rmm"]["interfaces"] names; the study's quadratic is the inline
+# comparison law config["rmm"]["workflow"]["comparison_law"].
+from rmm.config import law_files as _rmm_law_files
+from rmm.config import validate_plate_config as _rmm_validate
+from rmm.workflow import BLAST_CASES as _RMM_BLAST_CASES
+from rmm.workflow import RESPONSE_CASES as _RMM_RESPONSE_CASES
+
+_RMM = _rmm_validate(config["rmm"])
+_RMM_LAWS = _rmm_law_files(_RMM)
+_RMM_CODE = sorted(str(p) for p in (ROOT / "rmm").glob("*.py"))
+_RMM_DIR = "results/rmm"
+
+
+rule rmm_response:
+    input:
+        laws=_RMM_LAWS,
+        code=_RMM_CODE,
+    output:
+        table=f"{_RMM_DIR}/response_{{case}}.csv",
+    params:
+        cfg=_RMM,
+        case="{case}",
+    wildcard_constraints:
+        case="|".join(_RMM_RESPONSE_CASES),
+    threads: 1
+    resources:
+        tasks=1,
+    log:
+        "logs/rmm/response_{case}.log",
+    benchmark:
+        "benchmarks/rmm/response_{case}.tsv"
+    script:
+        "../scripts/rmm_response.py"
+
+
+rule rmm_blast:
+    input:
+        laws=_RMM_LAWS,
+        code=_RMM_CODE,
+    output:
+        table=f"{_RMM_DIR}/blast_{{case}}.csv",
+        summary=f"{_RMM_DIR}/blast_{{case}}.json",
+    params:
+        cfg=_RMM,
+        case="{case}",
+    wildcard_constraints:
+        case="|".join(_RMM_BLAST_CASES),
+    threads: 1
+    resources:
+        tasks=1,
+    log:
+        "logs/rmm/blast_{case}.log",
+    benchmark:
+        "benchmarks/rmm/blast_{case}.tsv"
+    script:
+        "../scripts/rmm_blast.py"
+
+
+rule rmm_dispersion:
+    input:
+        code=_RMM_CODE,
+    output:
+        table=f"{_RMM_DIR}/dispersion.csv",
+    params:
+        cfg=_RMM,
+    threads: 1
+    resources:
+        tasks=1,
+    log:
+        "logs/rmm/dispersion.log",
+    script:
+        "../scripts/rmm_dispersion.py"
+
+
+rule rmm_summary:
+    input:
+        responses=expand(f"{_RMM_DIR}/response_{{case}}.csv", case=_RMM_RESPONSE_CASES),
+        blasts=expand(f"{_RMM_DIR}/blast_{{case}}.json", case=_RMM_BLAST_CASES),
+        laws=_RMM_LAWS,
+        code=_RMM_CODE,
+    output:
+        summary=f"{_RMM_DIR}/summary.json",
+    params:
+        cfg=_RMM,
+        cases=list(_RMM_RESPONSE_CASES),
+        blast_cases=list(_RMM_BLAST_CASES),
+    threads: 1
+    resources:
+        tasks=1,
+    log:
+        "logs/rmm/summary.log",
+    script:
+        "../scripts/rmm_summary.py"
+
+
+FINAL_TARGETS.extend(
+    expand(f"{_RMM_DIR}/response_{{case}}.csv", case=_RMM_RESPONSE_CASES)
+    + expand(f"{_RMM_DIR}/blast_{{case}}.{{ext}}", case=_RMM_BLAST_CASES, ext=["csv", "json"])
+    + [f"{_RMM_DIR}/dispersion.csv", f"{_RMM_DIR}/summary.json"]
+)

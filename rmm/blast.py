@@ -1,0 +1,231 @@
+"""Blast response: a Friedlander pulse over a finite width, by frequency synthesis.
+
+p(x, t) = P_s (1 - t/t*) exp(-b t/t*) for t >= 0 on |x| < w/2 (a uniform pressure over
+the whole face is k = 0 only, which tangential slip cannot affect). Its spectrum
+P(w) = int_0^inf p exp(i w t) dt = P_s [1/s - 1/(t* s^2)], s = b/t* - i w.
+
+Frequency synthesis with a complex-frequency shift (causality, no wrap-around): the plate
+is solved at w_m = 2 pi m / T + i eps, m = 0..M, and
+u(t) = exp(eps t) (1/T) sum_m U(w_m) exp(-i Re(w_m) t) (conjugate-symmetric sum, real
+FFT), eps = shift_factor / T. Energies over the event [0, T]:
+E_in = int int p v_n dx dt (work done by the pulse), and per interface
+E_i = C_i int_{-X}^{X} int_0^T (Delta v_x)^2 dt dx (absorbed by the film).
+
+STF interfaces use one equivalent-linear C per interface for the whole event, iterated
+like the harmonic case with gd_eff the dissipation-weighted rate over (x, t) (or max/rms).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rmm.plate import Plate
+from rmm.response import Load, Numerics, StfOptions, harmonic_solve
+
+
+@dataclass(frozen=True)
+class BlastSpec:
+    peak_pressure_pa: float = 1.0e7
+    positive_duration_s: float = 1.0e-3
+    decay: float = 1.0
+    width_m: float = 0.5
+    window_s: float = 0.02
+    time_samples: int = 128
+    shift_factor: float = 3.0
+    face: str = "bottom"
+
+    def __post_init__(self) -> None:
+        for name in ("peak_pressure_pa", "positive_duration_s", "width_m", "window_s"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"blast {name} must be > 0")
+        if self.decay < 0:
+            raise ValueError("blast decay must be >= 0")
+        if self.time_samples < 16 or self.time_samples % 2:
+            raise ValueError("blast time_samples must be an even number >= 16")
+        if not self.shift_factor > 0:
+            raise ValueError("blast shift_factor must be > 0")
+
+    @property
+    def force_per_length(self) -> float:
+        """Peak total force per unit length P_s w (N/m)."""
+        return self.peak_pressure_pa * self.width_m
+
+    def pressure(self, t: np.ndarray) -> np.ndarray:
+        ts = self.positive_duration_s
+        t = np.asarray(t, dtype=float)
+        return np.where(
+            t >= 0, self.peak_pressure_pa * (1 - t / ts) * np.exp(-self.decay * t / ts), 0.0
+        )
+
+    def pressure_spectrum(self, omega: np.ndarray) -> np.ndarray:
+        """P(w) of the pressure history (Pa s), analytic for Im w > -b/t*."""
+        ts = self.positive_duration_s
+        s = self.decay / ts - 1j * np.asarray(omega, dtype=complex)
+        return self.peak_pressure_pa * (1.0 / s - 1.0 / (ts * s * s))
+
+    def times(self) -> np.ndarray:
+        return np.arange(self.time_samples) * (self.window_s / self.time_samples)
+
+    def omegas(self) -> np.ndarray:
+        """w_m = 2 pi m / T + i eps for m = 0..time_samples/2."""
+        m = np.arange(self.time_samples // 2 + 1)
+        eps = self.shift_factor / self.window_s
+        return 2 * np.pi * m / self.window_s + 1j * eps
+
+
+def synthesize(spec: BlastSpec, spectrum: np.ndarray) -> np.ndarray:
+    """Time signal(s) from spectra U(w_m) along the last axis (see module docstring).
+
+    The Nyquist bin is dropped (weight 0)."""
+    n = spec.time_samples
+    u = np.array(spectrum, dtype=complex, copy=True)
+    u[..., -1] = 0.0
+    eps = spec.shift_factor / spec.window_s
+    t = spec.times()
+    # (1/T) sum_{m=-M}^{M} U_m exp(-i w_m t) = (n/T) irfft(conj(U))
+    sig = np.fft.irfft(np.conj(u), n=n, axis=-1) * (n / spec.window_s)
+    return sig * np.exp(eps * t)
+
+
+@dataclass
+class BlastResult:
+    time_s: np.ndarray
+    pressure_pa: np.ndarray
+    uz_top: np.ndarray  # m
+    vz_top: np.ndarray  # m/s
+    input_energy: float  # J/m
+    absorbed_energy: np.ndarray  # (N-1,) J/m
+    c_eq: np.ndarray  # (N-1,)
+    effective_rate: np.ndarray  # (N-1,)
+    peak_rate: np.ndarray  # (N-1,)
+    converged: bool
+    iterations: int
+
+    @property
+    def absorbed_fraction(self) -> float:
+        return float(self.absorbed_energy.sum() / self.input_energy)
+
+    def table(self) -> dict[str, np.ndarray]:
+        return {
+            "time_s": self.time_s,
+            "pressure_pa": self.pressure_pa,
+            "uz_top_m": self.uz_top,
+            "vz_top_m_per_s": self.vz_top,
+        }
+
+    def summary(self) -> dict:
+        return {
+            "input_energy_j_per_m": float(self.input_energy),
+            "absorbed_energy_j_per_m": [float(e) for e in self.absorbed_energy],
+            "absorbed_energy_total_j_per_m": float(self.absorbed_energy.sum()),
+            "absorbed_fraction": self.absorbed_fraction,
+            "c_eq_pa_s_per_m": [float(c) for c in self.c_eq],
+            "shear_rate_eff_1_per_s": [float(g) for g in self.effective_rate],
+            "shear_rate_peak_1_per_s": [float(g) for g in self.peak_rate],
+            "peak_uz_top_m": float(np.max(np.abs(self.uz_top))),
+            "peak_vz_top_m_per_s": float(np.max(np.abs(self.vz_top))),
+            "converged": bool(self.converged),
+            "iterations": int(self.iterations),
+        }
+
+
+def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics):
+    om = spec.omegas()
+    f_re = om.real / (2 * np.pi)
+    load = Load("strip", spec.width_m, spec.face, spec.width_m)  # F = 1 Pa * w: unit pressure
+    cc = np.repeat(c[:, None], om.size, axis=1)
+    res = harmonic_solve(plate, f_re, load, cc, numerics, omega=om)
+    pw = spec.pressure_spectrum(om)
+    t = spec.times()
+    uz = synthesize(spec, res.uz_top * pw)
+    vz = synthesize(spec, -1j * om * res.uz_top * pw)
+    slip_v = synthesize(spec, np.moveaxis(-1j * om[:, None, None] * res.slip, 0, -1) * pw)
+    # input work: needs v_n on the loaded strip; int p v_n dx = P(t) * int_{|x|<w/2} v_n dx
+    # = P(t) * (spectrum of int p u_n dx for unit pressure) -> res.un_load * F_unit
+    work_rate = synthesize(spec, -1j * om * res.un_load * spec.width_m * pw)
+    p_t = spec.pressure(t)
+    e_in = float(np.trapezoid(p_t * work_rate, t))
+    x = res.x
+    e_abs = np.zeros(plate.n_layers - 1)
+    eff = np.full(plate.n_layers - 1, np.nan)
+    peak = np.full(plate.n_layers - 1, np.nan)
+    hf = np.array([i.film_thickness_m or 1.0 for i in plate.interfaces])
+    return uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t
+
+
+def blast_response(
+    plate: Plate,
+    spec: BlastSpec,
+    numerics: Numerics | None = None,
+    stf: StfOptions | None = None,
+) -> BlastResult:
+    """Blast response with energies; STF interfaces by the equivalent-linear iteration."""
+    numerics = numerics or Numerics()
+    stf = stf or StfOptions()
+    n_if = plate.n_layers - 1
+    stf_idx = [i for i, itf in enumerate(plate.interfaces) if itf.kind == "stf"]
+    c = np.empty(n_if)
+    for i, itf in enumerate(plate.interfaces):
+        c[i] = (
+            float(itf.c_from_rate(np.array([stf.initial_rate_1_per_s]))[0])
+            if itf.kind == "stf"
+            else itf.fixed_c()
+        )
+    converged = not stf_idx
+    it = 0
+    relax = stf.relaxation
+    prev_resid = np.inf
+    max_it = stf.max_iterations if stf_idx else 1
+    while True:
+        it += 1
+        uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t = _one_pass(plate, spec, c, numerics)
+        for i in range(n_if):  # slip_v: (N-1, X, T), real
+            if np.isfinite(c[i]) and c[i] > 0:
+                e_abs[i] = c[i] * 2.0 * np.trapezoid(np.trapezoid(slip_v[i] ** 2, t, axis=-1), x)
+            if plate.interfaces[i].kind != "stf":  # a rate needs a film thickness
+                continue
+            rate = np.abs(slip_v[i]) / hf[i]
+            peak[i] = rate.max()
+            if stf.effective_rate == "max":
+                eff[i] = peak[i]
+            else:
+                g2 = np.trapezoid(np.trapezoid(rate**2, t, axis=-1), x)
+                if stf.effective_rate == "rms":
+                    eff[i] = np.sqrt(g2 / (x[-1] * t[-1]))
+                else:
+                    g3 = np.trapezoid(np.trapezoid(rate**3, t, axis=-1), x)
+                    eff[i] = g3 / g2 if g2 > 0 else 0.0
+        if not stf_idx or it >= max_it:
+            break
+        done = True
+        c_new = c.copy()
+        targets = {}
+        resid = 0.0
+        for i in stf_idx:
+            targets[i] = float(plate.interfaces[i].c_from_rate(np.array([eff[i]]))[0])
+            done &= abs(targets[i] / c[i] - 1.0) < stf.tolerance
+            resid = max(resid, abs(np.log(targets[i] / c[i])))
+        if resid > prev_resid:
+            relax *= 0.5
+        prev_resid = resid
+        for i in stf_idx:
+            c_new[i] = np.exp((1 - relax) * np.log(c[i]) + relax * np.log(targets[i]))
+        if done:
+            converged = True
+            break
+        c = c_new
+    return BlastResult(
+        time_s=t,
+        pressure_pa=p_t,
+        uz_top=uz,
+        vz_top=vz,
+        input_energy=e_in,
+        absorbed_energy=e_abs,
+        c_eq=c,
+        effective_rate=eff,
+        peak_rate=peak,
+        converged=converged,
+        iterations=it,
+    )

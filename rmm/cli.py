@@ -1,0 +1,102 @@
+"""Command line: ``python -m rmm response PLATE.yaml --out table.csv`` and
+``python -m rmm blast PLATE.yaml --out blast.csv [--summary blast.json]``.
+
+PLATE.yaml has the schema of the ``rmm:`` section of config.yaml (a file with an ``rmm:``
+section, such as config.yaml itself, is accepted too). Relative law paths are taken relative to the
+current directory. Bad input exits with status 2 and one line naming the field.
+
+response CSV columns: frequency_hz, uz_top_abs_m, input_power_w_per_m,
+response_per_power_m_per_w, dissipated_fraction, then per interface i = 1..N-1
+c_eq_i_pa_s_per_m and shear_rate_eff_i_1_per_s, then dissipated_power_i_w_per_m,
+converged, iterations.
+blast CSV columns: time_s, pressure_pa, uz_top_m, vz_top_m_per_s; the JSON summary holds
+the input energy, the energy absorbed per interface (J/m), C_eq and the slip rates.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+
+def _read_section(path: Path) -> dict[str, Any]:
+    if not path.is_file():
+        raise ValueError(f"plate file {str(path)!r} does not exist")
+    with path.open() as fh:
+        data = yaml.safe_load(fh)
+    if data is None:
+        data = {}
+    if isinstance(data, dict) and "rmm" in data and "layers" not in data:
+        data = data["rmm"] or {}  # a file with an rmm: section, e.g. the workflow's config.yaml
+    return data
+
+
+def write_table(columns: dict[str, np.ndarray], out: Path) -> None:
+    """CSV with 10 significant digits (deterministic); booleans as true/false."""
+    import pandas as pd
+
+    df = pd.DataFrame({k: np.asarray(v) for k, v in columns.items()})
+    for k in df.columns:
+        if df[k].dtype == bool:
+            df[k] = df[k].map({True: "true", False: "false"})
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    df.to_csv(tmp, index=False, float_format="%.10g")
+    tmp.replace(out)
+
+
+def run_response(cfg: dict, base_dir: str | Path = ".") -> dict[str, np.ndarray]:
+    from rmm.config import build_model
+    from rmm.response import frequency_response
+
+    m = build_model(cfg, base_dir)
+    res = frequency_response(m["plate"], m["frequencies"], m["load"], m["numerics"], m["stf"])
+    return res.table()
+
+
+def run_blast(cfg: dict, base_dir: str | Path = "."):
+    from rmm.blast import blast_response
+    from rmm.config import build_model
+
+    m = build_model(cfg, base_dir)
+    return blast_response(m["plate"], m["blast"], m["numerics"], m["stf"])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m rmm", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name in ("response", "blast"):
+        p = sub.add_parser(name, help=f"{name} of the plate described by PLATE.yaml")
+        p.add_argument("plate", type=Path, help="PLATE.yaml (schema of config.yaml's rmm:)")
+        p.add_argument("--out", type=Path, required=True, help="output CSV")
+        if name == "blast":
+            p.add_argument("--summary", type=Path, help="JSON summary (energies)")
+    args = parser.parse_args(argv)
+    from rmm.config import validate_plate_config
+    from rmm.summary import json_safe
+
+    try:
+        cfg = validate_plate_config(_read_section(args.plate))
+        for i, itf in enumerate(cfg["interfaces"]):
+            law = itf.get("law")
+            if isinstance(law, str) and not Path(law).is_file():
+                raise ValueError(f"rmm.interfaces[{i}].law = {law!r}: law file does not exist")
+        if args.command == "response":
+            write_table(run_response(cfg), args.out)
+        else:
+            res = run_blast(cfg)
+            write_table(res.table(), args.out)
+            if args.summary:
+                args.summary.parent.mkdir(parents=True, exist_ok=True)
+                text = json.dumps(json_safe(res.summary()), indent=2, allow_nan=False)
+                args.summary.write_text(text + "\n")
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0

@@ -1,0 +1,193 @@
+"""Layers, interfaces and the plate: the physical description the solver works on.
+
+Conventions (rmm.md): time factor exp(-i w t), spatial factor exp(i k x), z up, layers
+1..N from bottom to top, nodes 0..N (node 0 = bottom face). Material damping enters as
+complex Lame constants mu* = mu (1 - i eta_m), lambda* = lambda (1 - i eta_m).
+
+Interfaces carry a uniform viscous slip law sigma_xz = C d(Delta u_x)/dt with
+Delta = (layer above) - (layer below), i.e. sigma_xz = -i w C Delta u_x; C = inf is a
+bonded interface, C = 0 a frictionless slip interface, and an STF interface has
+C = eta(gd_eff) / h_f with gd_eff chosen by the equivalent-linear iteration.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+ViscosityLaw = Callable[[np.ndarray], np.ndarray]
+
+INTERFACE_TYPES = ("bonded", "slip", "viscous", "stf")
+
+
+@dataclass(frozen=True)
+class Layer:
+    """An isotropic elastic layer (SI units)."""
+
+    thickness_m: float
+    youngs_modulus_pa: float
+    poisson_ratio: float
+    density_kg_m3: float
+    loss_factor: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not self.thickness_m > 0:
+            raise ValueError(f"layer thickness_m must be > 0, got {self.thickness_m}")
+        if not self.youngs_modulus_pa > 0:
+            raise ValueError(f"layer youngs_modulus_pa must be > 0, got {self.youngs_modulus_pa}")
+        if not -1.0 < self.poisson_ratio < 0.5:
+            raise ValueError(f"layer poisson_ratio must be in (-1, 0.5), got {self.poisson_ratio}")
+        if not self.density_kg_m3 > 0:
+            raise ValueError(f"layer density_kg_m3 must be > 0, got {self.density_kg_m3}")
+        if not 0.0 <= self.loss_factor < 1.0:
+            raise ValueError(f"layer loss_factor must be in [0, 1), got {self.loss_factor}")
+
+    @property
+    def shear_modulus(self) -> float:
+        return self.youngs_modulus_pa / (2.0 * (1.0 + self.poisson_ratio))
+
+    @property
+    def lame_lambda(self) -> float:
+        nu = self.poisson_ratio
+        return self.youngs_modulus_pa * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
+
+    @property
+    def mu_c(self) -> complex:
+        """Complex shear modulus mu (1 - i eta_m) (exp(-i w t) convention)."""
+        return self.shear_modulus * (1.0 - 1j * self.loss_factor)
+
+    @property
+    def lambda_c(self) -> complex:
+        return self.lame_lambda * (1.0 - 1j * self.loss_factor)
+
+    @property
+    def cs(self) -> float:
+        return float(np.sqrt(self.shear_modulus / self.density_kg_m3))
+
+    @property
+    def cp(self) -> float:
+        return float(np.sqrt((self.lame_lambda + 2 * self.shear_modulus) / self.density_kg_m3))
+
+    @property
+    def bending_stiffness(self) -> float:
+        """Kirchhoff D = E h^3 / (12 (1 - nu^2)) of this layer alone (N m)."""
+        nu = self.poisson_ratio
+        return self.youngs_modulus_pa * self.thickness_m**3 / (12.0 * (1.0 - nu**2))
+
+    def key(self) -> tuple[float, ...]:
+        return (
+            self.thickness_m,
+            self.youngs_modulus_pa,
+            self.poisson_ratio,
+            self.density_kg_m3,
+            self.loss_factor,
+        )
+
+
+@dataclass(frozen=True)
+class Interface:
+    """An interface between two layers.
+
+    kind: ``bonded`` (C = inf), ``slip`` (C = 0), ``viscous`` (fixed C = c_eq_pa_s_per_m)
+    or ``stf`` (C = law(gd_eff) / film_thickness_m, found by the equivalent-linear iteration).
+    """
+
+    kind: str = "bonded"
+    c_eq_pa_s_per_m: float | None = None
+    film_thickness_m: float | None = None
+    law: ViscosityLaw | None = field(default=None, compare=False)
+    law_name: str = ""
+
+    def __post_init__(self) -> None:
+        if self.kind not in INTERFACE_TYPES:
+            raise ValueError(f"interface type must be one of {INTERFACE_TYPES}, got {self.kind!r}")
+        if self.kind == "viscous" and not (
+            self.c_eq_pa_s_per_m is not None and self.c_eq_pa_s_per_m >= 0
+        ):
+            raise ValueError("a viscous interface needs c_eq_pa_s_per_m >= 0")
+        if self.kind == "stf":
+            if not (self.film_thickness_m is not None and self.film_thickness_m > 0):
+                raise ValueError("an stf interface needs film_thickness_m > 0")
+            if self.law is None or not callable(self.law):
+                raise ValueError("an stf interface needs a callable law eta(gd)")
+
+    def fixed_c(self) -> float:
+        """C of a non-STF interface (inf bonded, 0 slip)."""
+        if self.kind == "bonded":
+            return np.inf
+        if self.kind == "slip":
+            return 0.0
+        if self.kind == "viscous":
+            return float(self.c_eq_pa_s_per_m)
+        raise ValueError("an stf interface has no fixed C")
+
+    def c_from_rate(self, rate: np.ndarray) -> np.ndarray:
+        """STF: C = eta(gd) / h_f (Pa s / m)."""
+        assert self.law is not None and self.film_thickness_m is not None
+        eta = np.asarray(self.law(np.asarray(rate, dtype=float)), dtype=float)
+        return eta / self.film_thickness_m
+
+
+@dataclass(frozen=True)
+class Plate:
+    """An N-layer plate (layers bottom to top) with N - 1 interfaces."""
+
+    layers: tuple[Layer, ...]
+    interfaces: tuple[Interface, ...]
+
+    def __post_init__(self) -> None:
+        if len(self.layers) < 1:
+            raise ValueError("a plate needs at least one layer")
+        if len(self.interfaces) != len(self.layers) - 1:
+            raise ValueError(
+                f"{len(self.layers)} layers need {len(self.layers) - 1} interfaces, "
+                f"got {len(self.interfaces)}"
+            )
+
+    @classmethod
+    def uniform(cls, layer: Layer, n: int, interface: Interface | None = None) -> Plate:
+        """n identical layers with identical interfaces (bonded by default)."""
+        iface = interface or Interface("bonded")
+        return cls(tuple([layer] * n), tuple([iface] * (n - 1)))
+
+    @classmethod
+    def from_lists(cls, layers: Sequence[Layer], interfaces: Sequence[Interface]) -> Plate:
+        return cls(tuple(layers), tuple(interfaces))
+
+    @property
+    def n_layers(self) -> int:
+        return len(self.layers)
+
+    @property
+    def thickness(self) -> float:
+        return float(sum(layer.thickness_m for layer in self.layers))
+
+    @property
+    def mass_per_area(self) -> float:
+        return float(sum(layer.thickness_m * layer.density_kg_m3 for layer in self.layers))
+
+    @property
+    def interface_heights(self) -> np.ndarray:
+        """z of nodes 1..N-1 above the bottom face (m)."""
+        return np.cumsum([layer.thickness_m for layer in self.layers])[:-1]
+
+    def bending_stiffness_bonded(self) -> float:
+        """Kirchhoff D of the bonded stack about its neutral axis (N m)."""
+        z = np.concatenate([[0.0], np.cumsum([lay.thickness_m for lay in self.layers])])
+        ex = [lay.youngs_modulus_pa / (1 - lay.poisson_ratio**2) for lay in self.layers]
+        a = sum(e * (z[i + 1] - z[i]) for i, e in enumerate(ex))
+        b = sum(e * (z[i + 1] ** 2 - z[i] ** 2) / 2 for i, e in enumerate(ex))
+        c = sum(e * (z[i + 1] ** 3 - z[i] ** 3) / 3 for i, e in enumerate(ex))
+        return float(c - b * b / a)
+
+    def bending_stiffness_slipping(self) -> float:
+        """Kirchhoff D of the fully slipping stack: the sum of the layers' own D (N m)."""
+        return float(sum(lay.bending_stiffness for lay in self.layers))
+
+    def interface_c(self) -> np.ndarray:
+        """C of every interface for fixed (non-STF) interfaces; NaN where STF."""
+        return np.array(
+            [np.nan if i.kind == "stf" else i.fixed_c() for i in self.interfaces], dtype=float
+        )

@@ -1,0 +1,353 @@
+"""Frequency response of the plate and the equivalent-linear STF iteration.
+
+Outputs per frequency (line or strip load of total force F per unit length, normal to the
+loaded face and pushing into the plate):
+
+- u_z(top face, x = 0), from u(x) = (1/pi) int_C U(k) cos(k x) dk (U_z is even in k);
+- input power P_in = (1/2) w Im int p(x) u_n(x) dx = (1/2) w Im[(1/pi) int_C P(k) U_n(k) dk]
+  (u_n: displacement into the plate; for a line load this is (1/2) w F Im u_n(0));
+- slip Delta u_x(x) = (i/pi) int_C Delta U_x(k) sin(k x) dk at each interface on
+  0 <= x <= X (X = observation half-width), slip rate gd(x) = |w| |Delta u_x(x)| / h_f
+  (amplitude of the harmonic rate);
+- dissipated power per interface inside |x| <= X: (1/2) C w^2 int_{-X}^{X} |Delta u_x|^2 dx,
+  and their sum over P_in (dissipated_fraction). In an infinite plate all the power that
+  is not carried away by undamped modes is eventually dissipated, so the fraction is
+  reported over the plate section |x| <= X.
+
+STF interfaces: C = eta(gd_eff) / h_f, iterated (log-C relaxation) to a fixed point; see
+``effective_rate`` for the statistics.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from rmm.contour import ContourSpec, contour
+from rmm.plate import Plate
+from rmm.system import DEFAULT_CHUNK, solve_fields
+
+EFFECTIVE_RATES = ("dissipation_weighted", "max", "rms")
+
+
+@dataclass(frozen=True)
+class Load:
+    """Normal surface load: ``line`` (F delta(x)) or ``strip`` (F/width on |x| < width/2).
+
+    amplitude_n_per_m is the total force per unit length F (N/m) in both cases.
+    """
+
+    kind: str = "line"
+    amplitude_n_per_m: float = 1.0
+    face: str = "bottom"
+    width_m: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in ("line", "strip"):
+            raise ValueError(f"load type must be 'line' or 'strip', got {self.kind!r}")
+        if self.face not in ("bottom", "top"):
+            raise ValueError(f"load face must be 'bottom' or 'top', got {self.face!r}")
+        if self.kind == "strip" and not (self.width_m is not None and self.width_m > 0):
+            raise ValueError("a strip load needs width_m > 0")
+        if self.kind == "line" and self.face == "top":
+            raise ValueError(
+                "a line load on the top face makes u_z(top, x=0) log-divergent; use a strip"
+            )
+
+    def spectrum(self, k: np.ndarray) -> np.ndarray:
+        """P(k) = int p(x) exp(-i k x) dx (analytic in k)."""
+        k = np.asarray(k, dtype=complex)
+        if self.kind == "line":
+            return np.full(k.shape, self.amplitude_n_per_m, dtype=complex)
+        z = 0.5 * k * self.width_m
+        small = np.abs(z) < 1e-6
+        zs = np.where(small, 1.0, z)
+        return self.amplitude_n_per_m * np.where(small, 1.0 - z * z / 6.0, np.sin(zs) / zs)
+
+    def scaled(self, amplitude: float) -> Load:
+        return Load(self.kind, amplitude, self.face, self.width_m)
+
+
+@dataclass(frozen=True)
+class StfOptions:
+    """Equivalent-linear iteration: C_{n+1} = exp((1-r) log C_n + r log(eta(gd_eff)/h_f)).
+
+    Stops when |eta(gd_eff)/h_f / C - 1| < tolerance; r is halved when the residual grows.
+    """
+
+    effective_rate: str = "dissipation_weighted"
+    relaxation: float = 1.0
+    tolerance: float = 1e-4
+    max_iterations: int = 40
+    initial_rate_1_per_s: float = 1e-3
+
+    def __post_init__(self) -> None:
+        if self.effective_rate not in EFFECTIVE_RATES:
+            raise ValueError(f"effective_rate must be one of {EFFECTIVE_RATES}")
+        if not 0 < self.relaxation <= 1:
+            raise ValueError("relaxation must be in (0, 1]")
+        if not self.tolerance > 0:
+            raise ValueError("tolerance must be > 0")
+        if self.max_iterations < 1:
+            raise ValueError("max_iterations must be >= 1")
+
+
+@dataclass(frozen=True)
+class Numerics:
+    contour: ContourSpec = field(default_factory=ContourSpec)
+    observation_half_width_m: float = 0.5
+    x_points: int = 201
+    chunk: int = DEFAULT_CHUNK
+
+    def x_grid(self) -> np.ndarray:
+        return np.linspace(0.0, self.observation_half_width_m, self.x_points)
+
+
+def effective_rate(x: np.ndarray, rate: np.ndarray, statistic: str) -> np.ndarray:
+    """Effective shear rate of rate profiles rate(..., x) on 0 <= x <= X (even in x).
+
+    - ``dissipation_weighted``: int gd^3 dx / int gd^2 dx (the rate weighted by the local
+      dissipation density C gd^2 h_f^2, C uniform), the default;
+    - ``max``: max over x;
+    - ``rms``: sqrt(int gd^2 dx / X).
+    """
+    if statistic == "max":
+        return rate.max(axis=-1)
+    g2 = np.trapezoid(rate**2, x, axis=-1)
+    if statistic == "rms":
+        return np.sqrt(g2 / (x[-1] - x[0]))
+    g3 = np.trapezoid(rate**3, x, axis=-1)
+    return np.where(g2 > 0, g3 / np.where(g2 > 0, g2, 1.0), 0.0)
+
+
+@dataclass
+class HarmonicResult:
+    """Per-frequency results of a fixed-C solve (arrays over frequencies F)."""
+
+    frequency_hz: np.ndarray
+    uz_top: np.ndarray  # complex, m
+    un_load: np.ndarray  # complex int p u_n dx / F (m)
+    input_power: np.ndarray  # W/m
+    slip: np.ndarray  # (F, N-1, X) complex Delta u_x(x), m
+    x: np.ndarray
+    c_eq: np.ndarray  # (N-1, F)
+    dissipated_power: np.ndarray  # (N-1, F) W/m inside |x| <= X
+
+
+def harmonic_solve(
+    plate: Plate,
+    frequency_hz: np.ndarray,
+    load: Load,
+    c_eq: np.ndarray,
+    numerics: Numerics = Numerics(),
+    omega: np.ndarray | None = None,
+) -> HarmonicResult:
+    """Solve the plate at fixed interface C (shape (N-1, F)); omega overrides 2 pi f
+    (complex frequencies for the blast synthesis)."""
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    om = 2 * np.pi * f if omega is None else np.atleast_1d(np.asarray(omega))
+    n_if = plate.n_layers - 1
+    c_eq = np.asarray(c_eq, dtype=float).reshape(n_if, f.size)
+    x = numerics.x_grid()
+    k, wk = contour(plate, om, numerics.contour, x_max=x[-1])
+    nf, nk = k.shape
+    pk = load.spectrum(k)
+    c_flat = np.repeat(c_eq, nk, axis=1)
+    om_flat = np.repeat(om, nk)
+    w_bot, w_top = solve_fields(
+        plate, om_flat, k.ravel(), c_flat, pk.ravel(), face=load.face, chunk=numerics.chunk
+    )
+    n = plate.n_layers
+    w_bot = w_bot.reshape(nf, nk, n, 4)
+    w_top = w_top.reshape(nf, nk, n, 4)
+    uz_top = np.sum(wk * w_top[:, :, n - 1, 1], axis=1) / np.pi
+    if load.face == "bottom":
+        un = w_bot[:, :, 0, 1]
+    else:
+        un = -w_top[:, :, n - 1, 1]
+    pu = np.sum(wk * pk * un, axis=1) / np.pi
+    p_in = 0.5 * np.real(om) * np.imag(pu)
+    slip_k = w_bot[:, :, 1:, 0] - w_top[:, :, :-1, 0]  # (F, K, N-1)
+    slip = np.empty((nf, n_if, x.size), dtype=complex)
+    dx = x[1] - x[0]
+    for i in range(nf):
+        # sin(k x) on the uniform x grid from powers of exp(i k dx)
+        z = np.empty((nk, x.size), dtype=complex)
+        z[:, 0] = 1.0
+        z[:, 1:] = np.exp(1j * k[i] * dx)[:, None]
+        ekx = np.cumprod(z, axis=1)
+        sinkx = (ekx - 1.0 / ekx) * (-0.5j)
+        # einsum, not BLAS: a threaded zgemm of this shape is ~30x slower on a busy machine
+        slip[i] = (1j / np.pi) * np.einsum("kj,kx->jx", wk[i][:, None] * slip_k[i], sinkx)
+    diss = np.zeros((n_if, nf))
+    s2 = 2.0 * np.trapezoid(np.abs(slip) ** 2, x, axis=-1).T  # (N-1, F)
+    finite = np.isfinite(c_eq) & (c_eq > 0)
+    aw2 = np.abs(om) ** 2
+    diss[finite] = (0.5 * c_eq * aw2[None, :] * s2)[finite]
+    return HarmonicResult(
+        frequency_hz=f,
+        uz_top=uz_top,
+        un_load=pu / load.amplitude_n_per_m,
+        input_power=p_in,
+        slip=slip,
+        x=x,
+        c_eq=c_eq,
+        dissipated_power=diss,
+    )
+
+
+@dataclass
+class FrequencyResponse:
+    """Frequency sweep with (possibly iterated) interface C; see module docstring."""
+
+    frequency_hz: np.ndarray
+    uz_top: np.ndarray
+    input_power: np.ndarray
+    dissipated_power: np.ndarray  # (N-1, F)
+    c_eq: np.ndarray  # (N-1, F)
+    effective_rate: np.ndarray  # (N-1, F) 1/s (STF films only, NaN otherwise)
+    converged: np.ndarray  # (F,) bool
+    iterations: np.ndarray  # (F,) int
+    interface_kinds: tuple[str, ...]
+    max_rate: np.ndarray  # (N-1, F) peak slip rate over x, 1/s
+
+    @property
+    def response_per_power(self) -> np.ndarray:
+        return np.abs(self.uz_top) / self.input_power
+
+    @property
+    def dissipated_fraction(self) -> np.ndarray:
+        return self.dissipated_power.sum(axis=0) / self.input_power
+
+    def table(self) -> dict[str, np.ndarray]:
+        """Columns of the response CSV (see rmm.cli)."""
+        cols: dict[str, np.ndarray] = {
+            "frequency_hz": self.frequency_hz,
+            "uz_top_abs_m": np.abs(self.uz_top),
+            "input_power_w_per_m": self.input_power,
+            "response_per_power_m_per_w": self.response_per_power,
+            "dissipated_fraction": self.dissipated_fraction,
+        }
+        for i in range(self.c_eq.shape[0]):
+            cols[f"c_eq_{i + 1}_pa_s_per_m"] = self.c_eq[i]
+            cols[f"shear_rate_eff_{i + 1}_1_per_s"] = self.effective_rate[i]
+        for i in range(self.c_eq.shape[0]):
+            cols[f"dissipated_power_{i + 1}_w_per_m"] = self.dissipated_power[i]
+        cols["converged"] = self.converged
+        cols["iterations"] = self.iterations
+        return cols
+
+
+def _rates(plate: Plate, res: HarmonicResult, stf: StfOptions) -> tuple[np.ndarray, np.ndarray]:
+    """Effective and peak slip rates (N-1, F); film thickness 1 m for non-STF interfaces."""
+    hf = np.array([i.film_thickness_m or 1.0 for i in plate.interfaces])
+    om = np.abs(2 * np.pi * res.frequency_hz)
+    rate = om[:, None, None] * np.abs(res.slip) / hf[None, :, None]  # (F, N-1, X)
+    eff = effective_rate(res.x, rate, stf.effective_rate).T
+    return eff, rate.max(axis=-1).T
+
+
+def frequency_response(
+    plate: Plate,
+    frequency_hz: np.ndarray,
+    load: Load,
+    numerics: Numerics = Numerics(),
+    stf: StfOptions = StfOptions(),
+) -> FrequencyResponse:
+    """Frequency sweep; STF interfaces by the equivalent-linear iteration (per frequency).
+
+    Start: C = eta(initial_rate)/h_f; each step solves the plate with the current C,
+    synthesises the slip rate, takes gd_eff (``stf.effective_rate``) and moves log C a
+    fraction r towards log(eta(gd_eff)/h_f) (r starts at ``relaxation`` and is halved
+    whenever the log-C residual of that frequency grows, i.e. when the map oscillates;
+    an STF film is far from the bonded limit, where gd_eff hardly depends on C, so r = 1
+    converges in a few steps); a frequency has converged when
+    |C_target/C - 1| < tolerance on every STF interface (then its last solve, made with C,
+    is kept). After max_iterations the last solve is kept and converged = False.
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    if f.min() < 20.0:
+        warnings.warn(
+            "below ~20 Hz the P and SV potentials become nearly degenerate (bonded 0.1 m steel: "
+            "relative error 5e-10 at 20 Hz, 1e-8 at 5 Hz, 1e-6 at 0.5 Hz)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    if load.kind == "line" and any(lay.loss_factor > 0 for lay in plate.layers):
+        warnings.warn(
+            "a line load on a lossy layer has a log-divergent input power (its value depends "
+            "on K2); use a strip load for loss_factor > 0",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    n_if = plate.n_layers - 1
+    stf_idx = [i for i, itf in enumerate(plate.interfaces) if itf.kind == "stf"]
+    c = np.empty((n_if, f.size))
+    for i, itf in enumerate(plate.interfaces):
+        if itf.kind == "stf":
+            c[i] = itf.c_from_rate(np.full(f.size, stf.initial_rate_1_per_s))
+        else:
+            c[i] = itf.fixed_c()
+    uz = np.empty(f.size, dtype=complex)
+    p_in = np.empty(f.size)
+    diss = np.empty((n_if, f.size))
+    eff = np.full((n_if, f.size), np.nan)
+    peak = np.full((n_if, f.size), np.nan)
+    c_out = c.copy()
+    converged = np.zeros(f.size, dtype=bool)
+    iterations = np.zeros(f.size, dtype=int)
+    active = np.arange(f.size)
+    relax = np.full(f.size, stf.relaxation)
+    prev_resid = np.full(f.size, np.inf)
+    max_it = stf.max_iterations if stf_idx else 1
+    for it in range(1, max_it + 1):
+        res = harmonic_solve(plate, f[active], load, c[:, active], numerics)
+        e, pk = _rates(plate, res, stf)
+        uz[active] = res.uz_top
+        p_in[active] = res.input_power
+        diss[:, active] = res.dissipated_power
+        eff[:, active] = e
+        peak[:, active] = pk
+        c_out[:, active] = c[:, active]
+        iterations[active] = it
+        if not stf_idx:
+            converged[:] = True
+            break
+        done = np.ones(active.size, dtype=bool)
+        resid = np.zeros(active.size)
+        targets = {}
+        for i in stf_idx:
+            targets[i] = plate.interfaces[i].c_from_rate(e[i])
+            step = np.log(targets[i] / c[i, active])
+            done &= np.abs(targets[i] / c[i, active] - 1.0) < stf.tolerance
+            resid = np.maximum(resid, np.abs(step))
+        # adaptive relaxation: halve r where the log-C residual grew (oscillation)
+        r = relax[active]
+        r = np.where(resid > prev_resid[active], 0.5 * r, r)
+        relax[active] = r
+        prev_resid[active] = resid
+        for i in stf_idx:
+            cur = c[i, active]
+            c[i, active] = np.exp((1 - r) * np.log(cur) + r * np.log(targets[i]))
+        converged[active[done]] = True
+        active = active[~done]
+        if active.size == 0:
+            break
+    for i, itf in enumerate(plate.interfaces):
+        if itf.kind != "stf":  # a rate needs a film thickness
+            eff[i] = np.nan
+            peak[i] = np.nan
+    return FrequencyResponse(
+        frequency_hz=f,
+        uz_top=uz,
+        input_power=p_in,
+        dissipated_power=diss,
+        c_eq=c_out,
+        effective_rate=eff,
+        converged=converged,
+        iterations=iterations,
+        interface_kinds=tuple(itf.kind for itf in plate.interfaces),
+        max_rate=peak,
+    )

@@ -1,0 +1,193 @@
+"""The workflow's RMM cases (used by workflow/scripts/rmm_*.py).
+
+Cases built from the validated ``rmm:`` section (cfg):
+
+- ``bonded``: every interface bonded, the configured load;
+- ``stf_unit`` / ``stf_thick``: the configured interfaces (the fitted law) at the configured
+  load amplitude and at the thickening load (``thickening_amplitude``);
+- ``newtonian_unit`` / ``newtonian_thick``: each STF film replaced by a Newtonian film of
+  the law's low-rate viscosity eta(initial_rate) (separates thickening from viscous slip);
+- ``quadratic_thick``: the STF films with ``workflow.comparison_law`` (default: the
+  original study's quadratic) at the thickening load;
+- blast cases ``bonded``, ``stf``, ``newtonian``.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+RESPONSE_CASES = (
+    "bonded",
+    "stf_unit",
+    "newtonian_unit",
+    "stf_thick",
+    "newtonian_thick",
+    "quadratic_thick",
+)
+BLAST_CASES = ("bonded", "stf", "newtonian")
+
+
+def _newtonian_overrides(cfg: Mapping[str, Any], model: dict) -> dict[int, Any]:
+    rate = cfg["stf_iteration"]["initial_rate_1_per_s"]
+    out = {}
+    for i, itf in enumerate(model["plate"].interfaces):
+        if itf.kind == "stf":
+            eta0 = float(np.asarray(itf.law(np.array([rate])))[0])
+            out[i] = lambda g, e=eta0: np.full(np.shape(g), e, dtype=float)
+    return out
+
+
+def case_model(cfg: Mapping[str, Any], case: str, blast: bool = False) -> dict:
+    """Solver objects (rmm.config.build_model) for a workflow case."""
+    from rmm.config import build_model
+
+    c = copy.deepcopy(dict(cfg))
+    name = case
+    if not blast and case.endswith("_thick"):
+        c["load"]["amplitude_n_per_m"] = thickening_amplitude(cfg)["amplitude_n_per_m"]
+        name = case[: -len("_thick")]
+    elif not blast and case.endswith("_unit"):
+        name = case[: -len("_unit")]
+    if name == "bonded":
+        c["interfaces"] = [{"type": "bonded"} for _ in c["interfaces"]]
+        return build_model(c)
+    if name == "quadratic":
+        c["interfaces"] = [
+            dict(itf, law=cfg["workflow"]["comparison_law"]) if itf["type"] == "stf" else itf
+            for itf in c["interfaces"]
+        ]
+        return build_model(c)
+    model = build_model(c)
+    if name == "newtonian":
+        model = build_model(c, laws=_newtonian_overrides(cfg, model))
+    elif name != "stf":
+        raise ValueError(f"unknown rmm case {case!r}")
+    return model
+
+
+def thickening_amplitude(cfg: Mapping[str, Any]) -> dict[str, Any]:
+    """Load amplitude of the *_thick cases.
+
+    ``workflow.thickening_amplitude_n_per_m`` if a number; ``auto``: the slip rate is linear
+    in the load while C stays at its low-rate value, so with gd_1 = the smallest effective
+    rate per N/m over 5 frequencies of the sweep (a Newtonian film of eta(initial rate))
+    and gd_on = the rate where the configured STF law departs by 10 % from that value,
+    F = thickening_rate_factor * gd_on / gd_1 (the sampled frequencies then see
+    gd_eff >= factor * gd_on at the low-rate C; gd_1 varies by ~20 % over 100 Hz-20 kHz).
+    """
+    from rmm.config import build_model
+    from rmm.response import frequency_response
+    from rmm.summary import thickening_onset
+
+    wf = cfg["workflow"]
+    if wf["thickening_amplitude_n_per_m"] != "auto":
+        return {"amplitude_n_per_m": float(wf["thickening_amplitude_n_per_m"]), "mode": "fixed"}
+    c = copy.deepcopy(dict(cfg))
+    f = np.asarray(cfg["frequencies_hz"])
+    c["frequencies_hz"] = list(np.geomspace(f.min(), f.max(), min(5, f.size)))
+    c["load"]["amplitude_n_per_m"] = 1.0
+    model = build_model(c)
+    stf = [i for i, itf in enumerate(model["plate"].interfaces) if itf.kind == "stf"]
+    if not stf:
+        raise ValueError(
+            "rmm.workflow.thickening_amplitude_n_per_m = 'auto' needs an stf interface"
+        )
+    law = model["plate"].interfaces[stf[0]].law
+    rate0 = cfg["stf_iteration"]["initial_rate_1_per_s"]
+    eta_low = float(np.asarray(law(np.array([rate0])))[0])
+    onset = thickening_onset(law, eta_low)
+    if not np.isfinite(onset):
+        raise ValueError(
+            "rmm.workflow.thickening_amplitude_n_per_m = 'auto': the STF law never departs by "
+            "10 % from its low-rate value below 1e7 1/s; give a number"
+        )
+    newt = case_model(c, "newtonian_unit")
+    res = frequency_response(
+        newt["plate"], newt["frequencies"], newt["load"], newt["numerics"], newt["stf"]
+    )
+    g1 = float(np.nanmin(res.effective_rate[stf]))
+    amp = float(wf["thickening_rate_factor"] * onset / g1)
+    return {
+        "amplitude_n_per_m": amp,
+        "mode": "auto",
+        "onset_rate_1_per_s": onset,
+        "rate_per_unit_load": g1,
+        "eta_low_pa_s": eta_low,
+    }
+
+
+def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
+    from rmm.response import frequency_response
+
+    m = case_model(cfg, case)
+    res = frequency_response(m["plate"], m["frequencies"], m["load"], m["numerics"], m["stf"])
+    cols = res.table()
+    cols["load_amplitude_n_per_m"] = np.full(res.frequency_hz.size, m["load"].amplitude_n_per_m)
+    return cols
+
+
+def run_blast_case(cfg: Mapping[str, Any], case: str):
+    from rmm.blast import blast_response
+
+    m = case_model(cfg, case, blast=True)
+    return blast_response(m["plate"], m["blast"], m["numerics"], m["stf"])
+
+
+def dispersion_table(cfg: Mapping[str, Any]) -> dict[str, list]:
+    """Rows (case, source, family, frequency_hz, wavenumber_rad_per_m, phase_velocity_m_per_s,
+    rl_relative_difference) for the bonded and the fully slipping stack; the Rayleigh-Lamb
+    roots are those of one layer of the total thickness (meaningful for identical layers)."""
+    from rmm.config import build_model
+    from rmm.dispersion import determinant_roots, rayleigh_lamb_roots
+    from rmm.plate import Interface, Layer, Plate
+
+    base = build_model({**cfg, "interfaces": [{"type": "bonded"}] * len(cfg["interfaces"])})
+    layers = base["plate"].layers
+    lay0 = layers[0]
+    identical = all(lay.key()[1:] == lay0.key()[1:] for lay in layers)
+    thick = Layer(base["plate"].thickness, *lay0.key()[1:])
+    rows: dict[str, list] = {
+        k: []
+        for k in (
+            "case",
+            "source",
+            "family",
+            "frequency_hz",
+            "wavenumber_rad_per_m",
+            "phase_velocity_m_per_s",
+            "rl_relative_difference",
+        )
+    }
+
+    def add(case, source, family, f, k, diff):
+        rows["case"].append(case)
+        rows["source"].append(source)
+        rows["family"].append(family)
+        rows["frequency_hz"].append(f)
+        rows["wavenumber_rad_per_m"].append(k)
+        rows["phase_velocity_m_per_s"].append(2 * np.pi * f / k)
+        rows["rl_relative_difference"].append(diff)
+
+    plates = {
+        "bonded": base["plate"],
+        "slip": Plate.from_lists(layers, [Interface("slip")] * (len(layers) - 1)),
+    }
+    cmin = 0.8 * min(lay.cs for lay in layers)
+    for f in cfg["workflow"]["dispersion"]["frequencies_hz"]:
+        om = 2 * np.pi * f
+        kflex = base["plate"].mass_per_area * om**2 / base["plate"].bending_stiffness_slipping()
+        k_max = 1.3 * max(om / cmin, kflex**0.25)
+        rl = rayleigh_lamb_roots(om, thick, thick.thickness_m, k_max) if identical else []
+        for k, fam in rl:
+            add("bonded", "rayleigh_lamb", fam, f, k, 0.0)
+        for case, plate in plates.items():
+            for k in determinant_roots(plate, om, k_max):
+                diff = np.nan
+                if case == "bonded" and rl:
+                    diff = float(min(abs(k / r - 1) for r, _ in rl))
+                add(case, "rmm_determinant", "", f, k, diff)
+    return rows

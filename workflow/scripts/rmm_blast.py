@@ -1,0 +1,25 @@
+"""Rule rmm_blast: Friedlander blast response (time series + energy summary)."""
+
+import json
+import logging
+import time
+from pathlib import Path
+
+from rmm.cli import write_table
+from rmm.summary import json_safe
+from rmm.workflow import run_blast_case
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
+    logging.captureWarnings(True)
+    t0 = time.perf_counter()
+    res = run_blast_case(snakemake.params.cfg, snakemake.params.case)
+    summary = {"case": snakemake.params.case, **res.summary()}
+    write_table(res.table(), Path(snakemake.output.table))
+    tmp = Path(snakemake.output.summary + ".tmp")
+    tmp.write_text(json.dumps(json_safe(summary), indent=2, allow_nan=False) + "\n")
+    tmp.replace(snakemake.output.summary)
+    logging.info("blast %s: %s (%.1f s)", snakemake.params.case, summary, time.perf_counter() - t0)

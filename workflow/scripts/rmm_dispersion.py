@@ -1,0 +1,16 @@
+"""Rule rmm_dispersion: determinant zeros of the RMM system vs Rayleigh-Lamb roots."""
+
+import logging
+from pathlib import Path
+
+from rmm.cli import write_table
+from rmm.workflow import dispersion_table
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
+    rows = dispersion_table(snakemake.params.cfg)
+    write_table(rows, Path(snakemake.output.table))
+    logging.info("%d rows", len(rows["case"]))

@@ -1,0 +1,25 @@
+"""Rule rmm_response: one frequency-response table of the plate (rmm.workflow case)."""
+
+import logging
+import time
+from pathlib import Path
+
+from rmm.cli import write_table
+from rmm.workflow import run_response_case
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
+    logging.captureWarnings(True)
+    t0 = time.perf_counter()
+    cols = run_response_case(snakemake.params.cfg, snakemake.params.case)
+    write_table(cols, Path(snakemake.output.table))
+    logging.info(
+        "case %s: %d frequencies, %d not converged, %.1f s",
+        snakemake.params.case,
+        len(cols["frequency_hz"]),
+        int((~cols["converged"]).sum()),
+        time.perf_counter() - t0,
+    )
