@@ -1,0 +1,210 @@
+"""Load a fitted viscosity law (JSON written by ``stf-fit`` / the fit rule) as a callable eta(gd).
+
+The plate model uses exactly::
+
+    eta = stf.law.load_law("results/fit/law.json")          # extrapolation from the JSON
+    eta = stf.law.law_from_dict({"model": "quadratic",
+                                 "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 4e-5}})
+    eta(np.array([10.0, 300.0]))  # Pa s, gd in 1/s (its magnitude is used)
+
+Law JSON keys (only ``model`` and ``parameters`` are required):
+
+- ``model``: one of ``quadratic``, ``power_law``, ``cross``, ``carreau_yasuda``, ``wyart_cates``
+  (formulas in :mod:`stf.viscosity_models`);
+- ``parameters``: {name: value} in SI units; ``parameter_names``: their order in ``covariance``;
+- ``covariance``: parameter covariance matrix (list of lists) or null;
+- ``shear_rate_range_1_per_s``: [lo, hi], the rates of the fitted data; absent or null: no range;
+- ``extrapolation``: ``clamp`` (eta(gd) = eta(lo) below lo and eta(hi) above hi, the default) or
+  ``extrapolate`` (evaluate the formula anywhere); either way a warning is issued the first time
+  a law object is asked for a rate outside the range;
+- ``phi``, ``fluid_viscosity_pa_s``: needed by ``wyart_cates``; ``branch``: ``lower`` (default,
+  the lowest-stress root of sigma = eta(sigma) gd) or ``upper``;
+- provenance: ``data_sha256``, ``data_file``, ``state``, ``geometry``, scores (free-form).
+"""
+
+from __future__ import annotations
+
+import json
+import warnings
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from stf.viscosity_models import BRANCHES, MODEL_NAMES, SPECS, evaluate, wyart_cates_max_rate
+
+EXTRAPOLATION_MODES = ("clamp", "extrapolate")
+
+
+class LawRangeWarning(UserWarning):
+    """A law was evaluated outside the shear-rate range of the data it was fitted to."""
+
+
+class ViscosityLaw:
+    """Callable eta(gd) (Pa s, gd in 1/s) built from a law dictionary; see the module docstring."""
+
+    def __init__(self, d: Mapping[str, Any], extrapolation: str | None = None) -> None:
+        if not isinstance(d, Mapping):
+            raise ValueError(f"a viscosity law must be a mapping, got {type(d).__name__}")
+        model = d.get("model")
+        if model not in SPECS:
+            raise ValueError(f"law model {model!r} is unknown; known: {', '.join(MODEL_NAMES)}")
+        params = d.get("parameters")
+        if not isinstance(params, Mapping):
+            raise ValueError("law has no 'parameters' mapping")
+        names = SPECS[model].parameter_names
+        missing = [n for n in names if n not in params]
+        if missing:
+            raise ValueError(f"law {model!r} lacks parameter(s): {', '.join(missing)}")
+        self.model: str = model
+        self.parameters: dict[str, float] = {n: float(params[n]) for n in names}
+        bad = [n for n, v in self.parameters.items() if not np.isfinite(v)]
+        if bad:
+            raise ValueError(f"law {model!r} has non-finite parameter(s): {', '.join(bad)}")
+        self.parameter_names: list[str] = list(d.get("parameter_names") or names)
+        cov = d.get("covariance")
+        self.covariance: np.ndarray | None = None if cov is None else np.asarray(cov, dtype=float)
+        rng = d.get("shear_rate_range_1_per_s")
+        if rng is not None:
+            lo, hi = (float(rng[0]), float(rng[1]))
+            if not (0.0 <= lo <= hi):
+                raise ValueError(f"law shear_rate_range_1_per_s = {list(rng)} is not 0 <= lo <= hi")
+            self.shear_rate_range: tuple[float, float] | None = (lo, hi)
+        else:
+            self.shear_rate_range = None
+        mode = extrapolation or d.get("extrapolation") or "clamp"
+        if mode not in EXTRAPOLATION_MODES:
+            raise ValueError(f"extrapolation must be one of {EXTRAPOLATION_MODES}, got {mode!r}")
+        self.extrapolation: str = mode
+        branch = d.get("branch") or "lower"
+        if branch not in BRANCHES:
+            raise ValueError(f"law branch must be one of {BRANCHES}, got {branch!r}")
+        self.context: dict[str, Any] = {
+            "phi": d.get("phi"),
+            "fluid_viscosity_pa_s": d.get("fluid_viscosity_pa_s"),
+            "branch": branch,
+        }
+        if model == "wyart_cates":
+            for key in ("phi", "fluid_viscosity_pa_s"):
+                if self.context[key] is None:
+                    raise ValueError(f"law 'wyart_cates' needs {key!r}")
+        self.metadata: dict[str, Any] = dict(d)
+        self._warned = False
+        self._warned_jam = False
+        self.max_flowing_rate = float("inf")  # shear-jamming Wyart-Cates laws: finite
+        if model == "wyart_cates":
+            p = self.parameters
+            self.max_flowing_rate, _ = wyart_cates_max_rate(
+                p["phi_0"],
+                p["phi_mu"],
+                p["sigma_star"],
+                float(self.context["phi"]),
+                float(self.context["fluid_viscosity_pa_s"]),
+            )
+
+    def formula(self, gd: np.ndarray) -> np.ndarray:
+        """The bare formula, no range handling and no warning."""
+        return evaluate(self.model, gd, self.parameters, self.context)
+
+    def __call__(self, gd: Any) -> Any:
+        """eta(|gd|) in Pa s; a float for a scalar, an array of the same shape otherwise."""
+        arr = np.abs(np.asarray(gd, dtype=float))
+        if np.any(np.isnan(arr)):
+            raise ValueError("shear rate contains NaN")
+        if self.shear_rate_range is not None:
+            lo, hi = self.shear_rate_range
+            outside = (arr < lo) | (arr > hi)
+            if np.any(outside):
+                if not self._warned:
+                    self._warned = True
+                    what = (
+                        "clamped to the range's end values"
+                        if self.extrapolation == "clamp"
+                        else "extrapolated with the fitted formula"
+                    )
+                    warnings.warn(
+                        f"viscosity law {self.model!r} evaluated at shear rates outside its "
+                        f"fitted range [{lo:g}, {hi:g}] 1/s (e.g. {arr[outside].flat[0]:g}); "
+                        f"{what} (warned once per law)",
+                        LawRangeWarning,
+                        stacklevel=2,
+                    )
+                if self.extrapolation == "clamp":
+                    arr = np.clip(arr, lo, hi)
+        if not self._warned_jam and np.any(arr > self.max_flowing_rate):
+            self._warned_jam = True
+            warnings.warn(
+                f"Wyart-Cates law shear-jams (phi >= phi_mu): above gd = "
+                f"{self.max_flowing_rate:g} 1/s it cannot flow; eta = (stress at that rate) / gd "
+                "is returned (warned once per law)",
+                LawRangeWarning,
+                stacklevel=2,
+            )
+        eta = self.formula(arr)
+        return float(eta) if np.ndim(eta) == 0 else eta
+
+    def to_dict(self) -> dict[str, Any]:
+        """The law as a JSON-ready dictionary (round-trips through :func:`law_from_dict`)."""
+        d = dict(self.metadata)
+        d.update(
+            model=self.model,
+            parameters=dict(self.parameters),
+            parameter_names=list(self.parameter_names),
+            covariance=None if self.covariance is None else self.covariance.tolist(),
+            shear_rate_range_1_per_s=None
+            if self.shear_rate_range is None
+            else list(self.shear_rate_range),
+            extrapolation=self.extrapolation,
+        )
+        return d
+
+    def sample(self, n: int, seed: int = 0, extrapolation: str | None = None) -> list[ViscosityLaw]:
+        """``n`` laws with parameters drawn from N(parameters, covariance), for error bands.
+
+        Draws whose formula is invalid (for example phi >= phi_0) are redrawn, up to 100 n tries.
+        """
+        if self.covariance is None:
+            raise ValueError("law has no covariance to sample from")
+        rng = np.random.default_rng(seed)
+        names = self.parameter_names
+        mean = np.array([self.parameters[k] for k in names])
+        laws: list[ViscosityLaw] = []
+        for _ in range(100 * n):
+            if len(laws) == n:
+                break
+            draw = rng.multivariate_normal(mean, self.covariance, method="eigh")
+            d = self.to_dict()
+            d["parameters"] = dict(zip(names, draw.tolist(), strict=True))
+            try:
+                law = ViscosityLaw(d, extrapolation)
+                lo, hi = self.shear_rate_range or (1.0, 1.0)
+                law.formula(np.array([max(lo, 1e-12), hi]))
+            except ValueError:
+                continue
+            laws.append(law)
+        return laws
+
+    def __repr__(self) -> str:
+        p = ", ".join(f"{k}={v:.6g}" for k, v in self.parameters.items())
+        return (
+            f"ViscosityLaw({self.model}: {p}; range={self.shear_rate_range}, {self.extrapolation})"
+        )
+
+
+def law_from_dict(d: Mapping[str, Any], extrapolation: str | None = None) -> ViscosityLaw:
+    """Callable eta(gd) from a law dictionary (an inline dict may omit range and covariance)."""
+    return ViscosityLaw(d, extrapolation)
+
+
+def load_law(path: str | Path, extrapolation: str | None = None) -> ViscosityLaw:
+    """Callable eta(gd) from a law JSON file; ``extrapolation`` overrides the file's mode."""
+    path = Path(path)
+    try:
+        d = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{path}: not a JSON law file ({exc})") from exc
+    try:
+        return ViscosityLaw(d, extrapolation)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from exc
