@@ -1,0 +1,98 @@
+"""Benchmark: atom-steps per second of YADE and of LAMMPS on the same matched system.
+
+Runs the matched frictionless state at one shear rate on the same relaxed packing with both
+engines for a short strain and prints a table (plus the machine load). Not collected by pytest.
+
+    .venv/bin/python tests/benchmarks/bench_crosscheck.py [--n 100 500] [--rate 1000]
+        [--strain 0.2] [--plugin results/plugin/lubricate_stf_plugin.so]
+
+Needs the plugin .so (``snakemake --cores 1 results/plugin/lubricate_stf_plugin.so``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def main() -> None:
+    from stf import crosscheck as cc
+    from stf import periodic
+    from stf.config import check_config
+    from stf.packing import make_packing, read_sphere_data
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, nargs="+", default=[100, 500])
+    ap.add_argument("--rate", type=float, default=1000.0, help="shear rate in 1/s")
+    ap.add_argument("--strain", type=float, default=0.2)
+    ap.add_argument("--state", default="matched_frictionless")
+    ap.add_argument("--plugin", default=str(ROOT / "results/plugin/lubricate_stf_plugin.so"))
+    args = ap.parse_args()
+    cfg = check_config(
+        yaml.safe_load((ROOT / "config.yaml").read_text()),
+        ROOT / "workflow/schemas/config.schema.yaml",
+    )
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        for n in args.n:
+            raw = tmp / f"raw{n}.data"
+            make_packing(
+                ROOT / "lammps_inputs/packing.in",
+                raw,
+                tmp / f"pack{n}.log",
+                n_particles=n,
+                radius_ratio=1.4,
+                volume_ratio=1.0,
+                target_fraction=cfg["suspension"]["solid_fraction"],
+                seed=cfg["crosscheck"]["seed"],
+                overlap_bound=0.05,
+            )
+            pack = cc.relax_packing(cc.from_sphere_data(read_sphere_data(raw)), 0.02)
+            data, csv_path = tmp / f"p{n}.data", tmp / f"p{n}.csv"
+            cc.write_lammps_data(data, pack)
+            cc.write_packing_csv(csv_path, pack)
+            spec = cc.matched_spec(cfg, args.state, args.rate)
+            spec["run"].update(
+                {
+                    "strain": args.strain,
+                    "transient_strain": 0.0,
+                    "min_steady_strain": 0.5 * args.strain,
+                }
+            )
+            row = periodic.run_periodic_shear(
+                spec, data, tmp / f"lmp{n}", args.plugin, log_file=tmp / f"lmp{n}.log"
+            )
+            rows.append(
+                ("lammps (matched)", n, row["n_steps"], row["wall_time_s"], row["atom_steps_per_s"])
+            )
+            params = cc.yade_parameters(spec, cfg["crosscheck"])
+            params["strain"] = args.strain
+            (tmp / "y.json").write_text(json.dumps(params))
+            cc.run_yade(
+                cc.YADE_SCRIPT,
+                [tmp / "y.json", csv_path, tmp / "y.csv", tmp / "ys.json"],
+                tmp / "yade.log",
+                timeout_s=7200,
+            )
+            info = json.loads((tmp / "ys.json").read_text())
+            rows.append(("yade", n, info["steps"], info["wall_time_s"], info["atom_steps_per_s"]))
+    print(f"load average {os.getloadavg()}  (rate {args.rate:g} 1/s, state {args.state})")
+    print(f"{'engine':<18}{'N':>6}{'steps':>9}{'wall s':>9}{'atom-steps/s':>15}")
+    for eng, n, steps, wall, aps in rows:
+        print(f"{eng:<18}{n:>6}{steps:>9}{wall:>9.1f}{aps:>15.3g}")
+    for n in args.n:
+        lmp = next(r for r in rows if r[0].startswith("lammps") and r[1] == n)
+        yad = next(r for r in rows if r[0] == "yade" and r[1] == n)
+        print(f"N = {n}: LAMMPS / YADE atom-steps per second = {lmp[4] / yad[4]:.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,136 @@
+"""The LAMMPS-matched -> YADE parameter mapping, the packing preparation and the table."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from crosscheck_helpers import ROOT, random_packing
+
+
+@pytest.fixture(scope="module")
+def config() -> dict:
+    from stf.config import check_config
+
+    return check_config(
+        yaml.safe_load((ROOT / "config.yaml").read_text()),
+        ROOT / "workflow" / "schemas" / "config.schema.yaml",
+    )
+
+
+def test_surface_shift_puts_yade_contact_at_lammps_contact():
+    from stf.crosscheck import surface_scale
+
+    for eps in (0.002, 0.01, 0.05):
+        s = surface_scale(eps)
+        for r1, r2 in ((1.0, 1.0), (1.0, 1.4), (1.4, 1.4)):
+            # YADE gap at LAMMPS contact (centre distance r1 + r2) = eps * YADE mean radius
+            assert (r1 + r2) * (1 - s) == pytest.approx(eps * s * 0.5 * (r1 + r2), rel=1e-12)
+
+
+def test_yade_parameters_reproduce_the_matched_lammps_numbers(config):
+    from stf import crosscheck as cc
+    from stf import periodic, units
+
+    cc_cfg = config["crosscheck"]
+    for state in cc_cfg["states"]:
+        spec = cc.matched_spec(config, state, 1000.0)
+        inter = spec["interactions"]
+        assert inter["contact_model"] == "linear" and not inter["drag"]
+        assert not inter["tangential_lubrication"] and inter["restitution_coefficient"] == 1.0
+        nm = periodic.numerics_for(spec)
+        ff = periodic.forcefield_variables(spec, nm)
+        y = cc.yade_parameters(spec, cc_cfg)
+        s = y["radius_scale"]
+        # static contact stiffness of YADE's series springs = LAMMPS Hooke k_n
+        k_eff = y["kn"] * y["contact_alpha"] / (1 + y["contact_alpha"])
+        assert k_eff == pytest.approx(ff["ff_kn"], rel=1e-12)
+        assert y["ks_over_kn"] * y["kn"] == pytest.approx(ff["ff_kt"], rel=1e-12)
+        # same masses, same equal-sphere squeeze coefficient, same rate
+        assert y["density"] * s**3 == pytest.approx(nm.density, rel=1e-12)
+        assert 1.5 * math.pi * y["eta"] * s**2 == pytest.approx(
+            6 * math.pi * units.ETA_F_REDUCED * 0.25, rel=1e-12
+        )
+        assert y["shear_rate"] == pytest.approx(nm.reduced_rate, rel=1e-12)
+        # regularisation where YADE's contact starts; same cut-off in LAMMPS gap terms
+        assert ff["ff_hmin"] == pytest.approx(y["roughness"] * s, rel=1e-12)
+        assert (y["lubrication_range"] - y["roughness"]) * s == pytest.approx(ff["ff_hmax"])
+        # repulsion: amplitude undoes the film offset u = h + eps s a_m, decay lambda
+        lam = 1.0 / ff["ff_kappa"]
+        assert y["repulsion_length"] * s == pytest.approx(lam, rel=1e-12)
+        assert y["repulsion_amplitude"] * math.exp(-y["roughness"] * s / lam) == pytest.approx(1)
+        assert y["friction"] == ff["ff_mu"]
+
+
+def test_relaxed_packing_keeps_phi_and_opens_every_gap():
+    from stf import crosscheck as cc
+
+    p = random_packing(60, 0.55, seed=7, gap=0.03)
+    assert cc.min_gap(p) >= 0.9 * 0.03
+    assert p.solid_fraction == pytest.approx(0.55, rel=1e-12)
+    with pytest.raises(ValueError, match="could not relax"):
+        cc.relax_packing(random_packing(40, 0.55, seed=1, gap=0.01), 0.4)
+
+
+def test_packing_files_round_trip(tmp_path):
+    from stf import crosscheck as cc
+    from stf.packing import read_sphere_data
+
+    p = random_packing(30, 0.4, seed=2, gap=0.02)
+    cc.write_packing_csv(tmp_path / "p.csv", p)
+    cc.write_lammps_data(tmp_path / "p.data", p)
+    q = cc.read_packing_csv(tmp_path / "p.csv")
+    d = cc.from_sphere_data(read_sphere_data(tmp_path / "p.data"))
+    for other in (q, d):
+        np.testing.assert_array_equal(other.positions, p.positions)
+        np.testing.assert_array_equal(other.radii, p.radii)
+        np.testing.assert_array_equal(other.box, p.box)
+
+
+def _row(state, rate, eta_r, err, pair, aps, engine):
+    return {
+        "state": state,
+        "shear_rate_1_per_s": rate,
+        "reduced_shear_rate": rate / 2546.0,
+        "relative_viscosity": eta_r,
+        "relative_viscosity_err": err,
+        "pair_relative_viscosity": pair,
+        "contact_number": 1.0,
+        "atom_steps_per_s": aps,
+        "n_particles": 100,
+        "phi": 0.57,
+        "strain_end": 2.5,
+        "engine": engine,
+    }
+
+
+def test_agreement_table_and_deterministic_figure(tmp_path):
+    from stf import crosscheck as cc
+
+    lam = [
+        _row("m_a", 100.0, 10.0, 0.5, 7.6, 5e5, "lammps"),
+        _row("m_b", 100.0, 30.0, 1.0, 27.6, 5e5, "lammps"),
+    ]
+    yade = [
+        _row("m_a", 100.0, 11.0, 0.5, 8.6, 2e4, "yade"),  # 13 % apart: agrees
+        _row("m_b", 100.0, 45.0, 1.0, 42.6, 2e4, "yade"),
+    ]  # 54 %, 10.6 sigma: does not
+    prod = [_row("prod", 100.0, 20.0, 1.0, 17.6, 4e5, "lammps")]
+    t = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15)
+    a, b = t.iloc[0], t.iloc[1]
+    assert bool(a["agree"]) and not bool(b["agree"])
+    assert a["pair_ratio"] == pytest.approx(8.6 / 7.6)
+    assert b["combined_error_sigmas"] == pytest.approx(15.0 / math.hypot(1.0, 1.0))
+    assert a["production_over_matched"] == pytest.approx(2.0)
+    assert math.isnan(b["production_over_matched"])
+    assert a["yade_slowdown"] == pytest.approx(25.0)
+    outs = []
+    for k in range(2):
+        png, svg = tmp_path / f"f{k}.png", tmp_path / f"f{k}.svg"
+        cc.parity_figure(pd.DataFrame(t), png, svg, 0.15)
+        outs.append((png.read_bytes(), svg.read_bytes()))
+    assert outs[0] == outs[1]
+    assert b"Date" not in outs[0][1]
