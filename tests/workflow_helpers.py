@@ -38,5 +38,15 @@ def snakemake(
 
 
 def tiny_args(cores: int = 2) -> list[str]:
-    """Arguments of a tiny end-to-end run."""
-    return ["--cores", str(cores), "--configfile", "tests/config/tiny.yaml"]
+    """Arguments of a tiny end-to-end run.
+
+    ``--replace-workflow-config`` makes tiny.yaml replace config.yaml instead of being
+    merged into it key by key (a merge would keep config.yaml's extra states and rates).
+    """
+    return [
+        "--cores",
+        str(cores),
+        "--replace-workflow-config",
+        "--configfile",
+        "tests/config/tiny.yaml",
+    ]

@@ -1,1 +1,227 @@
-# Rules of the figures stage.
+# Rules of the figures stage: one rule per figure, each from declared TABLE inputs only, PNG + SVG
+# under results/figures/, marked for `snakemake --report results/report.html` with a caption in
+# workflow/report/<name>.rst. A figure whose producing stage is not in the workflow (its rule is
+# not defined, or the stage is disabled in config.yaml) is left out, not faked.
+from stf.periodic import rate_label as _fig_rate_label
+
+_FIG = config["figures"]
+_FIG_DIR = "results/figures"
+_FIG_CODE = str(ROOT / "workflow" / "stf" / "plotting.py")
+_FIG_PHI = f"{(config['periodic']['solid_fractions'] or [config['suspension']['solid_fraction']])[0]:.4f}"
+_FIG_SEED = str((config["periodic"]["seeds"] or [config["packing"]["seed"]])[0])
+_FIG_STATE = _FIG["state"] or config["fit"]["state"]
+_FIG_RATES = [_fig_rate_label(r) for r in config["periodic"]["shear_rates_1_per_s"]]
+_FIG_PARTICLE_RATE = _fig_rate_label(
+    _FIG["particles_shear_rate_1_per_s"] or max(config["periodic"]["shear_rates_1_per_s"])
+)
+
+
+def _fig_has(*names):
+    """True if every named rule is part of this workflow (rules.X raises if X is not)."""
+    for name in names:
+        try:
+            getattr(rules, name)
+        except Exception:
+            return False
+    return True
+
+
+def _fig_periodic(name, state, rates):
+    """Files ``name`` (an output of rule periodic_shear) of the first phi and seed."""
+    pattern = getattr(rules.periodic_shear.output, name)
+    return expand(pattern, state=state, phi=_FIG_PHI, seed=_FIG_SEED, rate=rates)
+
+
+def _fig_outputs(name, category, subcategory=None):
+    caption = f"../report/{name}.rst"
+    kw = {"caption": caption, "category": category}
+    if subcategory:
+        kw["subcategory"] = subcategory
+    return {
+        "png": report(f"{_FIG_DIR}/{name}.png", **kw),
+        "svg": f"{_FIG_DIR}/{name}.svg",
+    }
+
+
+# ---- eta(gd): LAMMPS periodic + cone-plate, YADE, the fitted laws, the original quadratic -------
+def _fig_viscosity_inputs(wildcards):
+    inputs = {"code": _FIG_CODE}
+    if _fig_has("periodic_table"):
+        inputs["periodic"] = rules.periodic_table.output.table
+    if _fig_has("cone_plate_table"):
+        inputs["cone_plate"] = rules.cone_plate_table.output.table
+    if _fig_has("crosscheck_table") and config["crosscheck"]["enabled"]:
+        inputs["crosscheck"] = rules.crosscheck_table.output.table
+    if _fig_has("fit_viscosity"):
+        inputs["models"] = rules.fit_viscosity.output.models
+        inputs["law"] = rules.fit_viscosity.output.law
+    if config["fit"].get("reference_data"):
+        inputs["reference"] = config["fit"]["reference_data"]
+    return inputs
+
+
+if _fig_has("periodic_table"):
+
+    rule figure_viscosity:
+        input:
+            unpack(_fig_viscosity_inputs),
+        output:
+            **_fig_outputs("viscosity", "Micro-rheology"),
+        params:
+            fluid_viscosity=config["suspension"]["fluid_viscosity_pa_s"],
+            fit=config["fit"],
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/viscosity.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_viscosity.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/viscosity.png", f"{_FIG_DIR}/viscosity.svg"])
+
+
+# ---- particle configuration before shear and at steady shear -------------------------------------
+if _fig_has("periodic_shear"):
+
+    rule figure_particles:
+        input:
+            particles=_fig_periodic("final_particles", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
+            pairs=_fig_periodic("final_pairs", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
+            code=_FIG_CODE,
+        output:
+            **_fig_outputs("particles", "Micro-rheology"),
+        params:
+            state=_FIG_STATE,
+            shear_rate=float(_FIG_PARTICLE_RATE),
+            slab_half_width=_FIG["slab_half_width_a"],
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/particles.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_particles.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/particles.png", f"{_FIG_DIR}/particles.svg"])
+
+
+# ---- stress (periodic) and torque (cone-plate) time series with the averaging window ------------
+def _fig_timeseries_inputs(wildcards):
+    inputs = {"code": _FIG_CODE}
+    inputs["periodic_series"] = _fig_periodic("series", _FIG_STATE, _FIG_RATES)
+    inputs["periodic_summaries"] = _fig_periodic("summary", _FIG_STATE, _FIG_RATES)
+    if _fig_has("cone_plate_shear", "cone_plate_table"):
+        cone = config["cone_plate"]
+        rates = [_fig_rate_label(r) for r in cone["shear_rates_1_per_s"]]
+        out = rules.cone_plate_shear.output
+        inputs["cone_plate_series"] = expand(out.series, state=cone["state"], rate=rates)
+        inputs["cone_plate_summaries"] = expand(out.summary, state=cone["state"], rate=rates)
+    return inputs
+
+
+if _fig_has("periodic_shear"):
+
+    rule figure_timeseries:
+        input:
+            unpack(_fig_timeseries_inputs),
+        output:
+            **_fig_outputs("timeseries", "Micro-rheology"),
+        params:
+            state=_FIG_STATE,
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/timeseries.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_timeseries.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/timeseries.png", f"{_FIG_DIR}/timeseries.svg"])
+
+
+# ---- plate model: response per input power, blast, dispersion (rmm stage) ----------------------
+_FIG_RESPONSE = {  # panel -> case -> label (cases of rmm.workflow.RESPONSE_CASES)
+    "unit": {"bonded": "bonded", "stf_unit": "STF film", "newtonian_unit": "Newtonian film"},
+    "thick": {
+        "bonded": "bonded",
+        "stf_thick": "STF film",
+        "newtonian_thick": "Newtonian film",
+        "quadratic_thick": "STF film, original quadratic law",
+    },
+}
+_FIG_BLAST = {"bonded": "bonded", "stf": "STF film", "newtonian": "Newtonian film"}
+# the rmm section as validated (defaults filled) by the rmm stage, for the captions
+_FIG_RMM = globals().get("_RMM", config["rmm"])
+
+if _fig_has("rmm_response"):
+
+    rule figure_plate_response:
+        input:
+            tables=expand(
+                rules.rmm_response.output.table,
+                case=sorted({c for cases in _FIG_RESPONSE.values() for c in cases}),
+            ),
+            code=_FIG_CODE,
+        output:
+            **_fig_outputs("plate_response", "Plate model"),
+        params:
+            panels=_FIG_RESPONSE,
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/plate_response.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_plate_response.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/plate_response.png", f"{_FIG_DIR}/plate_response.svg"])
+
+if _fig_has("rmm_blast"):
+
+    rule figure_blast:
+        input:
+            tables=expand(rules.rmm_blast.output.table, case=list(_FIG_BLAST)),
+            summaries=expand(rules.rmm_blast.output.summary, case=list(_FIG_BLAST)),
+            code=_FIG_CODE,
+        output:
+            **_fig_outputs("blast", "Plate model"),
+        params:
+            labels=list(_FIG_BLAST.values()),
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/blast.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_blast.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/blast.png", f"{_FIG_DIR}/blast.svg"])
+
+if _fig_has("rmm_dispersion"):
+
+    rule figure_dispersion:
+        input:
+            table=rules.rmm_dispersion.output.table,
+            code=_FIG_CODE,
+        output:
+            **_fig_outputs("dispersion", "Plate model", "Validation"),
+        params:
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/dispersion.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_dispersion.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/dispersion.png", f"{_FIG_DIR}/dispersion.svg"])

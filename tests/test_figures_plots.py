@@ -1,0 +1,374 @@
+"""Figure functions of stf.plotting on small synthetic tables with the stages' columns.
+
+Checks what a wrong figure would get wrong (the plotted numbers, the window, the colour of a
+particle) and that the same tables give byte-identical PNG and SVG files.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from stf import plotting
+
+ETA_F = 0.05
+
+
+# ---- synthetic tables (the producers' announced columns) -------------------------------------
+def viscosity_table(geometry: str, factor: float = 1.0) -> pd.DataFrame:
+    gd = np.array([1.0, 10.0, 100.0, 1000.0])
+    eta = factor * (1.992 - 0.0015 * gd + 4e-5 * gd**2)
+    return pd.DataFrame(
+        {
+            "engine": "lammps",
+            "geometry": geometry,
+            "state": "production",
+            "shear_rate_1_per_s": gd,
+            "viscosity_pa_s": eta,
+            "viscosity_err_pa_s": 0.05 * eta,
+            "strain_start": 1.0,
+            "strain_end": 4.0,
+        }
+    )
+
+
+def crosscheck_table() -> pd.DataFrame:
+    return pd.DataFrame(
+        {
+            "state": ["frictionless", "frictionless", "frictional", "frictional"],
+            "shear_rate_1_per_s": [10.0, 1000.0, 10.0, 1000.0],
+            "eta_r_lammps_matched": [20.0, 21.0, 30.0, 60.0],
+            "eta_r_lammps_matched_err": [1.0, 1.0, 2.0, 3.0],
+            "eta_r_yade": [21.0, 20.0, 31.0, 58.0],
+            "eta_r_yade_err": [1.0, 1.0, 2.0, 3.0],
+        }
+    )
+
+
+def models_table() -> pd.DataFrame:
+    rows = [
+        ("quadratic", True, True, {"c0": 1.992, "c1": -0.0015, "c2": 4e-5}),
+        ("power_law", True, False, {"K": 2.0, "n": 1.1}),
+        ("cross", False, False, {"eta0": 1.0, "eta_inf": 1.0, "gd_c": 1.0, "m": 1.0}),
+    ]
+    return pd.DataFrame(
+        {
+            "model": [r[0] for r in rows],
+            "converged": [r[1] for r in rows],
+            "selected": [r[2] for r in rows],
+            "parameters_json": [json.dumps(r[3]) for r in rows],
+        }
+    )
+
+
+LAW = {
+    "model": "quadratic",
+    "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 4e-5},
+    "shear_rate_range_1_per_s": [1.0, 1000.0],
+}
+
+
+def rmm_table(scale: float) -> pd.DataFrame:
+    f = np.geomspace(100.0, 20000.0, 12)
+    return pd.DataFrame(
+        {
+            "frequency_hz": f,
+            "uz_top_abs_m": scale * 1e-9 / f,
+            "input_power_w_per_m": 1e-3 * np.ones_like(f),
+            "response_per_power_m_per_w": scale * 1e-6 / f,
+            "dissipated_fraction": 0.1 * scale * np.ones_like(f),
+        }
+    )
+
+
+def blast_table(scale: float) -> pd.DataFrame:
+    t = np.linspace(0.0, 5e-3, 50)
+    return pd.DataFrame(
+        {
+            "time_s": t,
+            "pressure_pa": 1e5 * np.exp(-t / 1e-3),
+            "uz_top_m": scale * 1e-5 * np.sin(2e3 * t),
+            "absorbed_energy_j_per_m": scale * (1 - np.exp(-t / 1e-3)),
+            "input_energy_j_per_m": 2.0 * (1 - np.exp(-t / 1e-3)),
+        }
+    )
+
+
+BLAST_SUMMARY = {
+    "input_energy_j_per_m": 2.0,
+    "absorbed_energy_total_j_per_m": 0.5,
+    "absorbed_fraction": 0.25,
+}
+
+
+def series_table(mean: float) -> pd.DataFrame:
+    strain = np.linspace(0.0, 4.0, 81)
+    stress = mean * (1 - np.exp(-strain / 0.3)) + 0.01 * np.sin(7 * strain)
+    return pd.DataFrame({"step": np.arange(81), "strain": strain, "shear_stress_pa": stress})
+
+
+def dispersion_table() -> pd.DataFrame:
+    k = np.linspace(1.0, 100.0, 20)
+    exact = pd.DataFrame(
+        {
+            "case": "bonded",
+            "source": "rayleigh_lamb",
+            "family": "antisymmetric",
+            "wavenumber_rad_per_m": k,
+            "frequency_hz": 30.0 * k**2,
+        }  # fmt: skip
+    )
+    scan = exact.iloc[::3].copy()
+    scan["source"] = "rmm_determinant"
+    scan["family"] = ""
+    slip = scan.copy()
+    slip["case"] = "slip"
+    slip["wavenumber_rad_per_m"] *= 1.5
+    return pd.concat([exact, scan, slip], ignore_index=True)
+
+
+def particles() -> pd.DataFrame:
+    return pd.DataFrame(
+        {
+            "id": [1, 2, 3, 4],
+            "type": [1, 1, 2, 2],
+            "radius": [1.0, 1.0, 1.4, 1.4],
+            "x": [0.0, 1.99, 5.0, 10.0],
+            "y": [0.0, 0.0, 0.0, 0.0],
+            "z": [0.0, 0.0, 0.0, 0.1],
+        }
+    )
+
+
+def pairs() -> pd.DataFrame:
+    # 1-2 in contact (dist 1.99 < 2), 2-3 in contact (3.01 < 2.4 + 1 = 3.4... use 2.39+1),
+    # 3-4 not in contact (5.0 > 2.8): only lubrication, not counted.
+    return pd.DataFrame(
+        {
+            "id1": [1, 2, 3],
+            "id2": [2, 3, 4],
+            "dist": [1.99, 3.01, 5.0],
+            "force": [2.0, -0.5, 7.0],
+        }
+    )
+
+
+# ---- figures and their files ------------------------------------------------------------
+def all_figures() -> dict[str, object]:
+    p = particles()
+    f = plotting.contact_force_per_particle(p, pairs())
+    return {
+        "viscosity": lambda: plotting.viscosity_figure(
+            viscosity_table("periodic"),
+            viscosity_table("cone_plate", 1.2),
+            crosscheck_table(),
+            models_table(),
+            LAW,
+            pd.DataFrame({"gd": [5.0, 50.0], "eta": [2.0, 2.1], "source": "rheometer"}),
+            fluid_viscosity_pa_s=ETA_F,
+        ),
+        "particles": lambda: plotting.particles_figure(
+            [("before shear", p, f), ("steady shear", p, 2 * f)]
+        ),
+        "plate_response": lambda: plotting.plate_response_figure(
+            {
+                "unit load": {"bonded": rmm_table(1.0), "STF unit load": rmm_table(0.5)},
+                "thickening load": {"bonded": rmm_table(1.0), "STF": rmm_table(0.2)},
+            }
+        ),
+        "blast": lambda: plotting.blast_figure(
+            {"bonded": (blast_table(0.1), BLAST_SUMMARY), "STF": (blast_table(1.0), BLAST_SUMMARY)}
+        ),
+        "blast_totals": lambda: plotting.blast_figure(
+            {
+                "bonded": (blast_table(0.1).iloc[:, :3], {**BLAST_SUMMARY, "absorbed_fraction": 0}),
+                "STF": (blast_table(1.0).iloc[:, :3], BLAST_SUMMARY),
+            }
+        ),
+        "timeseries": lambda: plotting.timeseries_figure(
+            [
+                (
+                    "shear_stress_pa",
+                    "shear stress (Pa)",
+                    [("10 1/s", series_table(1.0), (1.0, 4.0))],
+                )
+            ]
+        ),
+        "dispersion": lambda: plotting.dispersion_figure(dispersion_table()),
+    }
+
+
+@pytest.mark.parametrize("name", sorted(all_figures()))
+def test_figure_files_are_byte_identical_from_the_same_tables(name: str, tmp_path: Path) -> None:
+    make = all_figures()[name]
+    digests = []
+    for k in range(2):
+        png, svg = tmp_path / f"{name}{k}.png", tmp_path / f"{name}{k}.svg"
+        plotting.save_figure(make(), png, svg)
+        digests.append((png.read_bytes(), svg.read_bytes()))
+    assert digests[0][0] == digests[1][0], "PNG differs between two renders"
+    assert digests[0][1] == digests[1][1], "SVG differs between two renders"
+    svg_text = digests[0][1].decode()
+    assert "<dc:date>" not in svg_text
+    assert re.search(r"20\d\d-\d\d-\d\dT", svg_text) is None  # no timestamp anywhere
+    assert digests[0][0][:8] == b"\x89PNG\r\n\x1a\n"
+    assert len(digests[0][0]) > 5000
+
+
+def test_save_figure_pdf_has_no_creation_date(tmp_path: Path) -> None:
+    a, b = tmp_path / "a.pdf", tmp_path / "b.pdf"
+    plotting.save_figure(all_figures()["dispersion"](), a)
+    plotting.save_figure(all_figures()["dispersion"](), b)
+    assert a.read_bytes() == b.read_bytes()
+    assert b"CreationDate" not in a.read_bytes()
+
+
+def _line(fig, label_start: str):
+    for ax in fig.axes:
+        for line in ax.get_lines():
+            if line.get_label().startswith(label_start):
+                return ax, line
+    raise AssertionError(f"no line labelled {label_start!r}")
+
+
+def test_viscosity_figure_draws_the_original_quadratic_and_the_fits_on_log_axes() -> None:
+    fig = all_figures()["viscosity"]()
+    ax, line = _line(fig, "original study")
+    gd, eta = (np.asarray(v, float) for v in line.get_data())
+    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
+    np.testing.assert_allclose(eta, 1.992 - 0.0015 * gd + 4e-5 * gd**2, rtol=1e-12)
+    # the selected fit (quadratic, same coefficients) lies on it; the power law is K gd^(n-1)
+    _, sel = _line(fig, "fit: quadratic (selected)")
+    np.testing.assert_allclose(np.asarray(sel.get_ydata(), float), eta, rtol=1e-12)
+    _, pl = _line(fig, "fit: power_law")
+    x, y = (np.asarray(v, float) for v in pl.get_data())
+    np.testing.assert_allclose(y, 2.0 * x**0.1, rtol=1e-12)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert not any("cross" in t for t in labels), "a model that did not converge is drawn"
+    assert "reference data: rheometer" in labels
+    # YADE points are eta_r * eta_f
+    yade = [c for c in ax.containers if c.get_label().startswith("YADE, matched laws (frictional")]
+    y = np.asarray(yade[0].lines[0].get_ydata(), float)
+    np.testing.assert_allclose(y, np.array([31.0, 58.0]) * ETA_F)
+    # the x range covers every plotted rate
+    lo, hi = ax.get_xlim()
+    assert lo <= 1.0 and hi >= 1000.0
+
+
+def test_contact_force_counts_only_touching_pairs() -> None:
+    f = plotting.contact_force_per_particle(particles(), pairs())
+    # pair 1-2 touches (1.99 <= 2.0), |F| = 2; pair 2-3 touches (3.01 <= 2.4), no: 3.01 > 2.4
+    np.testing.assert_allclose(f, [2.0, 2.0, 0.0, 0.0])
+    g = plotting.contact_force_per_particle(particles(), pairs(), contact_tolerance=0.7)
+    np.testing.assert_allclose(g, [2.0, 2.5, 0.5, 0.0])
+
+
+def test_particles_figure_colours_circles_by_force_and_cuts_the_slab() -> None:
+    p = particles()
+    f = np.array([1.0, 2.0, 4.0, 8.0])
+    fig = plotting.particles_figure([("steady", p, f)], slab_half_width=1.5)
+    coll = fig.axes[0].collections[0]
+    # all four centres lie within their radius of the mid-plane (z spread 0.1)
+    np.testing.assert_allclose(coll.get_array(), f)
+    assert coll.norm.vmax == pytest.approx(8.0)
+
+
+def test_timeseries_figure_marks_window_and_its_mean() -> None:
+    df = series_table(2.0)
+    fig = plotting.timeseries_figure([("shear_stress_pa", "tau", [("run", df, (1.5, 4.0))])])
+    ax = fig.axes[0]
+    spans = [p for p in ax.patches]
+    assert spans, "no averaging window drawn"
+    box = spans[0].get_bbox()  # data coordinates of the span
+    assert box.x0 == pytest.approx(1.5) and box.x1 == pytest.approx(4.0)
+    mean_line = ax.collections[0].get_segments()[0]
+    inside = df[(df.strain >= 1.5) & (df.strain <= 4.0)]["shear_stress_pa"].mean()
+    assert mean_line[0][1] == pytest.approx(inside)
+
+
+def test_plate_response_and_blast_plot_the_table_values() -> None:
+    fig = all_figures()["plate_response"]()
+    ax, line = _line(fig, "STF unit load")
+    np.testing.assert_allclose(line.get_ydata(), rmm_table(0.5)["response_per_power_m_per_w"])
+    assert ax.get_title() == "unit load"
+    # one column per load, the dissipated fraction below the response
+    assert len(fig.axes) == 4
+    frac = [ln for ln in fig.axes[3].get_lines() if ln.get_label() == "STF"][0]
+    np.testing.assert_allclose(frac.get_ydata(), rmm_table(0.2)["dissipated_fraction"])
+    fig = all_figures()["blast"]()
+    _, line = _line(fig, "absorbed: STF")
+    np.testing.assert_allclose(line.get_ydata(), blast_table(1.0)["absorbed_energy_j_per_m"])
+    np.testing.assert_allclose(line.get_xdata(), blast_table(1.0)["time_s"] * 1e3)
+    _, u = _line(fig, "STF")
+    np.testing.assert_allclose(u.get_ydata(), blast_table(1.0)["uz_top_m"] * 1e3)  # mm
+
+
+def test_blast_without_energy_series_shows_the_totals() -> None:
+    fig = all_figures()["blast_totals"]()
+    bars = fig.axes[2].patches
+    assert [b.get_height() for b in bars] == [0.5, 0.5]
+    notes = [t.get_text() for t in fig.axes[2].texts]
+    assert "25 % of input" in notes
+
+
+def test_dispersion_figure_puts_determinant_roots_on_rayleigh_lamb() -> None:
+    fig = plotting.dispersion_figure(dispersion_table())
+    ax = fig.axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert set(lines) == {"Rayleigh-Lamb antisymmetric", "bonded, rmm determinant",
+                          "slip, rmm determinant"}  # fmt: skip
+    np.testing.assert_allclose(lines["bonded, rmm determinant"].get_xdata(),
+                               dispersion_table().frequency_hz[:20:3] / 1e3)  # fmt: skip
+
+
+def test_missing_column_is_named() -> None:
+    bad = viscosity_table("periodic").drop(columns="viscosity_err_pa_s")
+    with pytest.raises(ValueError, match="viscosity_err_pa_s"):
+        plotting.viscosity_figure(bad, fluid_viscosity_pa_s=ETA_F)
+
+
+def test_read_lammps_dump_custom_and_local(tmp_path: Path) -> None:
+    dump = tmp_path / "p.dump"
+    dump.write_text(
+        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\n"
+        "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0\n0 10 0\n0 10 0\n"
+        "ITEM: ATOMS id type radius x y z\n1 1 1 0.5 0.5 0.5\n2 2 1.4 3 3 3\n"
+        "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ENTRIES\n1\n"
+        "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0\n0 10 0\n0 10 0\n"
+        "ITEM: ENTRIES c_pid[1] c_pid[2] c_pfn[1] c_pfn[2]\n1 2 2.3 0.7\n"
+    )
+    frames = plotting.read_lammps_dump(dump)
+    assert [s for s, _ in frames] == [0, 100]
+    assert list(frames[0][1].columns) == ["id", "type", "radius", "x", "y", "z"]
+    assert frames[0][1]["radius"].tolist() == [1.0, 1.4]
+    assert frames[1][1].iloc[0].tolist() == [1, 2, 2.3, 0.7]
+
+
+def test_timeseries_figure_draws_the_reported_mean_and_error() -> None:
+    df = series_table(2.0)
+    run = ("run", df, (1.0, 4.0), (1.9, 0.1))
+    fig = plotting.timeseries_figure([("shear_stress_pa", "tau", [run])], logy=True)
+    ax = fig.axes[0]
+    assert ax.get_yscale() == "log"
+    assert ax.collections[0].get_segments()[0][0][1] == pytest.approx(1.9)
+    band = ax.collections[1].get_paths()[0].vertices[:, 1]
+    assert band.min() == pytest.approx(1.8) and band.max() == pytest.approx(2.0)
+
+
+def test_scaling_a_linear_response_to_another_load() -> None:
+    t = rmm_table(1.0)
+    t["response_per_power_m_per_w"] = t["uz_top_abs_m"] / t["input_power_w_per_m"]
+    t["load_amplitude_n_per_m"] = 1.0
+    s = plotting.scale_linear_response(t, 1e3)
+    np.testing.assert_allclose(s["uz_top_abs_m"], 1e3 * t["uz_top_abs_m"])
+    np.testing.assert_allclose(s["input_power_w_per_m"], 1e6 * t["input_power_w_per_m"])
+    np.testing.assert_allclose(
+        s["response_per_power_m_per_w"], s["uz_top_abs_m"] / s["input_power_w_per_m"], rtol=1e-12
+    )
+    np.testing.assert_allclose(s["dissipated_fraction"], t["dissipated_fraction"])
+    assert s["load_amplitude_n_per_m"].iloc[0] == 1e3

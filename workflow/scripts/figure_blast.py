@@ -1,0 +1,21 @@
+"""Rule figure_blast: blast pulse, top-face displacement and energy absorbed (rmm tables)."""
+
+import json
+
+import pandas as pd
+
+from stf import plotting
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+p = snakemake.params
+
+with fail_cleanly(snakemake.log[0]):
+    cases = {}
+    for label, table, summary in zip(
+        p.labels, snakemake.input.tables, snakemake.input.summaries, strict=True
+    ):
+        with open(summary) as fh:
+            cases[label] = (pd.read_csv(table), json.load(fh))
+    fig = plotting.blast_figure(cases)
+    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)

@@ -1,0 +1,27 @@
+"""Rule figure_particles: one periodic run before shear and at steady shear, by contact force."""
+
+from stf import plotting
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+p = snakemake.params
+
+with fail_cleanly(snakemake.log[0]):
+    atoms = plotting.read_lammps_dump(snakemake.input.particles)
+    pairs = dict(plotting.read_lammps_dump(snakemake.input.pairs))
+    if len(atoms) < 2:
+        raise ValueError(f"{snakemake.input.particles}: need a first and a last frame")
+    panels = []
+    for (step, frame), title in ((atoms[0], "before shear"), (atoms[-1], "steady shear")):
+        if step not in pairs:
+            raise ValueError(f"{snakemake.input.pairs}: no pair frame at step {step}")
+        pair = pairs[step]
+        pair.columns = ["id1", "id2", "dist", "force"]
+        force = plotting.contact_force_per_particle(frame, pair)
+        panels.append((f"{title} (step {step})", frame, force))
+    fig = plotting.particles_figure(
+        panels,
+        slab_half_width=p.slab_half_width,
+        suptitle=f"periodic cell, state {p.state}, {p.shear_rate:g} 1/s",
+    )
+    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)

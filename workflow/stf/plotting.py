@@ -1,0 +1,596 @@
+"""Figures of the workflow: one pure function per figure (DataFrames in, Figure out).
+
+Every figure function takes tables (pandas DataFrames, as read from the stages' CSV files) and
+returns a :class:`matplotlib.figure.Figure`; :func:`save_figure` writes it as PNG and SVG with
+a fixed style and no timestamps, so the same tables give byte-identical files:
+
+- Agg backend, a fixed rc style (:data:`STYLE`), ``svg.hashsalt`` fixed (the SVG element ids
+  are otherwise random), text in SVG as paths (no font-dependent ``<text>``);
+- PNG metadata ``Software`` fixed, SVG/PDF ``Date`` removed, ``Creator`` fixed.
+
+The thin rule scripts (``workflow/scripts/figure_*.py``) read the CSV files named as their
+inputs, call one function here and :func:`save_figure`.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+CREATOR = "stf-workflow"
+
+#: the shared rc style of every figure
+STYLE: dict[str, Any] = {
+    "svg.hashsalt": "stf-workflow-figures",
+    "svg.fonttype": "path",
+    "pdf.fonttype": 42,
+    "font.family": "DejaVu Sans",
+    "font.size": 9,
+    "axes.titlesize": 9,
+    "axes.labelsize": 9,
+    "legend.fontsize": 7,
+    "xtick.labelsize": 8,
+    "ytick.labelsize": 8,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "grid.linewidth": 0.5,
+    "lines.linewidth": 1.2,
+    "lines.markersize": 4,
+    "errorbar.capsize": 2,
+    "figure.dpi": 100,
+    "savefig.dpi": 150,
+    "image.cmap": "viridis",
+    "axes.prop_cycle": matplotlib.cycler(
+        color=["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#17becf"]
+    ),
+}
+
+#: the original study's fit, eta = c0 + c1 gd + c2 gd^2 (Pa s, gd in 1/s)
+ORIGINAL_QUADRATIC = {"c0": 1.992, "c1": -0.0015, "c2": 4e-5}
+
+
+@contextmanager
+def style() -> Iterator[None]:
+    """The shared figure style (use around figure creation)."""
+    with matplotlib.rc_context(STYLE):
+        yield
+
+
+def save_figure(fig: Figure, *paths: str | os.PathLike[str], dpi: int = 150) -> None:
+    """Write ``fig`` to each path (format from the suffix: png, svg, pdf), deterministically."""
+    with style():
+        for path in paths:
+            path = Path(path)
+            fmt = path.suffix.lstrip(".").lower()
+            if fmt == "png":
+                metadata: dict[str, Any] = {"Software": CREATOR}
+            elif fmt == "svg":
+                metadata = {"Date": None, "Creator": CREATOR}
+            elif fmt == "pdf":
+                metadata = {"CreationDate": None, "ModDate": None, "Creator": CREATOR,
+                            "Producer": CREATOR}  # fmt: skip
+            else:
+                raise ValueError(f"{path}: unsupported figure format {fmt!r} (png, svg, pdf)")
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fig.savefig(path, format=fmt, metadata=metadata, dpi=dpi)
+    plt.close(fig)
+
+
+def read_table(path: str | os.PathLike[str] | None) -> pd.DataFrame | None:
+    """A CSV table, or ``None`` for a missing optional input (``None`` or an empty path)."""
+    if path is None or str(path) == "":
+        return None
+    return pd.read_csv(path)
+
+
+def _require(df: pd.DataFrame, columns: Sequence[str], what: str) -> None:
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise ValueError(
+            f"{what}: missing column(s) {', '.join(missing)} "
+            f"(have: {', '.join(map(str, df.columns))})"
+        )
+
+
+def _positive(values: Any) -> np.ndarray:
+    v = np.asarray(values, dtype=float)
+    return v[np.isfinite(v) & (v > 0)]
+
+
+def quadratic(gd: np.ndarray, c0: float, c1: float, c2: float) -> np.ndarray:
+    """The original study's law eta = c0 + c1 gd + c2 gd^2 (Pa s)."""
+    return c0 + c1 * gd + c2 * gd**2
+
+
+# ---- 1. eta(gd) --------------------------------------------------------------------------
+VISCOSITY_COLUMNS = ("shear_rate_1_per_s", "viscosity_pa_s", "viscosity_err_pa_s")
+
+
+def _errorbar_points(ax, df: pd.DataFrame, label: str, marker: str, color: str, **kw) -> None:
+    """Points with error bars, one series per state (and per phi if the table has several)."""
+    _require(df, VISCOSITY_COLUMNS, label)
+    keys = [k for k in ("state", "phi") if k in df.columns and df[k].nunique() > 1]
+    groups = list(df.groupby(keys, sort=True)) if keys else [((), df)]
+    markers = [marker, "v", "P", "X", "h", "<", ">"]
+    for i, (key, grp) in enumerate(groups):
+        key = key if isinstance(key, tuple) else (key,)
+        parts = [f"{k} {v:.3g}" if k == "phi" else str(v) for k, v in zip(keys, key, strict=True)]
+        name = label if not parts else f"{label}: {', '.join(parts)}"
+        grp = grp.sort_values("shear_rate_1_per_s")
+        ax.errorbar(
+            grp["shear_rate_1_per_s"], grp["viscosity_pa_s"], yerr=grp["viscosity_err_pa_s"],
+            fmt=markers[i % len(markers)] + "-", lw=0.6, color=color,
+            alpha=1.0 if i == 0 else 0.55, label=name, **kw,
+        )  # fmt: skip
+
+
+def viscosity_figure(
+    periodic: pd.DataFrame | None = None,
+    cone_plate: pd.DataFrame | None = None,
+    crosscheck: pd.DataFrame | None = None,
+    models: pd.DataFrame | None = None,
+    law: Mapping[str, Any] | None = None,
+    reference: pd.DataFrame | None = None,
+    *,
+    fluid_viscosity_pa_s: float,
+    original: Mapping[str, float] = ORIGINAL_QUADRATIC,
+    reference_label: str = "reference data",
+) -> Figure:
+    """eta vs gd on log axes (the original study's Figure 7, extended).
+
+    ``periodic``/``cone_plate``: micro tables (``shear_rate_1_per_s``, ``viscosity_pa_s``,
+    ``viscosity_err_pa_s``, optional ``state``); ``crosscheck``: the YADE agreement table
+    (``shear_rate_1_per_s``, ``eta_r_yade``, ``eta_r_yade_err``, optional
+    ``eta_r_lammps_matched``, ``state``), converted with eta = eta_r eta_f; ``models``: the fit
+    stage's models.csv (``model``, ``converged``, ``selected``, ``parameters_json``); ``law``:
+    the selected law's dict (law.json; gives the fitted range and Wyart-Cates context);
+    ``reference``: user data (``shear_rate_1_per_s``/``gd``, ``viscosity_pa_s``/``eta``,
+    optional errors and ``source``).
+    """
+    from stf.law import law_from_dict
+
+    rates: list[np.ndarray] = []
+    with style():
+        fig, ax = plt.subplots(figsize=(5.6, 4.2))
+        if periodic is not None and len(periodic):
+            _errorbar_points(ax, periodic, "LAMMPS periodic", "o", "C0")
+            rates.append(_positive(periodic["shear_rate_1_per_s"]))
+        if cone_plate is not None and len(cone_plate):
+            _errorbar_points(ax, cone_plate, "LAMMPS cone-plate", "s", "C1", mfc="none")
+            rates.append(_positive(cone_plate["shear_rate_1_per_s"]))
+        if crosscheck is not None and len(crosscheck):
+            _require(crosscheck, ("shear_rate_1_per_s", "eta_r_yade", "eta_r_yade_err"),
+                     "crosscheck table")  # fmt: skip
+            cc = crosscheck.sort_values(["shear_rate_1_per_s"])
+            states = sorted(cc["state"].unique()) if "state" in cc.columns else [None]
+            for j, state in enumerate(states):
+                grp = cc if state is None else cc[cc["state"] == state]
+                tag = "" if state is None else f" ({state})"
+                ax.errorbar(
+                    grp["shear_rate_1_per_s"], grp["eta_r_yade"] * fluid_viscosity_pa_s,
+                    yerr=grp["eta_r_yade_err"] * fluid_viscosity_pa_s, fmt="^D"[j % 2],
+                    color="C2", label=f"YADE, matched laws{tag}",
+                )  # fmt: skip
+                if "eta_r_lammps_matched" in grp.columns:
+                    ax.errorbar(
+                        grp["shear_rate_1_per_s"],
+                        grp["eta_r_lammps_matched"] * fluid_viscosity_pa_s,
+                        yerr=grp.get("eta_r_lammps_matched_err", 0.0) * fluid_viscosity_pa_s,
+                        fmt="^D"[j % 2], mfc="none", color="C4",
+                        label=f"LAMMPS, matched laws{tag}",
+                    )  # fmt: skip
+            rates.append(_positive(cc["shear_rate_1_per_s"]))
+        if reference is not None and len(reference):
+            ref = reference.rename(
+                columns={
+                    "gd": "shear_rate_1_per_s",
+                    "eta": "viscosity_pa_s",
+                    "eta_err": "viscosity_err_pa_s",
+                }  # fmt: skip
+            )
+            _require(ref, ("shear_rate_1_per_s", "viscosity_pa_s"), reference_label)
+            yerr = ref["viscosity_err_pa_s"] if "viscosity_err_pa_s" in ref.columns else None
+            label = reference_label
+            if "source" in ref.columns and ref["source"].nunique() == 1:
+                label = f"{reference_label}: {ref['source'].iloc[0]}"
+            ax.errorbar(ref["shear_rate_1_per_s"], ref["viscosity_pa_s"], yerr=yerr, fmt="x",
+                        color="k", label=label)  # fmt: skip
+            rates.append(_positive(ref["shear_rate_1_per_s"]))
+
+        allrates = np.concatenate(rates) if rates else np.array([1.0, 1000.0])
+        lo, hi = allrates.min() / 2.0, allrates.max() * 2.0
+        gd = np.geomspace(lo, hi, 200)
+        context = {}
+        if law is not None:
+            context = {k: law[k] for k in ("phi", "fluid_viscosity_pa_s", "branch") if k in law}
+        if models is not None and len(models):
+            import json
+
+            _require(models, ("model", "converged", "parameters_json"), "fit models table")
+            for k, (_, m) in enumerate(models.sort_values("model").iterrows()):
+                if not bool(m["converged"]):
+                    continue
+                selected = bool(m.get("selected", False))
+                try:
+                    f = law_from_dict(
+                        {"model": m["model"], "parameters": json.loads(m["parameters_json"]),
+                         **context}, extrapolation="extrapolate",
+                    )  # fmt: skip
+                    with np.errstate(all="ignore"):
+                        import warnings
+
+                        with warnings.catch_warnings():
+                            warnings.simplefilter("ignore")
+                            eta = np.asarray(f(gd), dtype=float)
+                except (ValueError, KeyError):
+                    continue
+                ax.plot(
+                    gd, np.where(eta > 0, eta, np.nan),
+                    ls="-" if selected else "--", lw=1.8 if selected else 0.9,
+                    color="k" if selected else f"C{(k + 3) % 7}",
+                    label=f"fit: {m['model']}" + (" (selected)" if selected else ""),
+                )  # fmt: skip
+        if law is not None and law.get("shear_rate_range_1_per_s"):
+            r0, r1 = law["shear_rate_range_1_per_s"]
+            ax.axvspan(r0, r1, color="0.92", zorder=0, lw=0, label="fitted range")
+        q = quadratic(gd, original["c0"], original["c1"], original["c2"])
+        ax.plot(gd, np.where(q > 0, q, np.nan), ":", color="0.3", lw=1.5,
+                label="original study: 1.992 - 0.0015 gd + 4e-5 gd$^2$")  # fmt: skip
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlim(lo, hi)
+        ax.set_xlabel(r"shear rate $\dot\gamma$ (1/s)")
+        ax.set_ylabel(r"viscosity $\eta$ (Pa s)")
+        ax.set_title("Viscosity of the suspension vs shear rate")
+        ax.legend(loc="best", ncol=1, framealpha=0.85)
+        fig.tight_layout()
+    return fig
+
+
+# ---- 2. particle configuration --------------------------------------------------------------
+PARTICLE_COLUMNS = ("id", "type", "radius", "x", "y", "z")
+
+
+def read_lammps_dump(path: str | os.PathLike[str]) -> list[tuple[int, pd.DataFrame]]:
+    """Every frame of a LAMMPS text dump (``dump custom`` or ``dump local``): (step, table).
+
+    The box bounds of each frame are stored in ``table.attrs["box"]`` (the raw lines).
+    """
+    frames: list[tuple[int, pd.DataFrame]] = []
+    lines = Path(path).read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        if not lines[i].startswith("ITEM: TIMESTEP"):
+            i += 1
+            continue
+        step = int(lines[i + 1].split()[0])
+        i += 2
+        box: list[str] = []
+        count = 0
+        while i < len(lines) and not lines[i].startswith(("ITEM: ATOMS", "ITEM: ENTRIES")):
+            if lines[i].startswith("ITEM: NUMBER OF"):
+                count = int(lines[i + 1])
+                i += 2
+                continue
+            if lines[i].startswith("ITEM: BOX BOUNDS"):
+                box = lines[i : i + 4]
+                i += 4
+                continue
+            i += 1
+        header = lines[i].split()[2:]
+        rows = [ln.split() for ln in lines[i + 1 : i + 1 + count]]
+        table = pd.DataFrame(rows, columns=header).apply(pd.to_numeric)
+        table.attrs["box"] = box
+        frames.append((step, table))
+        i += 1 + count
+    return frames
+
+
+def contact_force_per_particle(
+    particles: pd.DataFrame, pairs: pd.DataFrame, *, contact_tolerance: float = 0.0
+) -> np.ndarray:
+    """Sum over each particle's contacts of the pair force magnitude (same order as ``particles``).
+
+    ``pairs`` has the columns ``id1, id2, dist, force`` (``dump local`` of ``property/local
+    patom1 patom2`` and ``pair/local dist force``); a pair is a contact when
+    dist <= r_1 + r_2 + contact_tolerance.
+    """
+    _require(particles, ("id", "radius"), "particles")
+    _require(pairs, ("id1", "id2", "dist", "force"), "pairs")
+    index = pd.Series(np.arange(len(particles)), index=particles["id"].to_numpy())
+    radius = particles["radius"].to_numpy(float)
+    i1 = index.reindex(pairs["id1"].to_numpy()).to_numpy()
+    i2 = index.reindex(pairs["id2"].to_numpy()).to_numpy()
+    ok = ~(np.isnan(i1) | np.isnan(i2))
+    i1, i2 = i1[ok].astype(int), i2[ok].astype(int)
+    dist = pairs["dist"].to_numpy(float)[ok]
+    force = np.abs(pairs["force"].to_numpy(float)[ok])
+    contact = dist <= radius[i1] + radius[i2] + contact_tolerance
+    total = np.zeros(len(particles))
+    np.add.at(total, i1[contact], force[contact])
+    np.add.at(total, i2[contact], force[contact])
+    return total
+
+
+def particles_figure(
+    frames: Sequence[tuple[str, pd.DataFrame, np.ndarray]],
+    *,
+    slab_half_width: float = 1.5,
+    force_label: str = "sum of contact forces on the particle (reduced units, F$_0$)",
+    suptitle: str | None = None,
+) -> Figure:
+    """Particle configurations (a slab |z - z_mid| < w, in the x-y shear plane) coloured by force.
+
+    ``frames``: (title, particles with ``x, y, z, radius``, per-particle force) per panel; all
+    panels share one logarithmic colour scale; particles without a contact are light grey;
+    circles are drawn at their radius where they cut the mid-plane, so positions and sizes are
+    to scale.
+    """
+    from matplotlib.collections import PatchCollection
+    from matplotlib.colors import LogNorm
+    from matplotlib.patches import Circle
+
+    forces = np.concatenate([np.asarray(f, float) for _, _, f in frames]) if frames else []
+    pos = _positive(forces)
+    vmin, vmax = (pos.min(), pos.max()) if pos.size else (1e-3, 1.0)
+    if vmax <= vmin:
+        vmax = vmin * 10.0
+    norm = LogNorm(vmin=max(vmin, vmax * 1e-4), vmax=vmax)
+    cmap = plt.get_cmap("viridis").with_extremes(bad="0.85")
+    with style():
+        fig, axes = plt.subplots(1, len(frames), figsize=(3.4 * len(frames) + 0.8, 3.6),
+                                 squeeze=False, constrained_layout=True)  # fmt: skip
+        collection = None
+        for ax, (title, parts, force) in zip(axes[0], frames, strict=True):
+            _require(parts, ("x", "y", "z", "radius"), title)
+            z = parts["z"].to_numpy(float)
+            zmid = 0.5 * (z.min() + z.max())
+            dz = z - zmid
+            keep = np.abs(dz) < np.minimum(slab_half_width, parts["radius"].to_numpy(float))
+            sub = parts[keep]
+            r_cut = np.sqrt(np.maximum(sub["radius"].to_numpy(float) ** 2 - dz[keep] ** 2, 0))
+            f = np.asarray(force, float)[keep]
+            f = np.where(f > 0, np.maximum(f, norm.vmin), np.nan)  # no contact: grey
+            circles = [Circle((x, y), r) for x, y, r in zip(sub["x"], sub["y"], r_cut, strict=True)]
+            collection = PatchCollection(circles, cmap=cmap, norm=norm, edgecolor="0.2",
+                                         linewidth=0.3)  # fmt: skip
+            collection.set_array(f)
+            ax.add_collection(collection)
+            ax.set_xlim(parts["x"].min() - 1.5, parts["x"].max() + 1.5)
+            ax.set_ylim(parts["y"].min() - 1.5, parts["y"].max() + 1.5)
+            ax.set_aspect("equal")
+            ax.grid(False)
+            ax.set_xlabel("x / a (flow)")
+            ax.set_ylabel("y / a (gradient)")
+            ax.set_title(title)
+        if collection is not None:
+            fig.colorbar(collection, ax=axes[0].tolist(), label=force_label, shrink=0.9)
+        if suptitle:
+            fig.suptitle(suptitle)
+    return fig
+
+
+# ---- 3. plate response per input power --------------------------------------------------------
+RESPONSE_COLUMNS = ("frequency_hz", "response_per_power_m_per_w", "dissipated_fraction")
+
+
+def scale_linear_response(table: pd.DataFrame, ratio: float) -> pd.DataFrame:
+    """A linear plate's response table at ``ratio`` times its load: |u_z| x r, P_in x r^2,
+    |u_z|/P_in / r, dissipated power x r^2 (the dissipated fraction is unchanged)."""
+    out = table.copy()
+    for col in out.columns:
+        if col in ("uz_top_abs_m", "load_amplitude_n_per_m"):
+            out[col] = out[col] * ratio
+        elif col == "input_power_w_per_m" or col.startswith("dissipated_power_"):
+            out[col] = out[col] * ratio**2
+        elif col == "response_per_power_m_per_w":
+            out[col] = out[col] / ratio
+    return out
+
+
+def plate_response_figure(loads: Mapping[str, Mapping[str, pd.DataFrame]]) -> Figure:
+    """|u_z| / P_in vs frequency and the fraction of P_in dissipated in the interfaces.
+
+    ``loads``: load label (e.g. "unit load 1 N/m") -> {case label -> rmm response table with
+    ``frequency_hz``, ``response_per_power_m_per_w``, ``dissipated_fraction``}; one column of
+    panels per load (the original study's Figure 9: bonded vs STF vs Newtonian film).
+    A case label keeps its colour in every column.
+    """
+    styles = ["-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (1, 1))]
+    labels: list[str] = []
+    for cases in loads.values():
+        labels += [c for c in cases if c not in labels]
+    with style():
+        ncol = max(len(loads), 1)
+        fig, axes = plt.subplots(2, ncol, figsize=(3.6 * ncol + 0.6, 5.8), sharex=True,
+                                 sharey="row", squeeze=False)  # fmt: skip
+        for j, (load, cases) in enumerate(loads.items()):
+            a1, a2 = axes[0, j], axes[1, j]
+            for label, df in cases.items():
+                _require(df, RESPONSE_COLUMNS, f"rmm table {label}")
+                df = df.sort_values("frequency_hz")
+                k = labels.index(label)
+                ls = styles[k % len(styles)]
+                a1.plot(df["frequency_hz"], df["response_per_power_m_per_w"], ls=ls,
+                        color=f"C{k % 7}", label=label)  # fmt: skip
+                frac = df["dissipated_fraction"].to_numpy(float)
+                a2.plot(df["frequency_hz"], np.where(frac > 0, frac, np.nan), ls=ls,
+                        color=f"C{k % 7}", label=label)  # fmt: skip
+            a1.set_xscale("log")
+            a1.set_yscale("log")
+            a1.set_title(load)
+            a2.set_yscale("log")
+            a2.set_xlabel("frequency (Hz)")
+            a1.legend(loc="best")
+        axes[0, 0].set_ylabel("$|u_z|$ (top, x = 0) / input power\n(m per W/m)")
+        axes[1, 0].set_ylabel("fraction of input power\ndissipated in the interfaces")
+        fig.tight_layout()
+    return fig
+
+
+# ---- 4. blast --------------------------------------------------------------------------------
+def blast_figure(
+    cases: Mapping[str, tuple[pd.DataFrame, Mapping[str, Any]]],
+    *,
+    time_col: str = "time_s",
+    displacement_col: str = "uz_top_m",
+    pressure_col: str = "pressure_pa",
+    absorbed_col: str = "absorbed_energy_j_per_m",
+    input_col: str = "input_energy_j_per_m",
+) -> Figure:
+    """Blast response: the pulse, the top-face displacement, and the energy absorbed.
+
+    ``cases``: label -> (blast time-series table with ``time_s``, ``pressure_pa``, ``uz_top_m``
+    and optionally cumulative ``absorbed_energy_j_per_m`` / ``input_energy_j_per_m``; the case's
+    summary dict with ``absorbed_energy_total_j_per_m``, ``input_energy_j_per_m`` and
+    ``absorbed_fraction``). With cumulative columns the energy panel is a time series;
+    otherwise it shows each case's total absorbed energy and fraction of the input.
+    """
+    with style():
+        fig, (ax_p, ax_u, ax_e) = plt.subplots(3, 1, figsize=(5.6, 7.0))
+        have_series = all(absorbed_col in df.columns for df, _ in cases.values())
+        for k, (label, (df, _summary)) in enumerate(cases.items()):
+            _require(df, (time_col, displacement_col), f"blast table {label}")
+            t_ms = df[time_col].to_numpy(float) * 1e3
+            if k == 0 and pressure_col in df.columns:
+                ax_p.plot(t_ms, df[pressure_col] / 1e3, color="0.2")
+            ax_u.plot(t_ms, df[displacement_col] * 1e3, color=f"C{k % 7}", label=label)
+            if have_series:
+                ax_e.plot(t_ms, df[absorbed_col], color=f"C{k % 7}", label=f"absorbed: {label}")
+                if input_col in df.columns:
+                    ax_e.plot(t_ms, df[input_col], ":", color=f"C{k % 7}", label=f"input: {label}")
+        ax_p.set_ylabel("pressure (kPa)")
+        ax_p.set_xlabel("time (ms)")
+        ax_p.set_title("Blast pulse and the plate's response")
+        ax_u.set_ylabel("$u_z$ top at x = 0 (mm)")
+        ax_u.set_xlabel("time (ms)")
+        ax_u.legend(loc="best")
+        ax_u.sharex(ax_p)
+        if have_series:
+            ax_e.set_ylabel("energy (J/m)")
+            ax_e.set_xlabel("time (ms)")
+            ax_e.sharex(ax_p)
+            ax_e.legend(loc="best")
+        else:
+            names = list(cases)
+            absorbed = [float(s["absorbed_energy_total_j_per_m"]) for _, s in cases.values()]
+            frac = [float(s.get("absorbed_fraction", np.nan)) for _, s in cases.values()]
+            x = np.arange(len(names))
+            bars = ax_e.bar(x, absorbed, color=[f"C{k % 7}" for k in range(len(names))])
+            for b, f in zip(bars, frac, strict=True):
+                if np.isfinite(f):
+                    top = (b.get_x() + b.get_width() / 2, b.get_height())
+                    ax_e.annotate(f"{100 * f:.3g} % of input", top, ha="center", va="bottom",
+                                  fontsize=7)  # fmt: skip
+            ax_e.set_xticks(x, names)
+            ax_e.set_ylabel("energy absorbed by\nthe interfaces (J/m)")
+            if min(absorbed, default=0) > 0:
+                ax_e.set_yscale("log")
+            ax_e.set_title("over the whole record")
+        fig.tight_layout()
+    return fig
+
+
+# ---- 5. time series with averaging window ------------------------------------------------------
+def timeseries_figure(
+    panels: Sequence[tuple[str, str, Sequence[tuple[str, pd.DataFrame, tuple[float, float]]]]],
+    *,
+    x_col: str = "strain",
+    x_label: str = "strain",
+    logy: bool = False,
+) -> Figure:
+    """Time series with the averaging window shaded, one panel per quantity.
+
+    ``panels``: (y column, y label, [(run label, series table, (start, end) of the averaging
+    window in ``x_col`` units[, (mean, standard error) as reported by the run]), ...]) per panel.
+    The dashed line is the reported mean (with its error band) or, without it, the mean of the
+    samples inside the window. With ``logy`` the y axes are logarithmic
+    (runs over decades of shear rate) and non-positive samples are not drawn.
+    """
+    with style():
+        fig, axes = plt.subplots(len(panels), 1, figsize=(5.6, 2.6 * len(panels)), squeeze=False)
+        for ax, (ycol, ylabel, runs) in zip(axes[:, 0], panels, strict=True):
+            shaded: set[tuple[float, float]] = set()
+            for k, run in enumerate(runs):
+                label, df, (w0, w1) = run[:3]
+                _require(df, (x_col, ycol), f"series {label}")
+                y = df[ycol].to_numpy(float)
+                if logy:
+                    y = np.where(y > 0, y, np.nan)
+                ax.plot(df[x_col], y, color=f"C{k % 7}", lw=0.8, label=label)
+                if len(run) > 3 and run[3] is not None:
+                    mean, err = run[3]
+                    ax.hlines(mean, w0, w1, colors=f"C{k % 7}", linestyles="--", lw=1.0)
+                    if err and np.isfinite(err):
+                        ax.fill_between([w0, w1], mean - err, mean + err, color=f"C{k % 7}",
+                                        alpha=0.25, lw=0)  # fmt: skip
+                else:
+                    inside = (df[x_col] >= w0) & (df[x_col] <= w1)
+                    if inside.any():
+                        mean = float(df.loc[inside, ycol].mean())
+                        ax.hlines(mean, w0, w1, colors=f"C{k % 7}", linestyles="--", lw=1.0)
+                if (w0, w1) not in shaded:  # one grey band per distinct window
+                    ax.axvspan(w0, w1, color="0.5", alpha=0.12, lw=0)
+                    shaded.add((w0, w1))
+            if logy:
+                ax.set_yscale("log")
+            ax.set_ylabel(ylabel)
+            ax.set_xlabel(x_label)
+            ax.legend(loc="best", ncol=2)
+        axes[0, 0].set_title("Time series; shaded: averaging window, dashed: the mean over it")
+        fig.tight_layout()
+    return fig
+
+
+# ---- 6. dispersion (RMM validation) -----------------------------------------------------------
+def dispersion_figure(
+    table: pd.DataFrame,
+    *,
+    frequency_col: str = "frequency_hz",
+    wavenumber_col: str = "wavenumber_rad_per_m",
+    exact_source: str = "rayleigh_lamb",
+) -> Figure:
+    """Dispersion: roots of the RMM determinant vs the Rayleigh-Lamb roots of the whole plate.
+
+    ``table``: one row per root with ``case`` (bonded, slip, ...), ``source`` (``rayleigh_lamb``
+    or the determinant scan), ``family`` (symmetric/antisymmetric for Rayleigh-Lamb),
+    frequency and wavenumber. Rayleigh-Lamb roots: large open markers; determinant roots: dots
+    per case (the bonded stack must sit on the Rayleigh-Lamb roots of one plate of the same
+    total thickness).
+    """
+    _require(table, (frequency_col, wavenumber_col, "source"), "dispersion table")
+    with style():
+        fig, ax = plt.subplots(figsize=(5.2, 4.2))
+        exact = table[table["source"] == exact_source]
+        fam_col = "family" if "family" in exact.columns else None
+        groups = list(exact.groupby(fam_col, sort=True)) if fam_col else [("", exact)]
+        for (fam, grp), marker in zip(groups, ["o", "s", "D", "^"], strict=False):
+            ax.plot(grp[frequency_col] / 1e3, grp[wavenumber_col], marker, mfc="none", ms=7,
+                    color="0.35", ls="none",
+                    label=f"Rayleigh-Lamb {fam}".strip())  # fmt: skip
+        scan = table[table["source"] != exact_source]
+        keys = ["case", "source"] if "case" in scan.columns else ["source"]
+        for k, (key, grp) in enumerate(scan.groupby(keys, sort=True)):
+            key = key if isinstance(key, tuple) else (key,)
+            label = ", ".join(str(v).replace("_", " ") for v in key)
+            ax.plot(grp[frequency_col] / 1e3, grp[wavenumber_col], ".", ms=5,
+                    color=f"C{k % 7}", ls="none", label=label)  # fmt: skip
+        ax.set_xlabel("frequency (kHz)")
+        ax.set_ylabel("wavenumber k (rad/m)")
+        ax.set_yscale("log")
+        ax.set_title("RMM validation: free waves of the plate")
+        ax.legend(loc="best")
+        fig.tight_layout()
+    return fig
