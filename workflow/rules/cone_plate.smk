@@ -1,1 +1,91 @@
-# Rules of the cone_plate stage.
+# Rules of the cone_plate stage: the scaled cone-plate cell (stf.cone_plate, stf.cone_plate_run).
+# One fill job, one LAMMPS job per shear rate, the table results/micro/cone_plate/viscosity.csv
+# (the periodic table's columns plus torque, Omega and geometry) and the comparison with the
+# periodic cell, results/micro/cone_plate/consistency.csv.
+from stf.cone_plate_run import cell_spec as cone_cell_spec
+from stf.cone_plate_run import run_spec as cone_run_spec
+from stf.periodic import rate_label as cone_rate_label
+
+CONE = config["cone_plate"]
+CONE_RATES = [cone_rate_label(r) for r in CONE["shear_rates_1_per_s"]]
+CONE_RUN = "results/micro/cone_plate/runs/{state}/gd{rate}"
+CONE_CODE = [
+    str(ROOT / "workflow" / "stf" / f"{m}.py")
+    for m in ("cone_plate", "cone_plate_run", "periodic", "units", "analysis")
+]
+
+
+rule cone_plate_build:
+    # Wall spheres + suspension at the target phi of the gap (insertion and growth).
+    input:
+        packing=rules.make_packing.output.summary,
+        template=LMP_INPUTS / "cone_plate_fill.in",
+        code=CONE_CODE,
+    output:
+        data="results/micro/cone_plate/cell.data",
+        summary="results/micro/cone_plate/cell.json",
+    params:
+        spec=cone_cell_spec(config),
+    threads: 1
+    log:
+        "logs/cone_plate/build.log",
+    benchmark:
+        "benchmarks/cone_plate/build.tsv"
+    script:
+        "../scripts/cone_plate_build.py"
+
+
+rule cone_plate_shear:
+    input:
+        data=rules.cone_plate_build.output.data,
+        cell=rules.cone_plate_build.output.summary,
+        plugin=PLUGIN_SO,
+        template=LMP_INPUTS / "cone_plate.in",
+        forcefield=LMP_INPUTS / "forcefield.in",
+        code=CONE_CODE,
+    output:
+        summary=CONE_RUN + "/summary.json",
+        series=CONE_RUN + "/series.csv",
+        particles=CONE_RUN + "/particles.dump",
+        final_particles=CONE_RUN + "/final_particles.dump",
+    wildcard_constraints:
+        state=r"[A-Za-z][A-Za-z0-9_-]*",
+        rate=r"[0-9.e+-]+",
+    params:
+        spec=lambda w: cone_run_spec(config, float(w.rate)),
+    resources:
+        tasks=CONE["mpi_tasks"],
+    threads: CONE["mpi_tasks"]
+    log:
+        "logs/cone_plate/{state}_gd{rate}.log",
+    benchmark:
+        "benchmarks/cone_plate/{state}_gd{rate}.tsv"
+    script:
+        "../scripts/cone_plate_shear.py"
+
+
+rule cone_plate_table:
+    input:
+        summaries=expand(CONE_RUN + "/summary.json", state=[CONE["state"]], rate=CONE_RATES),
+    output:
+        table="results/micro/cone_plate/viscosity.csv",
+    log:
+        "logs/cone_plate/table.log",
+    script:
+        "../scripts/cone_plate_table.py"
+
+
+rule cone_plate_consistency:
+    input:
+        cone=rules.cone_plate_table.output.table,
+        periodic="results/micro/periodic/viscosity.csv",
+    output:
+        table="results/micro/cone_plate/consistency.csv",
+    log:
+        "logs/cone_plate/consistency.log",
+    script:
+        "../scripts/cone_plate_consistency.py"
+
+
+FINAL_TARGETS.extend(rules.cone_plate_table.output)
+FINAL_TARGETS.extend(rules.cone_plate_consistency.output)

@@ -1,0 +1,78 @@
+"""Benchmark of the cone-plate cell at the default size: atom-steps per second per rate.
+
+Run on a quiet machine from the repository root (it fills the default cell, then shears it at
+each configured cone-plate rate for a short strain):
+
+    .venv/bin/python tests/benchmarks/bench_cone_plate.py [--strain 0.2] [--config config.yaml]
+
+Prints one row per rate: atoms (suspension + walls), steps, wall time, atom-steps/s, and the
+machine load (os.getloadavg) so that numbers measured on a busy machine can be judged.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from stf import cone_plate_run as cr
+from stf.config import check_config
+from stf.plugin_build import build_plugin
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--config", default=str(ROOT / "config.yaml"))
+    parser.add_argument("--strain", type=float, default=0.2)
+    parser.add_argument("--nprocs", type=int, default=1)
+    args = parser.parse_args()
+    with open(args.config) as fh:
+        config = check_config(yaml.safe_load(fh), ROOT / "workflow/schemas/config.schema.yaml")
+    work = Path(tempfile.mkdtemp(prefix="bench_cone_plate_"))
+    plugin = ROOT / "results" / "plugin" / "lubricate_stf_plugin.so"
+    if not plugin.is_file():
+        plugin = work / "lubricate_stf_plugin.so"
+        build_plugin(plugin, work / "build", log_file=work / "build.log")
+    packing = ROOT / "results" / "packing" / "packing.json"
+    t0 = time.perf_counter()
+    cell = cr.build_cell(
+        cr.cell_spec(config), packing, work / "cell.data", work / "cell.json", work / "fill.log"
+    )
+    fill = time.perf_counter() - t0
+    atoms = cell["n_suspension"] + cell["n_plate"] + cell["n_cone"]
+    print(
+        f"# fill: {cell['n_suspension']} suspension + {cell['n_plate'] + cell['n_cone']} wall "
+        f"spheres, phi_core {cell['solid_fraction_core']:.4f}, "
+        f"gap {cell['solid_fraction_gap']:.4f}, {fill:.1f} s; load {os.getloadavg()}"
+    )
+    print(f"{'rate_1_per_s':>12} {'atoms':>6} {'steps':>7} {'wall_s':>8} {'atom_steps_per_s':>16}")
+    for rate in config["cone_plate"]["shear_rates_1_per_s"]:
+        spec = cr.run_spec(config, rate)
+        spec["run"].update(
+            strain=args.strain, transient_strain=0.0, min_steady_strain=0.5 * args.strain
+        )
+        spec["numerics"]["max_overlap_bound"] = 1.0  # a benchmark measures speed only
+        row = cr.run_cone_plate(
+            spec,
+            work / "cell.data",
+            work / "cell.json",
+            work / f"gd{rate:g}",
+            plugin,
+            nprocs=args.nprocs,
+            log_file=work / f"gd{rate:g}.log",
+        )
+        print(
+            f"{rate:12g} {atoms:6d} {row['n_steps']:7d} {row['wall_time_s']:8.1f} "
+            f"{row['atom_steps_per_s']:16.4g}"
+        )
+    print(f"# load after: {os.getloadavg()}; files in {work}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,197 @@
+"""Cone-plate cell in LAMMPS: torque bookkeeping, cone kinematics, rim, a tiny end-to-end run."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from stf import cone_plate as cp
+from stf import cone_plate_run as cr
+from stf.config import check_config
+from stf.lammps_run import run_lammps
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def tiny_config() -> dict:
+    with open(ROOT / "tests" / "config" / "tiny.yaml") as fh:
+        raw = yaml.safe_load(fh)
+    return check_config(raw, ROOT / "workflow" / "schemas" / "config.schema.yaml")
+
+
+def _walls_only(cell: cp.ConePlateCell, path: Path) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(11)
+    plate, cone = cp.plate_particles(cell, rng), cp.cone_particles(cell, rng)
+    pos = np.vstack([plate, cone])
+    typ = np.r_[np.full(len(plate), cp.TYPE_PLATE), np.full(len(cone), cp.TYPE_CONE)]
+    filled = cp.FilledCell(cell, pos, np.full(len(pos), cell.wall_radius), typ, 0.0, 1.0, 1.0)
+    cp.write_data(path, filled)
+    return plate, cone
+
+
+def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path):
+    """No suspension; a known tangential force F on every cone sphere plus a rotational drag
+    gamma on its spin: the cone's torque about the axis must be F sum(r_i) - N gamma Omega
+    (forces and per-atom torques), the plate's zero, and the cone must turn rigidly."""
+    spec = cr.run_spec(tiny_config, 100.0)
+    spec["interactions"]["lubrication"] = False
+    cell = cr.cell_from_config(spec["cell"])
+    plate, cone = _walls_only(cell, tmp_path / "walls.data")
+    nm_steps = cr.periodic.numerics_for(spec).steps_per_strain
+    spec["run"]["strain"] = 400.0 / nm_steps
+    spec["run"]["samples_per_strain"] = int(8 * nm_steps / 400.0) + 1
+    force, gamma = 2.5, 0.7
+    variables, nm, n_steps = cr.template_variables(spec, tmp_path / "walls.data", tmp_path)
+    extra = tmp_path / "load.in"
+    extra.write_text(
+        "variable bk_r atom sqrt(x*x+y*y)+1.0e-300\n"
+        f"variable bk_fx atom -{force}*y/v_bk_r\n"
+        f"variable bk_fy atom {force}*x/v_bk_r\n"
+        "fix bk_load cone addforce v_bk_fx v_bk_fy 0.0\n"
+        f"fix bk_spin cone viscous/sphere {gamma}\n"
+        f"dump bk_flow all custom {n_steps} {tmp_path / 'flow.dump'} id type x y z vx vy "
+        "v_ff_ux v_ff_uy\n"
+    )
+    variables.update({"use_extra": 1, "extra": str(extra)})
+    run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables)
+    series = np.loadtxt(tmp_path / "series.txt", comments="#", ndmin=2)
+    assert len(series) >= 5
+    omega = variables["omega"]
+    r = np.hypot(cone[:, 0], cone[:, 1])
+    expected = force * r[r > 1e-9].sum() - gamma * omega * len(cone)
+    # columns: step strain angle tcone tplate tdrag ke rmax
+    assert series[:, 3] == pytest.approx(np.full(len(series), expected), rel=1e-9)
+    assert np.all(series[:, 4] == 0.0)
+    assert np.all(series[:, 5] == 0.0)
+    # the torque term of the per-atom torques alone is sizeable: forces alone would miss it
+    assert gamma * omega * len(cone) > 1e-3 * abs(expected)
+
+    final = cr.read_dump_atoms(tmp_path / "final_particles.dump")[-1][1].sort_values("id")
+    c = final[final["type"] == cp.TYPE_CONE]
+    p = final[final["type"] == cp.TYPE_PLATE]
+    # every cone sphere moves at Omega x r and spins at Omega about z
+    assert c["vx"].to_numpy() == pytest.approx(-omega * c["y"].to_numpy(), abs=1e-9)
+    assert c["vy"].to_numpy() == pytest.approx(omega * c["x"].to_numpy(), abs=1e-9)
+    assert np.allclose(c["vz"], 0.0)
+    assert c["omegaz"].to_numpy() == pytest.approx(np.full(len(c), omega), rel=1e-9)
+    # ... and has turned rigidly by Omega t about the axis, at unchanged r and z
+    theta = omega * n_steps * variables["dt"]
+    rot = np.array([[math.cos(theta), -math.sin(theta)], [math.sin(theta), math.cos(theta)]])
+    assert c[["x", "y"]].to_numpy() == pytest.approx(cone[:, :2] @ rot.T, abs=1e-8)
+    assert c["z"].to_numpy() == pytest.approx(cone[:, 2], abs=1e-9)
+    # the drag's imposed flow equals the wall velocity at both walls' sphere centres
+    flow = cr.read_dump_atoms(tmp_path / "flow.dump")[-1][1]
+    walls = flow[flow["type"] >= cp.TYPE_PLATE]
+    assert walls["v_ff_ux"].to_numpy() == pytest.approx(walls["vx"].to_numpy(), abs=1e-9)
+    assert walls["v_ff_uy"].to_numpy() == pytest.approx(walls["vy"].to_numpy(), abs=1e-9)
+    assert np.abs(walls[walls["type"] == cp.TYPE_CONE]["vx"]).max() > 0.1 * omega
+    # the plate rests
+    assert np.allclose(p[["vx", "vy", "vz"]].to_numpy(), 0.0)
+    assert p[["x", "y", "z"]].to_numpy() == pytest.approx(plate, abs=1e-9)
+
+
+@pytest.fixture(scope="module")
+def tiny_cell(tiny_config, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("cone_cell")
+    pack = folder / "packing.json"
+    pack.write_text(json.dumps({"radius_large": 1.4, "n_large": 134, "n_particles": 500}))
+    spec = cr.cell_spec(tiny_config)
+    summary = cr.build_cell(
+        spec, pack, folder / "cell.data", folder / "cell.json", folder / "fill.log"
+    )
+    return folder, summary
+
+
+def test_fill_of_the_tiny_cell(tiny_cell, tiny_config):
+    """The core of the gap is at the target phi (within the tolerance); the gap average is
+    lower (the depleted first layer at each wall); no overlap; the packing's species mix."""
+    folder, summary = tiny_cell
+    cone = tiny_config["cone_plate"]
+    assert summary["solid_fraction_core"] == pytest.approx(
+        cone["solid_fraction"], abs=cone["fill_tolerance"]
+    )
+    assert summary["solid_fraction_gap"] < summary["solid_fraction_core"]
+    assert summary["max_overlap"] < tiny_config["packing"]["max_overlap"]
+    assert summary["n_suspension"] > 100
+    assert 0.2 < summary["n_large"] / summary["n_suspension"] < 0.35
+    from stf.packing import read_sphere_data
+
+    data = read_sphere_data(folder / "cell.data")
+    cell = cr.cell_from_config(cr.cell_spec(tiny_config)["cell"])
+    assert cr.containment(data.positions, data.radii, data.types, cell, tol=1e-6) is None
+
+
+@pytest.mark.parametrize("rate", [10.0, 1000.0])
+def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
+    """Finite torque series, driving torque > 0, plate reaction balancing it, every sphere
+    inside the rim and between the walls in every frame, and a complete table row."""
+    folder, summary = tiny_cell
+    spec = cr.run_spec(tiny_config, rate)
+    spec["run"]["dump_interval_strain"] = 0.05
+    out = tmp_path / "run"
+    row = cr.run_cone_plate(
+        spec, folder / "cell.data", folder / "cell.json", out, plugin_so, log_file=tmp_path / "log"
+    )
+    series = pd.read_csv(out / "series.csv")
+    assert list(series.columns) == cr.SERIES_COLUMNS
+    assert np.all(np.isfinite(series.to_numpy()))
+    # the suspension resists the cone: driving torque (-T_cone) > 0, plate dragged along (> 0)
+    steady = series[series["strain"] >= row["strain_start"]]
+    assert steady["torque_reduced"].mean() > 0
+    assert steady["plate_torque_reduced"].mean() > 0
+    # angular momentum balance of the suspension, on average: torque from the cone (+drive)
+    # + from the plate (-T_plate) + from the fluid (drag) = 0
+    imbalance = (
+        steady["torque_reduced"] - steady["plate_torque_reduced"] + steady["drag_torque_reduced"]
+    ).mean()
+    assert abs(imbalance) < 0.05 * steady["torque_reduced"].mean()
+    assert row["torque_n_m"] > 0 and row["rheometer_torque_n_m"] > row["torque_n_m"]
+    assert row["viscosity_pa_s"] > tiny_config["suspension"]["fluid_viscosity_pa_s"]
+    assert row["geometry"] == "cone_plate" and row["shear_rate_1_per_s"] == rate
+    table = cr.combine_rows([out / "summary.json"])
+    assert list(table.columns) == cr.ROW_COLUMNS and len(table) == 1
+    assert np.isfinite(table.select_dtypes("number").to_numpy(dtype=float)).all()
+    # rim condition: in every dumped frame every suspension sphere is inside the cell
+    cell = cr.cell_from_config(spec["cell"])
+    frames = cr.read_dump_atoms(out / "particles.dump")
+    assert len(frames) >= 5
+    n_atoms = summary["n_suspension"] + summary["n_plate"] + summary["n_cone"]
+    for _step, atoms in frames:
+        assert len(atoms) == n_atoms
+        where = cr.containment(
+            atoms[["x", "y", "z"]].to_numpy(),
+            atoms["radius"].to_numpy(),
+            atoms["type"].to_numpy().astype(int),
+            cell,
+            tol=cr.RIM_ZONE + spec["numerics"]["max_overlap_bound"],
+        )
+        assert where is None, where
+    assert (series["max_radius"] < cell.cone_radius + cr.RIM_ZONE).all()
+
+
+def test_failed_run_leaves_no_output(tiny_cell, tiny_config, plugin_so, tmp_path):
+    folder, _ = tiny_cell
+    spec = copy.deepcopy(cr.run_spec(tiny_config, 10.0))
+    spec["run"]["strain"] = 0.03
+    spec["run"]["min_steady_strain"] = 10.0  # longer than the run: must fail
+    out = tmp_path / "run"
+    with pytest.raises(ValueError, match="steady window too short"):
+        cr.run_cone_plate(
+            spec,
+            folder / "cell.data",
+            folder / "cell.json",
+            out,
+            plugin_so,
+            log_file=tmp_path / "log",
+        )
+    assert not out.exists()
+    assert not any(p.name.startswith(".tmp_") for p in tmp_path.iterdir())
+    assert (tmp_path / "log").exists()

@@ -1,0 +1,722 @@
+"""Cone-plate runs: config -> cell (fill) -> LAMMPS run -> one result row; tables.
+
+Public interface (used by workflow/scripts/cone_plate_*.py):
+
+* :func:`cell_from_config` / :func:`run_spec`: the cell and everything one run depends on
+  (the interactions and numerics of the periodic state named by ``cone_plate.state``, so the
+  two geometries share one force field and one numerical scaling);
+* :func:`build_cell`: fill the cell (``lammps_inputs/cone_plate_fill.in``) and check it;
+* :func:`run_cone_plate`: shear it at one rate, write ``series.csv``, ``summary.json`` and
+  the dumps, return the row (columns :data:`ROW_COLUMNS`);
+* :func:`combine_rows`, :func:`consistency_table`: the stage's two tables.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+import os
+import shutil
+import tempfile
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from stf import analysis, periodic, units
+from stf import cone_plate as cp
+from stf.lammps_run import run_lammps
+
+ROOT = Path(__file__).resolve().parents[2]
+TEMPLATE = ROOT / "lammps_inputs" / "cone_plate.in"
+FILL_TEMPLATE = ROOT / "lammps_inputs" / "cone_plate_fill.in"
+FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
+
+#: the periodic table's columns first, then the cone-plate ones
+ROW_COLUMNS = [
+    "engine",
+    "geometry",
+    "state",
+    "phi",
+    "seed",
+    "n_particles",
+    "friction_coefficient",
+    "shear_rate_1_per_s",
+    "reduced_shear_rate",
+    "shear_stress_pa",
+    "shear_stress_err_pa",
+    "viscosity_pa_s",
+    "viscosity_err_pa_s",
+    "relative_viscosity",
+    "relative_viscosity_err",
+    "reduced_stress",
+    "reduced_stress_err",
+    "stokes_number",
+    "max_overlap",
+    "strain_start",
+    "strain_end",
+    "contact_number",
+    "contact_number_err",
+    "frictional_fraction",
+    "touching_fraction",
+    "torque_n_m",
+    "torque_err_n_m",
+    "plate_torque_n_m",
+    "plate_torque_err_n_m",
+    "drag_torque_n_m",
+    "rheometer_torque_n_m",
+    "rheometer_torque_err_n_m",
+    "omega_rad_per_s",
+    "rheometer_omega_rad_per_s",
+    "cone_angle_rad",
+    "cone_radius",
+    "truncation",
+    "truncation_radius",
+    "truncation_factor",
+    "phi_core",
+    "phi_gap",
+    "n_wall_particles",
+    "kinetic_energy",
+    "stationary",
+    "timestep",
+    "n_steps",
+    "tau_int_samples",
+    "wall_time_s",
+    "atom_steps_per_s",
+]
+
+SERIES_COLUMNS = [
+    "step",
+    "strain",
+    "cone_angle_turned",
+    "torque_reduced",
+    "plate_torque_reduced",
+    "drag_torque_reduced",
+    "shear_stress_reduced",
+    "contact_number",
+    "touching_fraction",
+    "max_overlap",
+    "max_radius",
+    "kinetic_energy_total",
+    "shear_stress_pa",
+]
+
+#: width of the compliant rim zone beyond R (the backstop acts from R + RIM_ZONE), in a
+RIM_ZONE = 1.0
+
+RUN_KEYS = (
+    "strain",
+    "transient_strain",
+    "min_steady_strain",
+    "samples_per_strain",
+    "dump_interval_strain",
+)
+
+
+# ---- configuration ------------------------------------------------------------------------
+def cell_from_config(cone: Mapping[str, Any]) -> cp.ConePlateCell:
+    """The simulated cell from the ``cone_plate`` config section (lengths in a)."""
+    return cp.ConePlateCell(
+        cone_radius=float(cone["cone_radius_a"]),
+        cone_angle=float(cone["cone_angle_rad"]),
+        truncation_gap=float(cone["truncation_gap_a"]),
+        wall_radius=float(cone["wall_particle_radius_a"]),
+        wall_spacing=float(cone["wall_particle_spacing_a"]),
+    )
+
+
+def cell_spec(config: Mapping[str, Any]) -> dict[str, Any]:
+    """Everything the fill depends on (Snakemake ``params:`` of the build rule)."""
+    cone = config["cone_plate"]
+    phi = cone.get("solid_fraction")
+    return {
+        "cell": {
+            k: cone[k]
+            for k in (
+                "cone_radius_a",
+                "cone_angle_rad",
+                "truncation_gap_a",
+                "wall_particle_radius_a",
+                "wall_particle_spacing_a",
+            )
+        },
+        "solid_fraction": float(phi if phi is not None else config["suspension"]["solid_fraction"]),
+        "seed": int(cone["seed"]),
+        "insertion_scale": float(cone["insertion_scale"]),
+        "growth_stages": int(cone["growth_stages"]),
+        "max_fill_overlap": float(config["packing"]["max_overlap"]),
+        "reference": cone["solid_fraction_reference"],
+        "fill_iterations": int(cone["fill_iterations"]),
+        "fill_tolerance": float(cone["fill_tolerance"]),
+    }
+
+
+def run_spec(config: Mapping[str, Any], shear_rate_1_per_s: float) -> dict[str, Any]:
+    """One cone-plate run: the periodic state's physics, the cone-plate's run settings."""
+    cone = config["cone_plate"]
+    spec = periodic.run_spec(config, cone["state"], shear_rate_1_per_s, seed=int(cone["seed"]))
+    spec["run"] = {k: cone[k] for k in RUN_KEYS}
+    spec["run"]["truncation_flow_index"] = float(cone["truncation_flow_index"])
+    spec["run"]["rim_stiffness_factor"] = float(cone["rim_stiffness_factor"])
+    spec["cell"] = cell_spec(config)["cell"]
+    spec["cone_plate"] = {k: v for k, v in cone.items() if k.startswith("rheometer_")}
+    return spec
+
+
+# ---- the fill -------------------------------------------------------------------------------
+def _fill_once(spec, cell, phi_gap, radius_large, large_fraction, scratch, log_file):
+    """Insert at ``phi_gap`` and grow with LAMMPS; (filled, grown data, max overlap)."""
+    from stf.packing import read_sphere_data
+
+    filled = cp.fill_cell(
+        cell,
+        phi_gap,
+        radius_large,
+        large_fraction,
+        spec["seed"],
+        insertion_scale=spec["insertion_scale"],
+    )
+    cp.write_data(scratch / "inserted.data", filled)
+    run_lammps(
+        FILL_TEMPLATE,
+        log_file,
+        {
+            "data_in": str(scratch / "inserted.data"),
+            "data_out": str(scratch / "cell.data"),
+            "scale0": spec["insertion_scale"],
+            "stages": spec["growth_stages"],
+            "rim": cell.cone_radius,
+            "wall_radius": cell.wall_radius,
+            "radius_large": radius_large,
+        },
+    )
+    grown = read_sphere_data(scratch / "cell.data")
+    return filled, grown, cp.max_wall_overlap(grown.positions, grown.radii, grown.types)
+
+
+def build_cell(
+    spec: Mapping[str, Any],
+    packing_json: str | os.PathLike[str],
+    data_out: str | os.PathLike[str],
+    json_out: str | os.PathLike[str],
+    log_file: str | os.PathLike[str],
+) -> dict[str, Any]:
+    """Fill the cell with the packing's species at the target phi; write data file + summary.
+
+    Raises ``ValueError`` when the grown suspension keeps an overlap above
+    ``packing.max_overlap`` (the gap cannot hold that phi) or a sphere leaves the cell.
+    """
+    with open(packing_json) as fh:
+        pack = json.load(fh)
+    radius_large = float(pack["radius_large"])
+    large_fraction = float(pack["n_large"]) / float(pack["n_particles"])
+    cell = cell_from_config(spec["cell"])
+    data_out, json_out = Path(data_out), Path(json_out)
+    target = spec["solid_fraction"]
+    margin = 2.0 * radius_large
+    scratch = Path(tempfile.mkdtemp(prefix=".tmp_fill_", dir=data_out.parent))
+    try:
+        # the gap fraction that puts the core at the target (secant steps; the walls and the rim
+        # deplete their first layer, so the core is denser than the gap average)
+        phi_gap = target
+        history: list[tuple[float, float]] = []
+        for _ in range(spec["fill_iterations"] if spec["reference"] == "core" else 1):
+            filled, grown, overlap = _fill_once(
+                spec, cell, phi_gap, radius_large, large_fraction, scratch, log_file
+            )
+            susp = grown.types <= cp.TYPE_LARGE
+            core = cp.core_solid_fraction(grown.positions[susp], grown.radii[susp], cell, margin)
+            history.append((filled.solid_fraction_gap, core))
+            if spec["reference"] != "core" or not math.isfinite(core):
+                break
+            if abs(core - target) < spec["fill_tolerance"]:
+                break
+            if len(history) >= 2 and history[-1][1] != history[-2][1]:
+                (g0, c0), (g1, c1) = history[-2], history[-1]
+                slope = (c1 - c0) / (g1 - g0) if g1 != g0 else 1.0
+                slope = min(max(slope, 0.3), 3.0)
+            else:
+                slope = 1.0
+            phi_gap = filled.solid_fraction_gap + (target - core) / slope
+        if spec["reference"] == "core" and not math.isfinite(core):
+            raise ValueError(
+                f"cone-plate fill: the gap has no core {margin} a away from the walls; "
+                "use cone_plate.solid_fraction_reference: gap for so thin a cell"
+            )
+        if overlap > spec["max_fill_overlap"]:
+            raise ValueError(
+                f"cone-plate fill: overlap {overlap:.3g} a > packing.max_overlap "
+                f"{spec['max_fill_overlap']} a after growth: the gap cannot hold phi = "
+                f"{filled.solid_fraction_gap:.4f} (lower cone_plate.solid_fraction or widen "
+                "the gap)"
+            )
+        check = containment(grown.positions, grown.radii, grown.types, cell, tol=0.05)
+        if check:
+            raise ValueError(f"cone-plate fill: {check}")
+        susp = grown.types <= cp.TYPE_LARGE
+        summary = {
+            "n_suspension": int(susp.sum()),
+            "n_small": int(np.sum(grown.types == cp.TYPE_SMALL)),
+            "n_large": int(np.sum(grown.types == cp.TYPE_LARGE)),
+            "n_plate": int(np.sum(grown.types == cp.TYPE_PLATE)),
+            "n_cone": int(np.sum(grown.types == cp.TYPE_CONE)),
+            "radius_large": radius_large,
+            "target_solid_fraction": spec["solid_fraction"],
+            "solid_fraction_gap": filled.solid_fraction_gap,
+            "solid_fraction_core": core,
+            "solid_fraction_reference": spec["reference"],
+            "core_margin_a": margin,
+            "fill_history": [list(h) for h in history],
+            "accessible_volume_a3": filled.accessible_volume,
+            "max_overlap": overlap,
+            "cone_radius_a": cell.cone_radius,
+            "cone_angle_rad": cell.cone_angle,
+            "truncation_gap_a": cell.truncation_gap,
+            "truncation_radius_a": cell.truncation_radius,
+            "rim_gap_a": cell.rim_gap,
+            "wall_radius_a": cell.wall_radius,
+            "seed": spec["seed"],
+        }
+        shutil.move(scratch / "cell.data", data_out)
+        with open(json_out, "w") as fh:
+            json.dump(summary, fh, indent=2, sort_keys=True)
+            fh.write("\n")
+        return summary
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def containment(
+    positions: np.ndarray, radii: np.ndarray, types: np.ndarray, cell: cp.ConePlateCell, tol: float
+) -> str | None:
+    """None if every suspension sphere is inside the cell (within ``tol`` a), else why not.
+
+    Inside: surface within the rim (r + a_i <= R + tol), centre above the plate's centre plane
+    and below the cone's centre surface.
+    """
+    susp = types <= cp.TYPE_LARGE
+    pos, rad = positions[susp], radii[susp]
+    r = np.hypot(pos[:, 0], pos[:, 1])
+    out_rim = r + rad - cell.cone_radius
+    below = -pos[:, 2]
+    above = pos[:, 2] - cell.gap(r)
+    worst = max(
+        out_rim.max(initial=-np.inf) - tol, below.max(initial=-np.inf), above.max(initial=-np.inf)
+    )
+    if worst <= 0:
+        return None
+    return (
+        f"a suspension sphere left the cell (rim excess {out_rim.max():.3g} a, below plate "
+        f"{below.max():.3g} a, above cone {above.max():.3g} a)"
+    )
+
+
+# ---- the run --------------------------------------------------------------------------------
+def contact_statistics(
+    rows: np.ndarray, radii_by_type: Mapping[int, float], h_max: float, n_susp: int, mu: float
+) -> dict[str, float]:
+    """Contacts of one frame from (dist, type_i, type_j) neighbour pairs (as the periodic cell).
+
+    Z = (2 N_ss + N_sw) / N_susp counts the contacts per suspension sphere, walls included;
+    touching fraction = touching / (pairs with h < h_max); max overlap = max(-h, 0).
+    """
+    if rows.size == 0:
+        return {
+            "contact_number": 0.0,
+            "touching_fraction": 0.0,
+            "max_overlap": 0.0,
+            "frictional_fraction": 0.0,
+        }
+    ti, tj = rows[:, 1].astype(int), rows[:, 2].astype(int)
+    lookup = np.zeros(5)
+    for t, r in radii_by_type.items():
+        lookup[t] = r
+    h = rows[:, 0] - lookup[ti] - lookup[tj]
+    touch = h < 0.0
+    wall = (ti > cp.TYPE_LARGE) | (tj > cp.TYPE_LARGE)
+    n_touch = int(touch.sum())
+    n_near = int(np.count_nonzero(h < h_max))
+    frac = n_touch / n_near if n_near else 0.0
+    return {
+        "contact_number": float(2 * np.sum(touch & ~wall) + np.sum(touch & wall)) / n_susp,
+        "touching_fraction": frac,
+        "frictional_fraction": frac if mu > 0 else 0.0,
+        "max_overlap": float(max(-h.min(), 0.0)),
+    }
+
+
+def read_dump_atoms(path: str | os.PathLike[str]) -> list[tuple[int, pd.DataFrame]]:
+    """(step, atoms) frames of a ``dump custom`` file."""
+    frames = []
+    lines = Path(path).read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            cols = lines[i + 8].split()[2:]
+            block = lines[i + 9 : i + 9 + n]
+            data = np.array([ln.split() for ln in block], dtype=float).reshape(n, len(cols))
+            frames.append((step, pd.DataFrame(data, columns=cols)))
+            i += 9 + n
+        else:
+            i += 1
+    return frames
+
+
+def template_variables(
+    spec: Mapping[str, Any],
+    cell_data: str | os.PathLike[str],
+    folder: str | os.PathLike[str],
+    forcefield: str | os.PathLike[str] = FORCEFIELD,
+) -> tuple[dict[str, object], units.RunNumerics, int]:
+    """Index variables of ``cone_plate.in`` (outputs into ``folder``), numerics, step count."""
+    num, run = spec["numerics"], spec["run"]
+    cell = cell_from_config(spec["cell"])
+    folder = Path(folder)
+    nm = periodic.numerics_for(spec)
+    gd = nm.reduced_rate
+    n_steps = nm.steps(run["strain"])
+    samples = max(1, int(round(run["samples_per_strain"] * run["strain"])))
+    nfreq = max(1, n_steps // samples)
+    nrepeat = min(10, nfreq)
+    nevery = max(1, nfreq // nrepeat)
+    nrepeat = nfreq // nevery
+    nfreq = nevery * nrepeat  # fix ave/time needs nfreq a multiple of nevery
+    dump_every = (
+        max(1, int(round(run["dump_interval_strain"] * nm.steps_per_strain)))
+        if run["dump_interval_strain"] > 0
+        else 0
+    )
+    variables: dict[str, object] = {
+        "data_file": str(Path(cell_data).resolve()),
+        "forcefield": str(Path(forcefield).resolve()),
+        "density": nm.density,
+        "gd": gd,
+        "omega": cp.omega_from_shear_rate(gd, cell.cone_angle),
+        "tan_alpha": cell.tan_alpha,
+        "h_t": cell.truncation_gap,
+        "rim": cell.cone_radius,
+        "wall_radius": cell.wall_radius,
+        "rim_k": run["rim_stiffness_factor"] * nm.contact_stiffness,
+        "backstop_k": nm.contact_stiffness,
+        "dt": nm.timestep,
+        "nsteps": n_steps,
+        "nevery": nevery,
+        "nrepeat": nrepeat,
+        "nfreq": nfreq,
+        "series_file": str(folder / "series.txt"),
+        "local_file": str(folder / "pairs.txt"),
+        "dump_every": dump_every,
+        "dump_file": str(folder / "particles.dump"),
+        "final_particles": str(folder / "final_particles.dump"),
+        "skin": num["neighbor_skin_a"],
+    }
+    variables.update(periodic.forcefield_variables(spec, nm))
+    return variables, nm, n_steps
+
+
+def run_cone_plate(
+    params: Mapping[str, Any],
+    cell_data: str | os.PathLike[str],
+    cell_json: str | os.PathLike[str],
+    out_dir: str | os.PathLike[str],
+    plugin: str | os.PathLike[str] | None,
+    nprocs: int = 1,
+    launcher: str | None = None,
+    *,
+    log_file: str | os.PathLike[str] | None = None,
+    extra_include: str | os.PathLike[str] | None = None,
+    template: str | os.PathLike[str] = TEMPLATE,
+    forcefield: str | os.PathLike[str] = FORCEFIELD,
+) -> dict[str, Any]:
+    """Shear the filled cell at the spec's rate; write the run's files into ``out_dir``.
+
+    Files: ``series.csv``, ``summary.json`` (the row + spec), ``particles.dump`` (OVITO:
+    id type radius x y z vx vy vz fx fy fz; first and last frame, and every
+    ``dump_interval_strain`` if > 0), ``final_particles.dump`` (with omega and torque).
+    Written to a scratch folder, moved to ``out_dir`` only on success. Raises LammpsError /
+    ValueError with one line (lost atoms, NaN, overlap above ``numerics.max_overlap_bound``,
+    a sphere outside the cell, torque of the wrong sign, steady window too short).
+    """
+    spec = copy.deepcopy(dict(params))
+    inter = spec["interactions"]
+    if inter["lubrication"] and plugin is None:
+        raise ValueError("lubrication is on but no plugin .so was given")
+    with open(cell_json) as fh:
+        cell_info = json.load(fh)
+    cell = cell_from_config(spec["cell"])
+    out_dir = Path(out_dir)
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=".tmp_", dir=out_dir.parent))
+    log_path = Path(log_file) if log_file is not None else scratch / "lammps.log"
+    try:
+        variables, nm, n_steps = template_variables(spec, cell_data, scratch, forcefield)
+        if extra_include is not None:
+            variables.update({"use_extra": 1, "extra": str(Path(extra_include).resolve())})
+        t0 = time.perf_counter()
+        run_lammps(
+            template,
+            log_path,
+            variables,
+            nprocs=nprocs,
+            launcher=launcher,
+            plugin=plugin if inter["lubrication"] else None,
+        )
+        wall = time.perf_counter() - t0
+        series, row = analyse_run(spec, scratch, cell, cell_info, nm, n_steps, wall)
+        series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
+        with open(scratch / "summary.json", "w") as fh:
+            json.dump({**row, "spec": spec}, fh, indent=2, sort_keys=True)
+            fh.write("\n")
+        for tmp in ("series.txt", "pairs.txt"):
+            (scratch / tmp).unlink(missing_ok=True)
+        if out_dir.exists():
+            shutil.rmtree(out_dir)
+        scratch.rename(out_dir)
+        return row
+    except BaseException:
+        if log_file is None and log_path.exists():
+            shutil.copy(log_path, out_dir.parent / f"{out_dir.name}.failed.log")
+        shutil.rmtree(scratch, ignore_errors=True)
+        raise
+
+
+def _finite(name: str, value: float) -> float:
+    if not math.isfinite(value):
+        raise ValueError(f"{name} is not finite ({value})")
+    return value
+
+
+def analyse_run(
+    spec: Mapping[str, Any],
+    folder: Path,
+    cell: cp.ConePlateCell,
+    cell_info: Mapping[str, Any],
+    nm: units.RunNumerics,
+    n_steps: int,
+    wall_time_s: float,
+) -> tuple[pd.DataFrame, dict[str, Any]]:
+    """Time series and result row of a finished cone-plate run in ``folder``.
+
+    Stress: tau_pair = 3 T / (2 pi R^3 f) from the driving torque T = -T_cone (f: the
+    truncation factor), plus the solvent and one-body (Einstein) terms of
+    :func:`stf.units.suspension_reduced_stress`, exactly as the periodic cell adds them.
+    """
+    inter, num, run = spec["interactions"], spec["numerics"], spec["run"]
+    raw = periodic.read_ave_time(
+        folder / "series.txt",
+        ["step", "strain", "angle", "tcone", "tplate", "tdrag", "ketot", "rmax"],
+    )
+    if not np.all(np.isfinite(raw.to_numpy())):
+        raise ValueError("time series contains NaN or inf")
+    u = units.ReducedUnits.from_config(spec)
+    gd = nm.reduced_rate
+    # phi where the fill met its target: the core (comparable with the bulk) or the gap average
+    ref = cell_info.get("solid_fraction_reference", "gap")
+    phi = float(cell_info["solid_fraction_core" if ref == "core" else "solid_fraction_gap"])
+    n_susp = int(cell_info["n_suspension"])
+    n_wall = int(cell_info["n_plate"]) + int(cell_info["n_cone"])
+    radii = {1: 1.0, 2: float(cell_info["radius_large"]), 3: cell.wall_radius, 4: cell.wall_radius}
+    frames = {
+        step: contact_statistics(
+            rows, radii, inter["lubrication_max_gap_a"], n_susp, inter["friction_coefficient"]
+        )
+        for step, rows in periodic.read_dump_local_frames(folder / "pairs.txt")
+    }
+    contacts = pd.DataFrame([frames.get(int(s), {}) for s in raw["step"]])
+    n_index = run["truncation_flow_index"]
+    drive = -raw["tcone"].to_numpy()
+    pair_tau = np.array(
+        [cp.stress_from_torque(t, cell.cone_radius, cell.truncation_radius, n_index) for t in drive]
+    )
+    total = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair_tau])
+    series = pd.DataFrame(
+        {
+            "step": raw["step"].astype(int),
+            "strain": raw["strain"],
+            "cone_angle_turned": raw["angle"],
+            "torque_reduced": drive,
+            "plate_torque_reduced": raw["tplate"],
+            "drag_torque_reduced": raw["tdrag"],
+            "shear_stress_reduced": total,
+            "contact_number": contacts["contact_number"],
+            "touching_fraction": contacts["touching_fraction"],
+            "max_overlap": contacts["max_overlap"],
+            "max_radius": raw["rmax"],
+            "kinetic_energy_total": raw["ketot"],
+        }
+    )
+    series["shear_stress_pa"] = [u.stress_to_pa(s) for s in total]
+    max_overlap = float(max((f["max_overlap"] for f in frames.values()), default=0.0))
+    if max_overlap > num["max_overlap_bound"]:
+        raise ValueError(
+            f"max overlap {max_overlap:.4g} a exceeds the bound {num['max_overlap_bound']:.4g} a"
+        )
+    final = read_dump_atoms(folder / "final_particles.dump")[-1][1]
+    where = containment(
+        final[["x", "y", "z"]].to_numpy(),
+        final["radius"].to_numpy(),
+        final["type"].to_numpy().astype(int),
+        cell,
+        tol=RIM_ZONE + num["max_overlap_bound"],
+    )
+    if where:
+        raise ValueError(where)
+    strain = series["strain"].to_numpy()
+    stats = analysis.steady_state(
+        strain, total, min_start=run["transient_strain"], min_window=run["min_steady_strain"]
+    )
+    if stats.mean <= 0:
+        raise ValueError(f"mean driving torque is not positive ({stats.mean:.4g}): wrong sign")
+    sl = slice(stats.start_index, None)
+
+    def window(col: str) -> tuple[float, float]:
+        vals = series[col].to_numpy()[sl]
+        return float(vals.mean()), float(analysis.block_standard_error(vals)[0])
+
+    rate = float(spec["shear_rate_1_per_s"])
+    t_mean, t_err = window("torque_reduced")
+    tp_mean, tp_err = window("plate_torque_reduced")
+    td_mean, _ = window("drag_torque_reduced")
+    z, z_err = window("contact_number")
+    touch, _ = window("touching_fraction")
+    ke, _ = window("kinetic_energy_total")
+    tau = _finite("shear stress", u.stress_to_pa(stats.mean))
+    tau_err = u.stress_to_pa(stats.stderr)
+    eta, eta_err = u.viscosity_pa_s(tau, rate), u.viscosity_pa_s(tau_err, rate)
+    n_total = n_susp + n_wall
+    row: dict[str, Any] = {
+        "engine": "lammps",
+        "geometry": "cone_plate",
+        "state": spec["state"],
+        "phi": phi,
+        "seed": int(spec["seed"]),
+        "n_particles": n_susp,
+        "friction_coefficient": float(inter["friction_coefficient"]),
+        "shear_rate_1_per_s": rate,
+        "reduced_shear_rate": gd,
+        "shear_stress_pa": tau,
+        "shear_stress_err_pa": tau_err,
+        "viscosity_pa_s": eta,
+        "viscosity_err_pa_s": eta_err,
+        "relative_viscosity": u.relative_viscosity(eta),
+        "relative_viscosity_err": u.relative_viscosity(eta_err),
+        "reduced_stress": stats.mean,
+        "reduced_stress_err": stats.stderr,
+        "stokes_number": nm.stokes_number,
+        "max_overlap": max_overlap,
+        "strain_start": stats.x_start,
+        "strain_end": stats.x_end,
+        "contact_number": z,
+        "contact_number_err": z_err,
+        "frictional_fraction": touch if inter["friction_coefficient"] > 0 else 0.0,
+        "touching_fraction": touch,
+        "torque_n_m": t_mean * u.torque_unit_n_m,
+        "torque_err_n_m": t_err * u.torque_unit_n_m,
+        "plate_torque_n_m": tp_mean * u.torque_unit_n_m,
+        "plate_torque_err_n_m": tp_err * u.torque_unit_n_m,
+        "drag_torque_n_m": td_mean * u.torque_unit_n_m,
+        "rheometer_torque_n_m": u.rheometer_torque_n_m(tau),
+        "rheometer_torque_err_n_m": u.rheometer_torque_n_m(tau_err),
+        "omega_rad_per_s": u.physical_rate(cp.omega_from_shear_rate(gd, cell.cone_angle)),
+        "rheometer_omega_rad_per_s": u.cone_angular_velocity(rate),
+        "cone_angle_rad": cell.cone_angle,
+        "cone_radius": cell.cone_radius,
+        "truncation": cell.truncation_gap,
+        "truncation_radius": cell.truncation_radius,
+        "truncation_factor": cp.truncation_factor(
+            cell.truncation_radius, cell.cone_radius, n_index
+        ),
+        "phi_core": float(cell_info["solid_fraction_core"]),
+        "phi_gap": float(cell_info["solid_fraction_gap"]),
+        "n_wall_particles": n_wall,
+        "kinetic_energy": ke,
+        "stationary": bool(stats.stationary),
+        "timestep": nm.timestep,
+        "n_steps": int(n_steps),
+        "tau_int_samples": stats.tau_int,
+        "wall_time_s": wall_time_s,
+        "atom_steps_per_s": n_total * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
+    }
+    for key in ("relative_viscosity", "torque_n_m", "plate_torque_n_m", "contact_number"):
+        _finite(key, row[key])
+    return series, row
+
+
+# ---- tables ---------------------------------------------------------------------------------
+def combine_rows(summaries: list[str | os.PathLike[str]]) -> pd.DataFrame:
+    """results/micro/cone_plate/viscosity.csv from the runs' summary.json files."""
+    rows = []
+    for path in summaries:
+        with open(path) as fh:
+            data = json.load(fh)
+        rows.append({k: data[k] for k in ROW_COLUMNS})
+    table = pd.DataFrame(rows, columns=ROW_COLUMNS)
+    return table.sort_values(["state", "shear_rate_1_per_s"]).reset_index(drop=True)
+
+
+CONSISTENCY_COLUMNS = [
+    "state",
+    "shear_rate_1_per_s",
+    "reduced_shear_rate",
+    "relative_viscosity_cone_plate",
+    "relative_viscosity_cone_plate_err",
+    "relative_viscosity_periodic",
+    "relative_viscosity_periodic_err",
+    "ratio",
+    "ratio_err",
+    "deviation_sigma",
+    "phi_cone_plate",
+    "phi_periodic",
+    "contact_number_cone_plate",
+    "contact_number_periodic",
+]
+
+
+def consistency_table(cone: pd.DataFrame, bulk: pd.DataFrame) -> pd.DataFrame:
+    """eta_r(cone-plate) / eta_r(periodic) at the rates (and state) both tables hold.
+
+    The periodic rows are those at the periodic phi closest to the cone-plate's (one seed:
+    the first); ratio_err by first-order propagation of both standard errors;
+    deviation_sigma = (ratio - 1) / ratio_err.
+    """
+    rows = []
+    for _, c in cone.iterrows():
+        match = bulk[
+            (bulk["state"] == c["state"])
+            & np.isclose(bulk["shear_rate_1_per_s"], c["shear_rate_1_per_s"], rtol=1e-9)
+        ]
+        if match.empty:
+            continue
+        match = match.iloc[np.argsort(np.abs(match["phi"].to_numpy() - c["phi"]), kind="stable")]
+        p = match.iloc[0]
+        a, da = float(c["relative_viscosity"]), float(c["relative_viscosity_err"])
+        b, db = float(p["relative_viscosity"]), float(p["relative_viscosity_err"])
+        ratio = a / b
+        err = analysis.ratio_error(a, da, b, db)
+        rows.append(
+            {
+                "state": c["state"],
+                "shear_rate_1_per_s": float(c["shear_rate_1_per_s"]),
+                "reduced_shear_rate": float(c["reduced_shear_rate"]),
+                "relative_viscosity_cone_plate": a,
+                "relative_viscosity_cone_plate_err": da,
+                "relative_viscosity_periodic": b,
+                "relative_viscosity_periodic_err": db,
+                "ratio": ratio,
+                "ratio_err": err,
+                "deviation_sigma": (ratio - 1.0) / err if err > 0 else float("nan"),
+                "phi_cone_plate": float(c["phi"]),
+                "phi_periodic": float(p["phi"]),
+                "contact_number_cone_plate": float(c["contact_number"]),
+                "contact_number_periodic": float(p["contact_number"]),
+            }
+        )
+    if not rows:
+        raise ValueError("no shear rate common to the cone-plate and periodic tables")
+    return pd.DataFrame(rows, columns=CONSISTENCY_COLUMNS)
