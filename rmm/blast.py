@@ -7,9 +7,23 @@ P(w) = int_0^inf p exp(i w t) dt = P_s [1/s - 1/(t* s^2)], s = b/t* - i w.
 Frequency synthesis with a complex-frequency shift (causality, no wrap-around): the plate
 is solved at w_m = 2 pi m / T + i eps, m = 0..M, and
 u(t) = exp(eps t) (1/T) sum_m U(w_m) exp(-i Re(w_m) t) (conjugate-symmetric sum, real
-FFT), eps = shift_factor / T. Energies over the event [0, T]:
-E_in = int int p v_n dx dt (work done by the pulse), and per interface
-E_i = C_i int_{-X}^{X} int_0^T (Delta v_x)^2 dt dx (absorbed by the film).
+FFT), eps = shift_factor / T. Energies over the event, as cumulative time series E(t_j)
+at the samples t_j (the totals are the last values, E(t_last), t_last = T - T/n):
+E_in(t) = int_0^t p(s) int_{|x|<w/2} v_n(x, s) dx ds (work done by the pulse on the
+loaded strip; the strip's v_n integral is synthesised from the harmonic int p u_n dx), and
+per interface E_i(t) = int_0^t C_i int_{-X}^{X} (Delta v_x(x, s))^2 dx ds (the viscous
+film power C |d(Delta u_x)/dt|^2 from the synthesised slip velocity on 0 <= x <= X,
+doubled since Delta v_x is odd in x; trapezoidal rule in x).
+
+The time integrals are exact for the synthesised (band-limited) signals, not a quadrature
+of the samples: with s(t) = exp(eps t) Re sum_{m<M} b_m exp(i W m t) (W = 2 pi/T,
+b_0 = Re U_0/T, b_m = 2 conj(U_m)/T), s^2 = exp(2 eps t) (1/2) Re sum_{m,n} [b_m b_n
+exp(i W (m+n) t) + b_m conj(b_n) exp(i W (m-n) t)], and p(t) s(t) are sums of
+exponentials integrated in closed form over each sample interval (see _exp_moment). The
+trapezoidal rule on the samples underestimates E_in by ~2 % at the default 128 samples
+(the pulse jumps at t = 0); this route equals the trapezoidal rule on an ever finer
+zero-padded synthesis. Increments of E_i are >= 0 up to rounding (a negative rounding
+residue, where the slip velocity vanishes, is set to 0), so E_i(t) is non-decreasing.
 
 STF interfaces use one equivalent-linear C per interface for the whole event, iterated
 like the harmonic case with gd_eff the dissipation-weighted rate over (x, t) (or max/rms).
@@ -95,8 +109,10 @@ class BlastResult:
     pressure_pa: np.ndarray
     uz_top: np.ndarray  # m
     vz_top: np.ndarray  # m/s
-    input_energy: float  # J/m
-    absorbed_energy: np.ndarray  # (N-1,) J/m
+    input_energy: float  # J/m, = input_energy_t[-1]
+    absorbed_energy: np.ndarray  # (N-1,) J/m, = absorbed_energy_t[:, -1]
+    input_energy_t: np.ndarray  # (T,) cumulative work of the pulse, J/m
+    absorbed_energy_t: np.ndarray  # (N-1, T) cumulative energy absorbed per interface, J/m
     c_eq: np.ndarray  # (N-1,)
     effective_rate: np.ndarray  # (N-1,)
     peak_rate: np.ndarray  # (N-1,)
@@ -108,12 +124,19 @@ class BlastResult:
         return float(self.absorbed_energy.sum() / self.input_energy)
 
     def table(self) -> dict[str, np.ndarray]:
-        return {
+        """Columns of the blast CSV: the time series, then the cumulative energies (J/m):
+        input, absorbed by all interfaces, absorbed per interface i = 1..N-1."""
+        cols = {
             "time_s": self.time_s,
             "pressure_pa": self.pressure_pa,
             "uz_top_m": self.uz_top,
             "vz_top_m_per_s": self.vz_top,
+            "input_energy_j_per_m": self.input_energy_t,
+            "absorbed_energy_j_per_m": self.absorbed_energy_t.sum(axis=0),
         }
+        for i, e in enumerate(self.absorbed_energy_t):
+            cols[f"absorbed_energy_{i + 1}_j_per_m"] = e
+        return cols
 
     def summary(self) -> dict:
         return {
@@ -131,6 +154,88 @@ class BlastResult:
         }
 
 
+def _exp_moment(z: np.ndarray, k: int) -> np.ndarray:
+    """int_0^1 u^k exp(z u) du for k = 0, 1 (complex z; series for |z| < 0.5)."""
+    z = np.asarray(z, dtype=complex)
+    small = np.abs(z) < 0.5
+    zs = np.where(small, 1.0, z)
+    if k == 0:
+        closed = np.expm1(zs) / zs
+    else:
+        closed = (np.exp(zs) * (zs - 1.0) + 1.0) / (zs * zs)
+    series = np.zeros_like(z)
+    term = np.ones_like(z)  # z^j / j!
+    for j in range(24):
+        series = series + term / (j + k + 1)
+        term = term * z / (j + 1)
+    return np.where(small, series, closed)
+
+
+def _coefficients(spec: BlastSpec, spectrum: np.ndarray) -> np.ndarray:
+    """b_m (m = 0..M-1) of s(t) = exp(eps t) Re sum_m b_m exp(i W m t), the signal that
+    ``synthesize`` samples (Nyquist bin dropped)."""
+    u = np.asarray(spectrum, dtype=complex)[..., :-1]
+    b = 2.0 * np.conj(u) / spec.window_s
+    b[..., 0] = u[..., 0].real / spec.window_s
+    return b
+
+
+def cumulative_work(spec: BlastSpec, rate_spectrum: np.ndarray) -> np.ndarray:
+    """E(t_j) = int_0^t_j p(s) r(s) ds, exact for the synthesised r(t) of ``rate_spectrum``
+    (shape (M+1,)) and the Friedlander p(t); E(t_0) = 0."""
+    b = _coefficients(spec, rate_spectrum)
+    t = spec.times()
+    dt = t[1] - t[0]
+    ts = spec.positive_duration_s
+    eps = spec.shift_factor / spec.window_s
+    lam = eps - spec.decay / ts + 2j * np.pi * np.arange(b.size) / spec.window_s  # (M,)
+    t0 = t[:-1, None]
+    # int_{t0}^{t0+dt} (1 - s/t*) exp(lam s) ds = exp(lam t0) dt [(1 - t0/t*) phi0 - dt/t* phi1]
+    z = lam * dt
+    seg = (
+        np.exp(lam * t0) * dt * ((1.0 - t0 / ts) * _exp_moment(z, 0) - dt / ts * _exp_moment(z, 1))
+    )
+    inc = spec.peak_pressure_pa * np.real(seg @ b)
+    return np.concatenate([[0.0], np.cumsum(inc)])
+
+
+def cumulative_dissipation(
+    spec: BlastSpec, velocity_spectrum: np.ndarray, x: np.ndarray, c: float
+) -> np.ndarray:
+    """E(t_j) = int_0^t_j c int_{-X}^{X} v(x, s)^2 dx ds for an odd-in-x field v synthesised
+    from ``velocity_spectrum`` (shape (X, M+1)) on 0 <= x <= X; exact in time, trapezoidal
+    in x; non-decreasing, E(t_0) = 0."""
+    b = _coefficients(spec, velocity_spectrum)  # (X, M)
+    m = b.shape[-1]
+    d = np.diff(x)
+    wx = np.zeros(x.size)  # trapezoid weights
+    wx[:-1] += 0.5 * d
+    wx[1:] += 0.5 * d
+    wb = b * (2.0 * c * wx)[:, None]
+    outer_sum = np.einsum("xm,xn->mn", wb, b)  # -> exp(i W (m+n) t)
+    outer_diff = np.einsum("xm,xn->mn", wb, np.conj(b))  # -> exp(i W (m-n) t)
+    mm, nn = np.meshgrid(np.arange(m), np.arange(m), indexing="ij")
+    q_sum = (mm + nn).ravel()
+    q_diff = (mm - nn).ravel() + (m - 1)
+    a_sum = np.bincount(q_sum, outer_sum.real.ravel(), 2 * m - 1) + 1j * np.bincount(
+        q_sum, outer_sum.imag.ravel(), 2 * m - 1
+    )
+    a_diff = np.bincount(q_diff, outer_diff.real.ravel(), 2 * m - 1) + 1j * np.bincount(
+        q_diff, outer_diff.imag.ravel(), 2 * m - 1
+    )
+    t = spec.times()
+    dt = t[1] - t[0]
+    eps = spec.shift_factor / spec.window_s
+    w = 2 * np.pi / spec.window_s
+    lam_sum = 2 * eps + 1j * w * np.arange(2 * m - 1)
+    lam_diff = 2 * eps + 1j * w * np.arange(-(m - 1), m)
+    t0 = t[:-1, None]
+    seg_sum = np.exp(lam_sum * t0) * dt * _exp_moment(lam_sum * dt, 0)
+    seg_diff = np.exp(lam_diff * t0) * dt * _exp_moment(lam_diff * dt, 0)
+    inc = 0.5 * np.real(seg_sum @ a_sum + seg_diff @ a_diff)
+    return np.concatenate([[0.0], np.cumsum(np.maximum(inc, 0.0))])
+
+
 def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics):
     om = spec.omegas()
     f_re = om.real / (2 * np.pi)
@@ -141,14 +246,17 @@ def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics):
     t = spec.times()
     uz = synthesize(spec, res.uz_top * pw)
     vz = synthesize(spec, -1j * om * res.uz_top * pw)
-    slip_v = synthesize(spec, np.moveaxis(-1j * om[:, None, None] * res.slip, 0, -1) * pw)
-    # input work: needs v_n on the loaded strip; int p v_n dx = P(t) * int_{|x|<w/2} v_n dx
-    # = P(t) * (spectrum of int p u_n dx for unit pressure) -> res.un_load * F_unit
-    work_rate = synthesize(spec, -1j * om * res.un_load * spec.width_m * pw)
+    slip_spec = np.moveaxis(-1j * om[:, None, None] * res.slip, 0, -1) * pw  # (N-1, X, M+1)
+    slip_v = synthesize(spec, slip_spec)
+    # input work: int p v_n dx = p(t) int_{|x|<w/2} v_n dx, whose spectrum is that of
+    # int p u_n dx for unit pressure (res.un_load * F_unit), times -i w P(w)
+    e_in = cumulative_work(spec, -1j * om * res.un_load * spec.width_m * pw)
     p_t = spec.pressure(t)
-    e_in = float(np.trapezoid(p_t * work_rate, t))
     x = res.x
-    e_abs = np.zeros(plate.n_layers - 1)
+    e_abs = np.zeros((plate.n_layers - 1, t.size))
+    for i in range(plate.n_layers - 1):
+        if np.isfinite(c[i]) and c[i] > 0:
+            e_abs[i] = cumulative_dissipation(spec, slip_spec[i], x, float(c[i]))
     eff = np.full(plate.n_layers - 1, np.nan)
     peak = np.full(plate.n_layers - 1, np.nan)
     hf = np.array([i.film_thickness_m or 1.0 for i in plate.interfaces])
@@ -182,8 +290,6 @@ def blast_response(
         it += 1
         uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t = _one_pass(plate, spec, c, numerics)
         for i in range(n_if):  # slip_v: (N-1, X, T), real
-            if np.isfinite(c[i]) and c[i] > 0:
-                e_abs[i] = c[i] * 2.0 * np.trapezoid(np.trapezoid(slip_v[i] ** 2, t, axis=-1), x)
             if plate.interfaces[i].kind != "stf":  # a rate needs a film thickness
                 continue
             rate = np.abs(slip_v[i]) / hf[i]
@@ -221,8 +327,10 @@ def blast_response(
         pressure_pa=p_t,
         uz_top=uz,
         vz_top=vz,
-        input_energy=e_in,
-        absorbed_energy=e_abs,
+        input_energy=float(e_in[-1]),
+        absorbed_energy=e_abs[:, -1].copy(),
+        input_energy_t=e_in,
+        absorbed_energy_t=e_abs,
         c_eq=c,
         effective_rate=eff,
         peak_rate=peak,

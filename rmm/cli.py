@@ -9,8 +9,10 @@ response CSV columns: frequency_hz, uz_top_abs_m, input_power_w_per_m,
 response_per_power_m_per_w, dissipated_fraction, then per interface i = 1..N-1
 c_eq_i_pa_s_per_m and shear_rate_eff_i_1_per_s, then dissipated_power_i_w_per_m,
 converged, iterations.
-blast CSV columns: time_s, pressure_pa, uz_top_m, vz_top_m_per_s; the JSON summary holds
-the input energy, the energy absorbed per interface (J/m), C_eq and the slip rates.
+blast CSV columns: time_s, pressure_pa, uz_top_m, vz_top_m_per_s, then the cumulative
+energies (J/m) input_energy_j_per_m, absorbed_energy_j_per_m (all interfaces) and
+absorbed_energy_i_j_per_m per interface; the JSON summary holds their totals (the last
+row), C_eq and the slip rates.
 """
 
 from __future__ import annotations

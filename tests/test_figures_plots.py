@@ -184,10 +184,10 @@ def all_figures() -> dict[str, object]:
         "blast": lambda: plotting.blast_figure(
             {"bonded": (blast_table(0.1), BLAST_SUMMARY), "STF": (blast_table(1.0), BLAST_SUMMARY)}
         ),
-        "blast_totals": lambda: plotting.blast_figure(
+        "blast_bonded_zero": lambda: plotting.blast_figure(
             {
-                "bonded": (blast_table(0.1).iloc[:, :3], {**BLAST_SUMMARY, "absorbed_fraction": 0}),
-                "STF": (blast_table(1.0).iloc[:, :3], BLAST_SUMMARY),
+                "bonded": (blast_table(0.1).assign(absorbed_energy_j_per_m=0.0), {}),
+                "STF": (blast_table(1.0), BLAST_SUMMARY),
             }
         ),
         "timeseries": lambda: plotting.timeseries_figure(
@@ -301,19 +301,30 @@ def test_plate_response_and_blast_plot_the_table_values() -> None:
     frac = [ln for ln in fig.axes[3].get_lines() if ln.get_label() == "STF"][0]
     np.testing.assert_allclose(frac.get_ydata(), rmm_table(0.2)["dissipated_fraction"])
     fig = all_figures()["blast"]()
-    _, line = _line(fig, "absorbed: STF")
-    np.testing.assert_allclose(line.get_ydata(), blast_table(1.0)["absorbed_energy_j_per_m"])
-    np.testing.assert_allclose(line.get_xdata(), blast_table(1.0)["time_s"] * 1e3)
-    _, u = _line(fig, "STF")
+    ax_u, u = _line(fig, "STF")
     np.testing.assert_allclose(u.get_ydata(), blast_table(1.0)["uz_top_m"] * 1e3)  # mm
+    ax_e, line = _line(fig, "absorbed: STF (0.25 of input)")  # the summary's fraction
+    assert ax_e is not ax_u and ax_e.get_yscale() == "log"  # two panels: response, energies
+    absorbed = blast_table(1.0)["absorbed_energy_j_per_m"].to_numpy()
+    np.testing.assert_allclose(line.get_ydata(), np.where(absorbed > 0, absorbed, np.nan))
+    np.testing.assert_allclose(line.get_xdata(), blast_table(1.0)["time_s"] * 1e3)
+    ax_i, inp = _line(fig, "input: STF")
+    assert ax_i is ax_e
+    np.testing.assert_allclose(inp.get_ydata()[1:], blast_table(1.0)["input_energy_j_per_m"][1:])
+    ax_p, pulse = _line(fig, "pulse")  # right-hand axis of the response panel, MPa
+    assert ax_p.bbox.bounds == ax_u.bbox.bounds
+    np.testing.assert_allclose(pulse.get_ydata(), blast_table(1.0)["pressure_pa"] / 1e6)
 
 
-def test_blast_without_energy_series_shows_the_totals() -> None:
-    fig = all_figures()["blast_totals"]()
-    bars = fig.axes[2].patches
-    assert [b.get_height() for b in bars] == [0.5, 0.5]
-    notes = [t.get_text() for t in fig.axes[2].texts]
-    assert "25 % of input" in notes
+def test_blast_figure_bonded_absorbs_nothing_and_needs_the_energy_columns() -> None:
+    fig = all_figures()["blast_bonded_zero"]()
+    _, line = _line(fig, "absorbed: bonded (0 of input)")  # fraction from the table
+    assert np.all(np.isnan(line.get_ydata()))  # 0 J/m: nothing on the log axis
+    lo, hi = fig.axes[1].get_ylim()
+    assert lo == pytest.approx(1e-4 * blast_table(1.0)["absorbed_energy_j_per_m"].iloc[-1])
+    old = blast_table(1.0).drop(columns=["absorbed_energy_j_per_m", "input_energy_j_per_m"])
+    with pytest.raises(ValueError, match="input_energy_j_per_m, absorbed_energy_j_per_m"):
+        plotting.blast_figure({"STF": (old, BLAST_SUMMARY)})
 
 
 def test_dispersion_figure_puts_determinant_roots_on_rayleigh_lamb() -> None:

@@ -173,7 +173,14 @@ def test_cli_blast_outputs(tmp_path):
     import pandas as pd
 
     df = pd.read_csv(out)
-    assert list(df.columns) == ["time_s", "pressure_pa", "uz_top_m", "vz_top_m_per_s"]
+    assert list(df.columns[:6]) == [
+        "time_s",
+        "pressure_pa",
+        "uz_top_m",
+        "vz_top_m_per_s",
+        "input_energy_j_per_m",
+        "absorbed_energy_j_per_m",
+    ]  # then absorbed_energy_i_j_per_m (tests/test_rmm_blast_energy.py)
     assert len(df) == 16
     s = json.loads(summary.read_text())
     assert s["input_energy_j_per_m"] > 0 and len(s["absorbed_energy_j_per_m"]) == 4

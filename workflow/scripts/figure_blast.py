@@ -1,4 +1,5 @@
-"""Rule figure_blast: blast pulse, top-face displacement and energy absorbed (rmm tables)."""
+"""Rule figure_blast: top-face response and cumulative input/absorbed energy vs time (rmm
+blast tables; the JSON summaries give the absorbed share of the input)."""
 
 import json
 

@@ -1,4 +1,5 @@
-"""Rule rmm_blast: Friedlander blast response (time series + energy summary)."""
+"""Rule rmm_blast: Friedlander blast response (time series with the cumulative input and
+absorbed energies; JSON summary with their totals = the table's last row)."""
 
 import json
 import logging

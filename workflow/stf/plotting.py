@@ -441,6 +441,14 @@ def plate_response_figure(loads: Mapping[str, Mapping[str, pd.DataFrame]]) -> Fi
 
 
 # ---- 4. blast --------------------------------------------------------------------------------
+def _share(frac: float) -> str:
+    if not np.isfinite(frac):
+        return "n/a"
+    if frac == 0:
+        return "0"
+    return f"{frac:.2g}" if frac >= 0.01 else f"{frac:.1e}"
+
+
 def blast_figure(
     cases: Mapping[str, tuple[pd.DataFrame, Mapping[str, Any]]],
     *,
@@ -450,55 +458,61 @@ def blast_figure(
     absorbed_col: str = "absorbed_energy_j_per_m",
     input_col: str = "input_energy_j_per_m",
 ) -> Figure:
-    """Blast response: the pulse, the top-face displacement, and the energy absorbed.
+    """Blast response and energy absorbed over time, in two panels.
 
-    ``cases``: label -> (blast time-series table with ``time_s``, ``pressure_pa``, ``uz_top_m``
-    and optionally cumulative ``absorbed_energy_j_per_m`` / ``input_energy_j_per_m``; the case's
-    summary dict with ``absorbed_energy_total_j_per_m``, ``input_energy_j_per_m`` and
-    ``absorbed_fraction``). With cumulative columns the energy panel is a time series;
-    otherwise it shows each case's total absorbed energy and fraction of the input.
+    ``cases``: label -> (rmm blast table with ``time_s``, ``uz_top_m`` and the cumulative
+    energies ``input_energy_j_per_m``, ``absorbed_energy_j_per_m`` (J/m; optional
+    ``pressure_pa``); the case's rmm blast summary dict, may be empty).
+    Top: u_z on the top face at x = 0 (mm) per case, the pulse p(t) of the first table with
+    one on a right-hand axis (MPa, grey). Bottom (log axis): cumulative energy absorbed by the
+    interfaces (solid) and work done by the pulse (dotted) per case; non-positive values are
+    not drawn (a bonded plate absorbs 0). Each absorbed label gives its share of the input at
+    the end of the record (the summary's ``absorbed_fraction`` if present, else the last row).
     """
     with style():
-        fig, (ax_p, ax_u, ax_e) = plt.subplots(3, 1, figsize=(5.6, 7.0))
-        have_series = all(absorbed_col in df.columns for df, _ in cases.values())
-        for k, (label, (df, _summary)) in enumerate(cases.items()):
-            _require(df, (time_col, displacement_col), f"blast table {label}")
+        fig, (ax_u, ax_e) = plt.subplots(2, 1, figsize=(5.6, 5.8), sharex=True)
+        ax_p = None
+        finals: list[float] = []
+        top = 0.0
+        for k, (label, (df, summary)) in enumerate(cases.items()):
+            cols = (time_col, displacement_col, input_col, absorbed_col)
+            _require(df, cols, f"blast table {label}")
+            colour = f"C{k % 7}"
             t_ms = df[time_col].to_numpy(float) * 1e3
-            if k == 0 and pressure_col in df.columns:
-                ax_p.plot(t_ms, df[pressure_col] / 1e3, color="0.2")
-            ax_u.plot(t_ms, df[displacement_col] * 1e3, color=f"C{k % 7}", label=label)
-            if have_series:
-                ax_e.plot(t_ms, df[absorbed_col], color=f"C{k % 7}", label=f"absorbed: {label}")
-                if input_col in df.columns:
-                    ax_e.plot(t_ms, df[input_col], ":", color=f"C{k % 7}", label=f"input: {label}")
-        ax_p.set_ylabel("pressure (kPa)")
-        ax_p.set_xlabel("time (ms)")
-        ax_p.set_title("Blast pulse and the plate's response")
-        ax_u.set_ylabel("$u_z$ top at x = 0 (mm)")
-        ax_u.set_xlabel("time (ms)")
-        ax_u.legend(loc="best")
-        ax_u.sharex(ax_p)
-        if have_series:
-            ax_e.set_ylabel("energy (J/m)")
-            ax_e.set_xlabel("time (ms)")
-            ax_e.sharex(ax_p)
-            ax_e.legend(loc="best")
-        else:
-            names = list(cases)
-            absorbed = [float(s["absorbed_energy_total_j_per_m"]) for _, s in cases.values()]
-            frac = [float(s.get("absorbed_fraction", np.nan)) for _, s in cases.values()]
-            x = np.arange(len(names))
-            bars = ax_e.bar(x, absorbed, color=[f"C{k % 7}" for k in range(len(names))])
-            for b, f in zip(bars, frac, strict=True):
-                if np.isfinite(f):
-                    top = (b.get_x() + b.get_width() / 2, b.get_height())
-                    ax_e.annotate(f"{100 * f:.3g} % of input", top, ha="center", va="bottom",
-                                  fontsize=7)  # fmt: skip
-            ax_e.set_xticks(x, names)
-            ax_e.set_ylabel("energy absorbed by\nthe interfaces (J/m)")
-            if min(absorbed, default=0) > 0:
-                ax_e.set_yscale("log")
-            ax_e.set_title("over the whole record")
+            if ax_p is None and pressure_col in df.columns:
+                ax_p = ax_u.twinx()
+                ax_p.plot(t_ms, df[pressure_col].to_numpy(float) / 1e6, color="0.55", lw=0.8,
+                          label="pulse p(t) (right axis)")  # fmt: skip
+                ax_p.set_ylabel("pressure (MPa)", color="0.4")
+                ax_p.grid(False)
+            ax_u.plot(t_ms, df[displacement_col].to_numpy(float) * 1e3, color=colour, label=label)
+            absorbed = df[absorbed_col].to_numpy(float)
+            work = df[input_col].to_numpy(float)
+            frac = summary.get("absorbed_fraction") if summary else None
+            if frac is None:
+                frac = absorbed[-1] / work[-1] if work[-1] > 0 else np.nan
+            ax_e.plot(t_ms, np.where(absorbed > 0, absorbed, np.nan), color=colour,
+                      label=f"absorbed: {label} ({_share(float(frac))} of input)")  # fmt: skip
+            ax_e.plot(t_ms, np.where(work > 0, work, np.nan), ":", color=colour,
+                      label=f"input: {label}")  # fmt: skip
+            if absorbed[-1] > 0:
+                finals.append(float(absorbed[-1]))
+            top = max(top, float(np.nanmax(np.r_[absorbed, work, 0.0])))
+        ax_u.set_ylabel("$u_z$ top face, x = 0 (mm)")
+        ax_u.set_title("Blast response of the plate")
+        handles, labels = ax_u.get_legend_handles_labels()
+        if ax_p is not None:
+            h, lab = ax_p.get_legend_handles_labels()
+            handles, labels = handles + h, labels + lab
+        ax_u.legend(handles, labels, loc="best")
+        ax_e.set_yscale("log")
+        if top > 0:
+            lo = 1e-4 * min(finals) if finals else 1e-6 * top  # room for the legend below
+            ax_e.set_ylim(min(lo, 0.5 * top), 3.0 * top)
+        ax_e.set_ylabel("cumulative energy (J/m)")
+        ax_e.set_xlabel("time (ms)")
+        ax_e.set_title("Energy absorbed by the interfaces (solid) and input work (dotted)")
+        ax_e.legend(loc="lower right")
         fig.tight_layout()
     return fig
 
