@@ -126,7 +126,9 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
     assert b["combined_error_sigmas"] == pytest.approx(15.0 / math.hypot(1.0, 1.0))
     assert a["production_over_matched"] == pytest.approx(2.0)
     assert math.isnan(b["production_over_matched"])
-    assert a["yade_slowdown"] == pytest.approx(25.0)
+    assert "yade_slowdown" not in t.columns  # timings live in benchmarks/, not in the table
+    timings = cc.timing_table(lam, yade)
+    assert timings["yade_slowdown"].tolist() == pytest.approx([25.0, 25.0])
     outs = []
     for k in range(2):
         png, svg = tmp_path / f"f{k}.png", tmp_path / f"f{k}.svg"

@@ -132,8 +132,13 @@ rule crosscheck_table:
         code=_XC_CODE,
     output:
         table=f"{_XC_DIR}/crosscheck.csv",
-        png="results/figures/crosscheck_parity.png",
+        png=report(
+            "results/figures/crosscheck_parity.png",
+            caption="../report/crosscheck_parity.rst",
+            category="Micro-rheology",
+        ),
         svg="results/figures/crosscheck_parity.svg",
+        timings="benchmarks/crosscheck/timings.csv",
     params:
         production_states=_XC_PRODUCTION,
         tolerance=_XC["agreement_tolerance"],

@@ -1,6 +1,7 @@
 """Rule crosscheck_table: results/crosscheck/crosscheck.csv and the parity figure."""
 
 import json
+import os
 
 from stf import crosscheck as cc
 from stf.lammps_run import fail_cleanly
@@ -28,6 +29,7 @@ with fail_cleanly(snakemake.log[0]):
     out = snakemake.output
     table.to_csv(out.table + ".tmp", index=False, float_format="%.6g")
     cc.parity_figure(table, out.png, out.svg, p.tolerance)
-    import os
-
+    cc.timing_table(rows(snakemake.input.lammps), rows(snakemake.input.yade)).to_csv(
+        out.timings, index=False, float_format="%.4g"
+    )
     os.replace(out.table + ".tmp", out.table)

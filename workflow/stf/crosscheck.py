@@ -512,9 +512,6 @@ TABLE_COLUMNS = [
     "eta_r_lammps_production_err",
     "production_state",
     "production_over_matched",
-    "lammps_atom_steps_per_s",
-    "yade_atom_steps_per_s",
-    "yade_slowdown",
     "n_particles",
     "phi",
     "strain_end",
@@ -604,15 +601,47 @@ def build_table(
                 "eta_r_lammps_production_err": de_p,
                 "production_state": pstate,
                 "production_over_matched": er_p / er_l if p else math.nan,
-                "lammps_atom_steps_per_s": float(m["atom_steps_per_s"]),
-                "yade_atom_steps_per_s": float(y["atom_steps_per_s"]),
-                "yade_slowdown": float(m["atom_steps_per_s"]) / float(y["atom_steps_per_s"]),
                 "n_particles": int(y["n_particles"]),
                 "phi": float(y["phi"]),
                 "strain_end": float(y["strain_end"]),
             }
         )
     return pd.DataFrame(out, columns=TABLE_COLUMNS)
+
+
+TIMING_COLUMNS = [
+    "state",
+    "shear_rate_1_per_s",
+    "n_particles",
+    "lammps_atom_steps_per_s",
+    "yade_atom_steps_per_s",
+    "yade_slowdown",
+]
+
+
+def timing_table(lammps: list[dict], yade: list[dict]):
+    """Atom-steps per second of the matched LAMMPS and the YADE run of each state and rate.
+
+    Kept apart from the cross-check table (it goes to ``benchmarks/``), so that the same
+    config gives the same ``crosscheck.csv``.
+    """
+    import pandas as pd
+
+    by_key = {(r["state"], float(r["shear_rate_1_per_s"])): r for r in lammps}
+    out = []
+    for y in yade:
+        m = by_key[(y["state"], float(y["shear_rate_1_per_s"]))]
+        out.append(
+            {
+                "state": y["state"],
+                "shear_rate_1_per_s": float(y["shear_rate_1_per_s"]),
+                "n_particles": int(y["n_particles"]),
+                "lammps_atom_steps_per_s": float(m["atom_steps_per_s"]),
+                "yade_atom_steps_per_s": float(y["atom_steps_per_s"]),
+                "yade_slowdown": float(m["atom_steps_per_s"]) / float(y["atom_steps_per_s"]),
+            }
+        )
+    return pd.DataFrame(out, columns=TIMING_COLUMNS)
 
 
 def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> None:
