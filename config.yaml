@@ -20,11 +20,194 @@ packing:
   max_overlap: 0.01               # accept the packing only if every overlap < 1 % of a
   mpi_tasks: 1                    # MPI ranks for the packing job
 
-interactions: {}
-numerics: {}
-periodic: {}
-cone_plate: {}
-crosscheck: {}
-fit: {}
-rmm: {}
-figures: {}
+# ---- Particle interactions (the force field every micro run uses: lammps_inputs/forcefield.in)
+# Reduced units inside the simulations: length = small radius a, force = F0, time =
+# 6 pi eta_f a^2 / F0 (stf.units). Each term can be switched off for a control run.
+interactions:
+  contact_model: hertz_mindlin   # hertz_mindlin (Hertz + Mindlin friction, as the study) | linear (Hooke + Coulomb, YADE-matched)
+  friction_coefficient: 0.5      # Coulomb sliding friction mu between touching surfaces (0 = frictionless; 1 gives DST, README)
+  youngs_modulus_pa: 7.0e+10      # silica's E; reported as E a^2/F0 only: the runs scale the stiffness (numerics.target_max_overlap)
+  poisson_ratio: 0.17            # silica; sets the Mindlin tangential stiffness (hertz/material)
+  restitution_coefficient: 0.5   # contact damping (tsuji form) of dry collisions; lubrication dominates anyway
+  tangential_damping_ratio: 1.0  # tangential / normal contact damping
+  linear_tangential_stiffness_ratio: 0.5  # linear model only: k_t / k_n
+  repulsion: true                # short-range repulsion F0 exp(-h/lambda) (electrostatic/steric); sets the onset stress
+  repulsion_force_n: 1.5e-10     # F0 in N (150 pN; force unit, F0/a^2 = 2400 Pa): thickening onset between 30 and 100 1/s; onset rate ~ F0 (README)
+  repulsion_length_a: 0.02       # lambda / a (5 nm for a = 250 nm)
+  repulsion_cutoff_lengths: 10.0 # repulsion cut at h = 10 lambda (force jump exp(-10) F0)
+  lubrication: true              # pair lubricate/stf (the plugin): 6 pi eta R*^2 v_n / max(h, h_min)
+  tangential_lubrication: true   # add the log(1/h) shear/rotation lubrication terms (raise the low-rate viscosity)
+  lubrication_form: standard     # standard (correct R*) | study (the study's 6 pi eta R^2/H, cut below H = 0.01 r)
+  lubrication_min_gap_a: 0.01    # h_min / a: regularisation (roughness) of the 1/h divergence
+  lubrication_max_gap_a: 0.25    # h_max / a: lubrication range
+  drag: true                     # one-body Stokes drag relative to the imposed flow (stands in for the CFD coupling)
+
+# ---- Numerical scaling of the micro runs (results must not depend on these) ---------------
+numerics:
+  stokes_number: 0.02            # simulated St = rho_p gd a^2/eta_f (physical ~1e-9 gd); sets the reduced mass per rate
+  target_max_overlap: 0.01       # stiffness chosen so the reference force gives this overlap (fraction of a)
+  max_overlap_bound: 0.05        # a run whose largest overlap exceeds this (fraction of a) fails
+  contact_force_floor: 1.0       # reference force at low rates, in units of F0
+  contact_force_per_rate: 3000.0 # reference force grows as this x gd* (F0 units) with the stress (thickened branch)
+  timestep_fraction_contact: 0.07       # dt <= this x contact time pi sqrt(m_eff/k)
+  timestep_fraction_lubrication: 0.2    # dt <= this x lubrication time m h_min/(6 pi eta R*^2)
+  timestep_fraction_drag: 0.1           # dt <= this x drag time m/(6 pi eta a)
+  neighbor_skin_a: 0.3           # neighbour-list skin (fraction of a)
+
+# ---- Periodic Lees-Edwards shear cell (the bulk reference) -----------------------------------
+periodic:
+  shear_rates_1_per_s: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]  # one LAMMPS job per rate and state
+  states:                        # named variants; each key overrides interactions/numerics
+    frictional: {}               # production: the settings above
+    frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0}  # control: no friction (40x lower stress, softer contacts)
+  solid_fractions: []            # phi values to run; [] = suspension.solid_fraction
+  seeds: []                      # packing seeds; [] = packing.seed
+  strain: 2.5                    # total strain of each run
+  transient_strain: 1.0          # strain always discarded before the stationarity test
+  min_steady_strain: 1.2         # fail if less steady strain than this remains
+  samples_per_strain: 100        # time-series rows per strain unit (each an average over its interval)
+  dump_interval_strain: 0.0      # particle dumps every this much strain (0 = first and last frame only)
+  mpi_tasks: 1                   # MPI ranks per run
+# ---- Scaled cone-plate cell (the simulated rheometer; README section "Micro-rheology: cone-plate cell")
+# A rotating cone above a plate, both single layers of glued spheres (rough, rigid walls that see
+# the same contact, repulsion and lubrication forces), the apex truncated flat, a smooth rim wall
+# (radial force only, no torque: like a rheometer's free surface) keeping the suspension in.
+# Lengths in units of the small radius a. The torque on the cone gives tau = 3T/(2 pi R^3 f)
+# (f: truncation factor), eta = tau / gd, and the torque the user's rheometer would read.
+cone_plate:
+  shear_rates_1_per_s: [10.0, 300.0]  # gd = Omega/tan(alpha), 1/s; one job each; both sides of the onset (~100 1/s)
+  state: frictional              # periodic.states entry whose force field / numerics the cone-plate uses
+  solid_fraction: null           # target phi of the fill; null = suspension.solid_fraction
+  solid_fraction_reference: core # core: phi met in the gap's core (as the bulk packing), gap: averaged over the whole gap
+  fill_iterations: 5             # fills tried to bring the core fraction to the target
+  fill_tolerance: 0.004          # accepted |phi_core - target|
+  cone_radius_a: 15.0            # simulated cone radius R (= rim wall radius), in a; cost ~ R^3
+  cone_angle_rad: 0.7            # simulated cone angle (a small cone needs a large angle to hold a gap of several diameters)
+  truncation_gap_a: 8.0          # plate-to-flat-apex gap between sphere centres, in a (4 small diameters); truncation radius = gap / tan(angle)
+  wall_particle_radius_a: 1.0    # glued wall spheres' radius in a (wall roughness)
+  wall_particle_spacing_a: 2.0   # their centre distance in a (touching: no suspension sphere fits through)
+  seed: 20261212                 # wall-ring phases and suspension insertion
+  insertion_scale: 0.7           # fill: insert at 0.7 x radius, then grow to full size
+  growth_stages: 10              # fill: growth stages (each an energy minimisation)
+  strain: 1.5                    # nominal strain of each run
+  transient_strain: 0.7          # strain always discarded before the stationarity test
+  min_steady_strain: 0.6         # fail if less steady strain than this remains
+  samples_per_strain: 100        # time-series rows per strain unit
+  dump_interval_strain: 0.0      # OVITO dumps every this much strain (0 = first and last frame only)
+  truncation_flow_index: 1.0     # power-law index assumed over the truncated centre (1 = Newtonian)
+  rim_stiffness_factor: 0.02     # compliant rim / contact stiffness: the sample may dilate at the rim like a meniscus (stiff backstop 1 a further out)
+  mpi_tasks: 1                   # MPI ranks per run
+  rheometer_cone_radius_m: 0.0125   # the user's rheometer: R_c (25 mm diameter cone) -> torque it would read
+  rheometer_cone_angle_rad: 0.1     # the user's rheometer: cone angle -> its Omega = gd tan(alpha)
+# ---- YADE cross-check of the periodic cell (issue 6; README section "YADE cross-check") ------
+# YADE (Debian's 2023.02a) and LAMMPS with YADE's laws ("matched": linear springs + Coulomb,
+# roughness contact, no damping, no drag) shear the same small relaxed packing; the production
+# LAMMPS states run on it too. Output: results/crosscheck/crosscheck.csv + parity figure.
+crosscheck:
+  enabled: true                  # false: leave the cross-check out of the default target
+  n_particles: 100               # small on purpose: YADE is ~20x slower (its share of the default run <= 5 min)
+  seed: 20261212                 # insertion seed of the cross-check packing
+  relax_gap_a: 0.02              # both engines start from this smallest surface gap (fraction of a)
+  shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s)
+  states:                        # matched states (normal lubrication only, see README): friction override
+    matched_frictionless: {friction_coefficient: 0.0}
+    matched_frictional: {}       # mu = interactions.friction_coefficient
+  production_states:             # matched state -> production periodic state compared with it
+    matched_frictionless: frictionless
+    matched_frictional: frictional
+  roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (README mapping)
+  lubrication_max_gap_a: 0.25    # lubrication range h_max / a_mean in both engines (also the repulsion cut)
+  restitution_coefficient: 1.0   # no contact damping in the matched LAMMPS (YADE has none)
+  linear_tangential_stiffness_ratio: 0.5  # k_t / k_n (YADE: poisson = k_t / (2 k_n))
+  stokes_number: 0.1             # same simulated St in both engines (larger than production: YADE's cost ~ St^-1/2)
+  target_max_overlap: 0.005      # stiffness: the reference force gives this overlap (keep < roughness_a)
+  max_overlap_bound: 0.015       # fail above this overlap (YADE's film would vanish at 2 x roughness_a)
+  contact_force_floor: 10.0      # reference force at low rates (F0)
+  contact_force_per_rate: 300.0  # reference force per reduced rate (F0)
+  strain: 2.5                    # total strain per run
+  transient_strain: 0.75         # always discarded (same steady-state analysis as the periodic runs)
+  min_steady_strain: 1.0         # fail with less steady strain than this
+  samples_per_strain: 50         # stress samples per strain unit
+  yade_dt_factor: 0.2            # YADE dt = 0.2 sqrt(m_min / (2 k_max)) from its own stiffness
+  yade_series_stiffness_factor: 2.0  # YADE's elastic spring = 2 x k_n in series with film + asperity spring (README)
+  yade_timeout_s: 1800           # a YADE run is stopped with a message after this wall time (s)
+  yade_threads: 1                # OpenMP threads per YADE run
+  mpi_tasks: 1                   # MPI ranks per LAMMPS cross-check run
+  agreement_tolerance: 0.15      # agree if within 15 % or two combined standard errors
+# ---- Viscosity law fit (issue 7; README section "Viscosity law fit") --------------------
+# Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
+# weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,
+# every model's parameters/errors/AIC/BIC in results/fit/models.csv).
+fit:
+  geometry: periodic             # table to fit: periodic (bulk reference, no walls) | cone_plate (simulated rheometer)
+  state: frictional              # the production state of periodic.states; controls are not fitted
+  solid_fraction: null           # phi of the rows to fit; null = suspension.solid_fraction
+  model: auto                    # auto (lowest criterion among converged models) | quadratic | power_law | cross | carreau_yasuda | wyart_cates
+  criterion: aic                 # auto's score: aic | aicc (small-sample) | bic
+  plausibility_factor: 2.0       # auto skips laws leaving [min eta / 2, 2 max eta] between the data points; null = off
+  extrapolation: clamp           # outside the fitted rates: clamp (hold end values) | extrapolate (formula); warns once
+  reference_data: null           # optional CSV of your rheometer data: gd [1/s], eta [Pa s] or sigma [Pa], eta_err, source
+  reference_relative_error: 0.05 # relative error assumed for reference points without eta_err
+# ---- Plate model: reverberation-matrix method (RMM), rmm/ package ---------------------
+# An infinitely wide plate of N elastic layers (plane strain), bottom to top, with a load on
+# one face; the interfaces are bonded, slipping, viscous or filled with the shear-thickening
+# fluid (STF). `python -m rmm response PLATE.yaml --out t.csv` takes a file with exactly
+# these keys. Checked by rmm.config.validate_plate_config (errors name the key).
+rmm:
+  layers:                         # bottom to top; the original study: 5 steel layers of 0.02 m
+    - {thickness_m: 0.02, youngs_modulus_pa: 2.0e+11, poisson_ratio: 0.30, density_kg_m3: 7850.0, loss_factor: 0.0}
+  layer_count: 5                  # repeat the single listed layer; omit to use the list as is
+  interfaces:                     # one entry for all interfaces, or one per interface (N-1)
+    # type bonded | slip (frictionless) | viscous (c_eq_pa_s_per_m, Pa s/m) |
+    # stf: C_eq = eta(gd_eff) / film_thickness_m; law = a law JSON path or an inline law.
+    # Film 1 mm: the thickness of a thin STF-filled gap between plates (C_eq ~ 2e3 Pa s/m).
+    - {type: stf, film_thickness_m: 1.0e-3, law: results/fit/law.json}
+  load:                           # normal load pushing into the plate on `face`
+    type: line                    # line (F delta(x)) or strip (F/width_m over |x| < width_m/2)
+    amplitude_n_per_m: 1.0        # total force per unit length F (N/m); the study's unit load
+    face: bottom                  # bottom (response read on the opposite, top face) or top (strip only)
+  # 100 Hz - 20 kHz: above ~50 Hz the P/SV potentials are not degenerate for 0.1 m of steel,
+  # and 20 kHz (first thickness resonances ~16 kHz) covers the study's Figure 9 range.
+  frequencies_hz: {start: 100.0, stop: 20000.0, count: 40, spacing: log}
+  observation_half_width_m: 0.5   # dissipation and slip-rate statistics over |x| <= 0.5 m (5 H)
+  numerics:
+    dip_nodes: 320                # Gauss nodes on the dipped contour k = t - i delta sin(pi t/K1)
+    tail_nodes: 320               # real-axis nodes on [K1, K2] (more if needed to resolve x <= X)
+    delta_per_thickness: 0.2      # contour depth delta * H (capped at K1/(2 pi))
+    k1_factor: 1.5                # K1 / max(w/(0.8 c_s), flexural k of the slipping stack)
+    k2_factor: 20.0               # K2 * (thinnest layer): the near field has decayed by e^-20
+    x_points: 201                 # x samples on [0, X] for the slip synthesis
+    chunk_systems: 4096           # (w, k) systems per batched solve (memory ~ 60 MB)
+  stf_iteration:                  # equivalent-linear iteration of the STF films
+    effective_rate: dissipation_weighted   # gd_eff = int gd^3 dx / int gd^2 dx | max | rms
+    relaxation: 1.0               # log C <- log C + r (log C_target - log C); r halves on oscillation
+    tolerance: 1.0e-4             # converged when |C_target / C - 1| < tolerance
+    max_iterations: 40            # cap; then converged = false in the tables
+    initial_rate_1_per_s: 1.0e-3  # start from eta at this (low) rate; also the Newtonian film's rate
+  blast:                          # Friedlander pulse P_s (1 - t/t*) exp(-b t/t*) on |x| < width/2
+    peak_pressure_pa: 1.0e+7      # P_s: a close-in blast (10 MPa; steel stays elastic) ...
+    positive_duration_s: 1.0e-3   # t*
+    decay: 1.0                    # b
+    width_m: 0.5                  # ... over 0.5 m: peak force 5e6 N/m, slip rates ~150-300 1/s (the fluid thickens)
+    window_s: 0.02                # synthesis window T (energies over [0, T])
+    time_samples: 128             # samples in T (Nyquist 3.2 kHz; the pulse spectrum is ~1/w there)
+    shift_factor: 3.0             # complex-frequency shift eps = 3 / T
+  workflow:                       # used only by the Snakemake rules (ignored by the CLI)
+    # load F of the *_thick cases (N/m), or auto: the slip rate is linear in F at the low-rate
+    # C (~2e-4 1/s per N/m for this plate), so auto takes F = factor x gd_onset / (rate per N/m)
+    # with gd_onset the rate where the fitted eta(gd) departs by 10 % from its low-rate value
+    # (study quadratic: 92 1/s -> F ~ 1.3e6 N/m); thickening needs loads of order 1e4-1e6 N/m
+    thickening_amplitude_n_per_m: auto
+    thickening_rate_factor: 3.0   # auto: aim at 3x the onset rate
+    comparison_law:               # the original study's quadratic eta = c0 + c1 gd + c2 gd^2
+      model: quadratic
+      parameters: {c0: 1.992, c1: -0.0015, c2: 4.0e-5}
+    dispersion:                   # frequencies of results/rmm/dispersion.csv
+      frequencies_hz: {start: 200.0, stop: 20000.0, count: 25, spacing: log}
+
+# ---- Figures and report (results/figures/, `snakemake --report results/report.html`) --------
+figures:
+  state: null                    # periodic state shown in the particle and time-series figures; null = fit.state
+  particles_shear_rate_1_per_s: null  # periodic run shown as particles (one of periodic.shear_rates_1_per_s); null = highest
+  slab_half_width_a: 1.5         # particle figure: slab |z - z_mid| < this (units of a) drawn in the x-y shear plane
+  dpi: 150                       # PNG resolution; the SVG files are vector graphics

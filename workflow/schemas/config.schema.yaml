@@ -85,11 +85,777 @@ properties:
         default: 1
   # The sections below are owned by their stages (see README): interactions, numerics,
   # periodic, cone_plate, crosscheck, fit, rmm, figures.
-  interactions: {type: object, default: {}}
-  numerics: {type: object, default: {}}
-  periodic: {type: object, default: {}}
-  cone_plate: {type: object, default: {}}
-  crosscheck: {type: object, default: {}}
-  fit: {type: object, default: {}}
-  rmm: {type: object, default: {}}
-  figures: {type: object, default: {}}
+  interactions:
+    description: the micro-scale force field (lammps_inputs/forcefield.in); every term switchable
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      contact_model:
+        description: hertz_mindlin (Hertz normal + Mindlin tangential with Coulomb friction) or linear (Hooke + Coulomb, YADE-matched)
+        enum: [hertz_mindlin, linear]
+        default: hertz_mindlin
+      friction_coefficient:
+        description: Coulomb sliding friction coefficient mu (dimensionless; 0 = frictionless)
+        type: number
+        minimum: 0
+        maximum: 10
+        default: 0.5
+      youngs_modulus_pa:
+        description: Young's modulus of the particles in Pa (reported only; the simulations scale the stiffness)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+13
+        default: 7.0e+10
+      poisson_ratio:
+        description: Poisson ratio of the particles (Mindlin tangential stiffness)
+        type: number
+        minimum: 0
+        exclusiveMaximum: 0.5
+        default: 0.17
+      restitution_coefficient:
+        description: restitution coefficient of the contact damping (tsuji form), dimensionless
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.5
+      tangential_damping_ratio:
+        description: tangential / normal contact damping ratio x_gamma_t
+        type: number
+        minimum: 0
+        maximum: 10
+        default: 1.0
+      linear_tangential_stiffness_ratio:
+        description: linear contact model only, k_t / k_n
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 0.5
+      repulsion:
+        description: short-range repulsion F0 exp(-h/lambda) on/off
+        type: boolean
+        default: true
+      repulsion_force_n:
+        description: repulsion amplitude F0 in N (the force unit; sets the onset stress ~ F0/a^2)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e-3
+        default: 1.5e-10
+      repulsion_length_a:
+        description: repulsion decay length lambda as a fraction of the small radius a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        default: 0.02
+      repulsion_cutoff_lengths:
+        description: repulsion cut-off gap in units of lambda
+        type: number
+        minimum: 1
+        maximum: 50
+        default: 10.0
+      lubrication:
+        description: pair lubricate/stf (plugin) on/off
+        type: boolean
+        default: true
+      tangential_lubrication:
+        description: add the log(1/h) tangential (shear and rotation) lubrication terms
+        type: boolean
+        default: true
+      lubrication_form:
+        description: standard (6 pi eta R*^2 / h) or study (the original study's 6 pi eta R^2 / H, zero below H = 0.01 r)
+        enum: [standard, study]
+        default: standard
+      lubrication_min_gap_a:
+        description: lubrication regularisation gap h_min as a fraction of a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 0.01
+      lubrication_max_gap_a:
+        description: lubrication cut-off gap h_max as a fraction of a (must exceed h_min)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 2.0
+        default: 0.25
+      drag:
+        description: one-body Stokes drag relative to the imposed flow on/off
+        type: boolean
+        default: true
+  numerics:
+    description: numerical scaling of the micro runs (inertia, stiffness, time step); results must not depend on it
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      stokes_number:
+        description: simulated Stokes number rho_p gd a^2 / eta_f (dimensionless; physical ~1e-9 gd)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0
+        default: 0.02
+      target_max_overlap:
+        description: overlap (fraction of a) the reference force produces; sets the contact stiffness
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 0.01
+      max_overlap_bound:
+        description: a run fails if any overlap exceeds this fraction of a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        default: 0.05
+      contact_force_floor:
+        description: reference contact force at low rates, in units of F0
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+6
+        default: 1.0
+      contact_force_per_rate:
+        description: reference contact force per reduced rate, F_ref = max(floor, this x gd*), F0 units
+        type: number
+        minimum: 0
+        maximum: 1.0e+8
+        default: 3000.0
+      timestep_fraction_contact:
+        description: time step as a fraction of the contact time pi sqrt(m_eff/k)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        default: 0.07
+      timestep_fraction_lubrication:
+        description: time step as a fraction of the lubrication time m h_min / (6 pi eta R*^2)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 2.0
+        default: 0.2
+      timestep_fraction_drag:
+        description: time step as a fraction of the drag time m / (6 pi eta a)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 2.0
+        default: 0.1
+      neighbor_skin_a:
+        description: neighbour-list skin as a fraction of a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 3.0
+        default: 0.3
+  periodic:
+    description: periodic Lees-Edwards shear runs (one job per state, solid fraction, seed and shear rate)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      shear_rates_1_per_s:
+        description: physical shear rates in 1/s
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+        default: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+      states:
+        description: named variants of the force field; each maps interactions/numerics keys to override values
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+        additionalProperties:
+          type: [object, "null"]
+          additionalProperties: false
+          properties:
+            contact_model: {enum: [hertz_mindlin, linear]}
+            friction_coefficient: {type: number, minimum: 0, maximum: 10}
+            youngs_modulus_pa: {type: number, exclusiveMinimum: 0}
+            poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5}
+            restitution_coefficient: {type: number, exclusiveMinimum: 0, maximum: 1}
+            tangential_damping_ratio: {type: number, minimum: 0, maximum: 10}
+            linear_tangential_stiffness_ratio: {type: number, exclusiveMinimum: 0, maximum: 10}
+            repulsion: {type: boolean}
+            repulsion_force_n: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+            repulsion_length_a: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+            repulsion_cutoff_lengths: {type: number, minimum: 1, maximum: 50}
+            lubrication: {type: boolean}
+            tangential_lubrication: {type: boolean}
+            lubrication_form: {enum: [standard, study]}
+            lubrication_min_gap_a: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+            lubrication_max_gap_a: {type: number, exclusiveMinimum: 0, maximum: 2.0}
+            drag: {type: boolean}
+            stokes_number: {type: number, exclusiveMinimum: 0, maximum: 1.0}
+            target_max_overlap: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+            max_overlap_bound: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+            contact_force_floor: {type: number, exclusiveMinimum: 0}
+            contact_force_per_rate: {type: number, minimum: 0}
+            timestep_fraction_contact: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+            timestep_fraction_lubrication: {type: number, exclusiveMinimum: 0, maximum: 2.0}
+            timestep_fraction_drag: {type: number, exclusiveMinimum: 0, maximum: 2.0}
+            neighbor_skin_a: {type: number, exclusiveMinimum: 0, maximum: 3.0}
+        default: {frictional: {}, frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0}}
+      solid_fractions:
+        description: solid fractions phi to run ([] = suspension.solid_fraction); other values get their own packing
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.64}
+        default: []
+      seeds:
+        description: packing seeds ([] = packing.seed)
+        type: array
+        items: {type: integer, minimum: 1, maximum: 900000000}
+        default: []
+      strain:
+        description: total strain of each run (dimensionless)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 2.5
+      transient_strain:
+        description: strain always discarded as start-up before the stationarity test
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 1.0
+      min_steady_strain:
+        description: a run fails if less steady-state strain than this remains after the transient
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 1.2
+      samples_per_strain:
+        description: rows of the time series per strain unit (each the average over its interval)
+        type: integer
+        minimum: 10
+        maximum: 100000
+        default: 100
+      dump_interval_strain:
+        description: strain between particle dumps for OVITO (0 = first and last frame only)
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 0.0
+      mpi_tasks:
+        description: MPI ranks of each periodic run
+        type: integer
+        minimum: 1
+        maximum: 4096
+        default: 1
+  cone_plate:
+    description: the scaled cone-plate cell (stf.cone_plate); lengths in units of the small radius a
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      shear_rates_1_per_s:
+        description: physical nominal shear rates gd = Omega / tan(alpha) in 1/s; one LAMMPS job each; the consistency table uses those the periodic table also holds
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+        default: [10.0, 300.0]
+      state:
+        description: name of the periodic.states entry whose interactions/numerics the cone-plate uses (same force field as its periodic reference)
+        type: string
+        pattern: "^[A-Za-z][A-Za-z0-9_-]*$"
+        default: frictional
+      solid_fraction:
+        description: target solid fraction phi of the fill (where it is met, see solid_fraction_reference; the gap fraction is suspension volume over the volume between the wall surfaces); null = suspension.solid_fraction
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        exclusiveMaximum: 0.64
+        default: null
+      solid_fraction_reference:
+        description: "where solid_fraction is met; core = in the core of the gap, one large-sphere diameter from the wall-sphere centre surfaces (comparable with the bulk packing: the depleted first layer at each wall is left out); gap = averaged over the whole gap"
+        enum: [core, gap]
+        default: core
+      fill_iterations:
+        description: most fills tried to bring the core fraction to the target (secant steps on the gap fraction)
+        type: integer
+        minimum: 1
+        maximum: 20
+        default: 5
+      fill_tolerance:
+        description: accepted |phi_core - target| of the fill
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.05
+        default: 0.004
+      cone_radius_a:
+        description: radius R of the simulated cone (and of the smooth rim wall) in units of a
+        type: number
+        minimum: 5
+        maximum: 2000
+        default: 15.0
+      cone_angle_rad:
+        description: angle alpha of the simulated cone in rad (the user's rheometer has 0.1; the scaled cone needs a larger one)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0
+        default: 0.7
+      truncation_gap_a:
+        description: gap h_t between the sphere-centre surfaces of plate and flat truncated apex, in a (truncation radius h_t / tan(alpha) must stay below R)
+        type: number
+        exclusiveMinimum: 2
+        maximum: 200
+        default: 8.0
+      wall_particle_radius_a:
+        description: radius of the glued wall spheres in a (the wall roughness)
+        type: number
+        minimum: 0.5
+        maximum: 3.0
+        default: 1.0
+      wall_particle_spacing_a:
+        description: centre distance of neighbouring wall spheres in a (<= 2 radii keeps suspension spheres out of the wall)
+        type: number
+        minimum: 0.5
+        maximum: 6.6
+        default: 2.0
+      seed:
+        description: seed of the wall-ring phases and of the suspension insertion (same seed, same cell)
+        type: integer
+        minimum: 1
+        maximum: 900000000
+        default: 20261212
+      insertion_scale:
+        description: suspension spheres are inserted at this fraction of their radii, then grown to full size
+        type: number
+        minimum: 0.3
+        maximum: 0.95
+        default: 0.7
+      growth_stages:
+        description: number of growth (minimisation) stages of the fill
+        type: integer
+        minimum: 1
+        maximum: 200
+        default: 10
+      strain:
+        description: total nominal strain gd t of each run (dimensionless)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 1.5
+      transient_strain:
+        description: strain always discarded as start-up transient before the stationarity test
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 0.7
+      min_steady_strain:
+        description: a run fails if less steady strain than this remains after the transient
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 0.6
+      samples_per_strain:
+        description: time-series rows per strain unit (each an average over its interval)
+        type: integer
+        minimum: 10
+        maximum: 100000
+        default: 100
+      dump_interval_strain:
+        description: particle dumps (OVITO) every this much strain; 0 = first and last frame only
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 0.0
+      truncation_flow_index:
+        description: local power-law index n of tau(gd) assumed over the truncated centre's rates in the torque-stress relation (1 = Newtonian)
+        type: number
+        minimum: 0
+        maximum: 3
+        default: 1.0
+      rim_stiffness_factor:
+        description: stiffness of the compliant smooth rim wall (acting once a sphere's surface crosses R) relative to the contact stiffness; it lets the sample dilate at the rim as a meniscus does; a stiff backstop (the contact stiffness) acts one radius further out
+        type: number
+        exclusiveMinimum: 0
+        maximum: 100
+        default: 0.02
+      mpi_tasks:
+        description: MPI ranks per cone-plate run
+        type: integer
+        minimum: 1
+        maximum: 4096
+        default: 1
+      rheometer_cone_radius_m:
+        description: cone radius R_c of the user's rheometer in m (the study's 25 mm cone); only converts the stress to the torque it would read, T = (2/3) pi R_c^3 tau
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0
+        default: 0.0125
+      rheometer_cone_angle_rad:
+        description: cone angle of the user's rheometer in rad (the study's 0.1); gives its Omega = gd tan(alpha)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0
+        default: 0.1
+  crosscheck:
+    description: >
+      YADE cross-check of the LAMMPS periodic cell (issue 6): YADE and a LAMMPS configuration with
+      YADE's laws ("matched") on the same small relaxed packing, plus the production LAMMPS states
+      on it; results/crosscheck/crosscheck.csv and the parity figure
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled:
+        description: run the cross-check in the default target (false drops it from FINAL_TARGETS)
+        type: boolean
+        default: true
+      n_particles:
+        description: particles of the cross-check packing (made with the packing stage's generator and seed below)
+        type: integer
+        minimum: 20
+        maximum: 1000000
+        default: 100
+      seed:
+        description: insertion seed of the cross-check packing
+        type: integer
+        minimum: 1
+        maximum: 900000000
+        default: 20261212
+      relax_gap_a:
+        description: smallest surface gap (fraction of a) of the relaxed packing both engines start from (YADE's implicit lubrication cannot start from contact)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.2
+        default: 0.02
+      shear_rates_1_per_s:
+        description: physical shear rates in 1/s of the cross-check runs
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+        default: [100.0, 1000.0]
+      states:
+        description: matched states (name -> overrides); both engines run them with YADE's laws
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
+        additionalProperties:
+          type: [object, "null"]
+          additionalProperties: false
+          properties:
+            friction_coefficient:
+              description: Coulomb friction mu (absent = interactions.friction_coefficient)
+              type: number
+              minimum: 0
+              maximum: 10
+        default:
+          matched_frictionless: {friction_coefficient: 0.0}
+          matched_frictional: {}
+      production_states:
+        description: matched state -> periodic.states entry run by LAMMPS with the production force field on the same packing and rates (the production-vs-matched difference)
+        type: object
+        additionalProperties: {type: string}
+        default: {matched_frictionless: frictionless, matched_frictional: frictional}
+      roughness_a:
+        description: YADE roughness eps (fraction of the mean radius); LAMMPS matched h_min = eps s with s = 2/(2+eps)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 0.01
+      lubrication_max_gap_a:
+        description: lubrication range h_max (fraction of the mean radius) in both engines; also the repulsion cut-off
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0
+        default: 0.25
+      restitution_coefficient:
+        description: LAMMPS contact damping of the matched states (1 = none, as YADE's roughness contact)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 1.0
+      linear_tangential_stiffness_ratio:
+        description: k_t / k_n of the linear contacts (YADE poisson = k_t / (2 k_n))
+        type: number
+        exclusiveMinimum: 0
+        maximum: 5
+        default: 0.5
+      stokes_number:
+        description: simulated Stokes number of the cross-check runs (both engines; inertia is matched, not removed)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+      target_max_overlap:
+        description: stiffness chosen so the reference force gives this overlap (fraction of a); keep below roughness_a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+        default: 0.005
+      max_overlap_bound:
+        description: a run fails above this overlap (fraction of a); YADE's fluid gap vanishes at 2 roughness_a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.2
+        default: 0.015
+      contact_force_floor:
+        description: reference contact force at low rates (F0 units) for the stiffness
+        type: number
+        exclusiveMinimum: 0
+        default: 10.0
+      contact_force_per_rate:
+        description: reference contact force per reduced rate (F0 units) for the stiffness
+        type: number
+        minimum: 0
+        default: 300.0
+      strain:
+        description: total strain of each cross-check run
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 2.5
+      transient_strain:
+        description: strain always discarded before the stationarity test (same analysis as LAMMPS)
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 0.75
+      min_steady_strain:
+        description: a run fails if less steady strain than this remains
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 1.0
+      samples_per_strain:
+        description: stress samples per strain unit (both engines)
+        type: integer
+        minimum: 10
+        maximum: 100000
+        default: 50
+      yade_dt_factor:
+        description: YADE time step = this x sqrt(m_min / (2 k_max)) from its own stiffest spring and lightest pair
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.2
+      yade_series_stiffness_factor:
+        description: YADE's elastic spring in series with the film is this x the LAMMPS contact stiffness (its asperity spring makes up the rest); larger = closer to LAMMPS's contact damping, smaller YADE time step
+        type: number
+        minimum: 1.5
+        maximum: 1000
+        default: 2.0
+      yade_timeout_s:
+        description: wall-clock limit of one YADE run in s (the run fails with a message, never hangs)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+7
+        default: 1800
+      yade_threads:
+        description: OpenMP threads of each YADE run (yade -j)
+        type: integer
+        minimum: 1
+        maximum: 256
+        default: 1
+      mpi_tasks:
+        description: MPI ranks of each LAMMPS cross-check run
+        type: integer
+        minimum: 1
+        maximum: 4096
+        default: 1
+      agreement_tolerance:
+        description: engines agree if the pair part of eta_r differs by at most this fraction (or by two combined standard errors)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.15
+  fit:
+    description: fit of the viscosity law eta(gd) handed to the plate model (results/fit/law.json)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      geometry:
+        description: which micro table to fit, results/micro/<geometry>/viscosity.csv; periodic = the bulk reference (no walls), cone_plate = the simulated rheometer (includes wall effects)
+        enum: [periodic, cone_plate]
+        default: periodic
+      state:
+        description: the table's state to fit (the production state of periodic.states); other states (controls) are ignored
+        type: string
+        minLength: 1
+        default: frictional
+      solid_fraction:
+        description: phi of the rows to fit (dimensionless); null = suspension.solid_fraction
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        exclusiveMaximum: 0.74
+        default: null
+      model:
+        description: law handed downstream; auto = the converged model with the lowest criterion
+        enum: [auto, quadratic, power_law, cross, carreau_yasuda, wyart_cates]
+        default: auto
+      plausibility_factor:
+        description: model auto skips a law that, inside the fitted shear-rate range, leaves [min(eta_data)/F, F max(eta_data)] (e.g. a polynomial dipping far below every measured point); dimensionless F >= 1, null = no check
+        type: [number, "null"]
+        minimum: 1
+        default: 2.0
+      criterion:
+        description: score used by model auto (aic = chi2 + 2k, aicc = small-sample AIC, bic = chi2 + k ln n)
+        enum: [aic, aicc, bic]
+        default: aic
+      extrapolation:
+        description: what load_law does outside the fitted shear-rate range (clamp = hold the end values, extrapolate = evaluate the formula); it warns once either way
+        enum: [clamp, extrapolate]
+        default: clamp
+      reference_data:
+        description: optional CSV of the user's own flow curves (columns gd [1/s], eta [Pa s] or sigma [Pa], optional eta_err [Pa s], source), fitted the same way into results/fit/reference_models.csv; null = none
+        type: [string, "null"]
+        default: null
+      reference_relative_error:
+        description: relative standard error assumed for reference points without eta_err (dimensionless)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.05
+  rmm:
+    description: reverberation-matrix plate model (rmm/ package); detailed checks (ranges, per-type interface keys) also by rmm.config.validate_plate_config, whose errors name the key
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      layers:
+        description: elastic layers from bottom to top (SI units)
+        type: array
+        minItems: 1
+        default: [{thickness_m: 0.02, youngs_modulus_pa: 2.0e+11, poisson_ratio: 0.3, density_kg_m3: 7850.0, loss_factor: 0.0}]
+        items:
+          type: object
+          additionalProperties: false
+          required: [thickness_m, youngs_modulus_pa, poisson_ratio, density_kg_m3]
+          properties:
+            thickness_m: {description: "layer thickness in m", type: number, exclusiveMinimum: 0}
+            youngs_modulus_pa: {description: "Young's modulus in Pa", type: number, exclusiveMinimum: 0}
+            poisson_ratio: {description: "Poisson's ratio (dimensionless)", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+            density_kg_m3: {description: "density in kg/m^3", type: number, exclusiveMinimum: 0}
+            loss_factor: {description: "material loss factor eta_m (mu* = mu (1 - i eta_m))", type: number, minimum: 0, exclusiveMaximum: 1, default: 0.0}
+      layer_count:
+        description: number of layers when a single layer is listed (repeated); must equal the list length otherwise
+        type: integer
+        minimum: 1
+        maximum: 200
+        default: 5
+      interfaces:
+        description: "one entry for all interfaces or one per interface: {type: bonded}, {type: slip}, {type: viscous, c_eq_pa_s_per_m}, {type: stf, film_thickness_m, law (law JSON path or inline law)}"
+        type: array
+        default: [{type: stf, film_thickness_m: 1.0e-3, law: results/fit/law.json}]
+        items:
+          type: object
+          additionalProperties: false
+          required: [type]
+          properties:
+            type: {description: "interface kind", enum: [bonded, slip, viscous, stf]}
+            c_eq_pa_s_per_m: {description: "viscous interface coefficient C in sigma_xz = C d(Delta u_x)/dt (Pa s/m)", type: number, minimum: 0}
+            film_thickness_m: {description: "STF film thickness h_f in m (C_eq = eta / h_f)", type: number, exclusiveMinimum: 0}
+            law: {description: "viscosity law eta(gd): path of a law JSON (stf.law) or an inline {model, parameters, ...}", type: [string, object]}
+      load:
+        description: normal load pushing into the plate
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          type: {description: "line (F delta(x)) or strip (F / width_m over the width)", enum: [line, strip], default: line}
+          amplitude_n_per_m: {description: "total force per unit length F in N/m", type: number, exclusiveMinimum: 0, default: 1.0}
+          face: {description: "loaded face (a line load must be on the bottom; the response is read on the top face)", enum: [bottom, top], default: bottom}
+          width_m: {description: "strip width in m (strip only)", type: number, exclusiveMinimum: 0}
+      frequencies_hz:
+        description: "frequencies in Hz (> 0): a list, or {start, stop, count, spacing: log|linear}"
+        default: {start: 100.0, stop: 20000.0, count: 40, spacing: log}
+        anyOf:
+          - type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0}
+          - type: object
+            additionalProperties: false
+            required: [start, stop, count]
+            properties:
+              start: {type: number, exclusiveMinimum: 0}
+              stop: {type: number, exclusiveMinimum: 0}
+              count: {type: integer, minimum: 1}
+              spacing: {enum: [log, linear]}
+      observation_half_width_m:
+        description: half-width X (m) of the plate section over which interface dissipation and slip-rate statistics are taken
+        type: number
+        exclusiveMinimum: 0
+        default: 0.5
+      numerics:
+        description: contour k-integration and batching
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          dip_nodes: {description: "Gauss nodes on the dipped contour segment [0, K1]", type: integer, minimum: 8, default: 320}
+          tail_nodes: {description: "Gauss nodes on the real segment [K1, K2] (minimum; more when needed to resolve x <= X)", type: integer, minimum: 8, default: 320}
+          delta_per_thickness: {description: "contour depth delta times the plate thickness H (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 5, default: 0.2}
+          k1_factor: {description: "K1 over the largest wavenumber of a propagating mode (dimensionless)", type: number, exclusiveMinimum: 1, exclusiveMaximum: 100, default: 1.5}
+          k2_factor: {description: "K2 times the thinnest layer thickness (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 200, default: 20.0}
+          x_points: {description: "x samples on [0, X] of the slip synthesis", type: integer, minimum: 3, default: 201}
+          chunk_systems: {description: "(w, k) systems per batched solve (bounds memory)", type: integer, minimum: 1, default: 4096}
+      stf_iteration:
+        description: equivalent-linear iteration of the STF films
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          effective_rate: {description: "slip-rate statistic over |x| <= X: dissipation_weighted (int gd^3 / int gd^2), max, rms", enum: [dissipation_weighted, max, rms], default: dissipation_weighted}
+          relaxation: {description: "step r in log C (halved automatically when the residual grows)", type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
+          tolerance: {description: "convergence when |C_target/C - 1| < tolerance", type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 1.0e-4}
+          max_iterations: {description: "iteration cap (then converged = false)", type: integer, minimum: 1, default: 40}
+          initial_rate_1_per_s: {description: "starting shear rate in 1/s (C_0 = eta(rate)/h_f); also the rate defining the Newtonian film's viscosity", type: number, exclusiveMinimum: 0, default: 1.0e-3}
+      blast:
+        description: Friedlander pulse P_s (1 - t/t*) exp(-b t/t*) over a strip of the loaded face, by frequency synthesis
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          peak_pressure_pa: {description: "peak overpressure P_s in Pa", type: number, exclusiveMinimum: 0, default: 1.0e+7}
+          positive_duration_s: {description: "positive-phase duration t* in s", type: number, exclusiveMinimum: 0, default: 1.0e-3}
+          decay: {description: "decay coefficient b (dimensionless)", type: number, minimum: 0, default: 1.0}
+          width_m: {description: "loaded width in m", type: number, exclusiveMinimum: 0, default: 0.5}
+          window_s: {description: "synthesis window T in s (energies over [0, T])", type: number, exclusiveMinimum: 0, default: 0.02}
+          time_samples: {description: "samples in T (even)", type: integer, minimum: 16, multipleOf: 2, default: 128}
+          shift_factor: {description: "complex-frequency shift eps T (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 50, default: 3.0}
+      workflow:
+        description: parameters of the workflow's cases (ignored by the CLI)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          thickening_amplitude_n_per_m:
+            description: "load amplitude F of the *_thick cases in N/m, or auto: F = thickening_rate_factor x (rate where the STF law departs 10 % from its low-rate value) / (slip rate per N/m at the low-rate C)"
+            anyOf:
+              - {type: number, exclusiveMinimum: 0}
+              - {const: auto}
+            default: auto
+          thickening_rate_factor: {description: "auto thickening load: target slip rate over the 10 % onset rate (dimensionless)", type: number, exclusiveMinimum: 1, default: 3.0}
+          comparison_law: {description: "inline law of the quadratic_thick case (default the study's quadratic)", type: object, default: {model: quadratic, parameters: {c0: 1.992, c1: -0.0015, c2: 4.0e-5}}}
+          dispersion:
+            description: frequencies of results/rmm/dispersion.csv
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              frequencies_hz:
+                description: list, or {start, stop, count, spacing}
+                default: {start: 200.0, stop: 20000.0, count: 25, spacing: log}
+  figures:
+    description: figures (results/figures/*.png and .svg) and the report; every figure is drawn from the stages' tables only
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      state:
+        description: periodic state whose runs the particle and time-series figures show; null = fit.state (the production state)
+        type: [string, "null"]
+        minLength: 1
+        default: null
+      particles_shear_rate_1_per_s:
+        description: shear rate (1/s) of the periodic run shown in the particle figure; must be one of periodic.shear_rates_1_per_s; null = the highest
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+      slab_half_width_a:
+        description: particle figure - half-width of the slab around the mid-plane z that is drawn, in units of the small radius a
+        type: number
+        exclusiveMinimum: 0
+        maximum: 100
+        default: 1.5
+      dpi:
+        description: resolution of the PNG files (dots per inch); the SVG files are vector graphics
+        type: integer
+        minimum: 50
+        maximum: 1200
+        default: 150

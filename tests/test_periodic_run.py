@@ -1,0 +1,179 @@
+"""End-to-end periodic shear runs at tiny size (stf.periodic with the real LAMMPS + plugin)."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from stf import periodic
+from stf.config import check_config
+from stf.lammps_run import LammpsError
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+N_TINY = 100
+
+
+@pytest.fixture(scope="module")
+def tiny_config() -> dict:
+    with open(ROOT / "tests" / "config" / "tiny.yaml") as fh:
+        return check_config(yaml.safe_load(fh), SCHEMA)
+
+
+@pytest.fixture(scope="module")
+def tiny_packing(tmp_path_factory: pytest.TempPathFactory, tiny_config: dict) -> Path:
+    from stf.packing import make_packing
+
+    folder = tmp_path_factory.mktemp("periodic_packing")
+    data = folder / "packing.data"
+    make_packing(
+        ROOT / "lammps_inputs" / "packing.in",
+        data,
+        folder / "packing.log",
+        n_particles=N_TINY,
+        radius_ratio=tiny_config["suspension"]["radius_ratio"],
+        volume_ratio=tiny_config["suspension"]["volume_ratio"],
+        target_fraction=tiny_config["suspension"]["solid_fraction"],
+        seed=4711,
+        overlap_bound=0.01,
+    )
+    return data
+
+
+@pytest.fixture(scope="module")
+def tiny_runs(tmp_path_factory, tiny_config, tiny_packing, plugin_so) -> pd.DataFrame:
+    out = tmp_path_factory.mktemp("periodic_runs")
+    summaries = []
+    for state in ("frictional", "frictionless"):
+        for rate in tiny_config["periodic"]["shear_rates_1_per_s"]:
+            spec = periodic.run_spec(tiny_config, state, rate)
+            run_dir = out / state / f"gd{periodic.rate_label(rate)}"
+            periodic.run_periodic_shear(spec, tiny_packing, run_dir, plugin_so)
+            summaries.append(run_dir / "summary.json")
+    table = periodic.combine_rows(summaries)
+    table.attrs["folder"] = out
+    return table
+
+
+@pytest.mark.slow
+def test_tiny_table_has_the_columns_and_finite_values(tiny_runs: pd.DataFrame, tiny_config) -> None:
+    assert list(tiny_runs.columns) == periodic.ROW_COLUMNS
+    assert len(tiny_runs) == 4
+    numeric = tiny_runs.select_dtypes("number")
+    assert np.all(np.isfinite(numeric.to_numpy()))
+    assert set(tiny_runs["engine"]) == {"lammps"} and set(tiny_runs["geometry"]) == {"periodic"}
+    assert (tiny_runs["n_particles"] == N_TINY).all()
+    assert tiny_runs["phi"].to_numpy() == pytest.approx(0.57, abs=1e-6)
+    # eta = tau / gd and eta_r = eta / eta_f, in SI
+    eta_f = tiny_config["suspension"]["fluid_viscosity_pa_s"]
+    np.testing.assert_allclose(
+        tiny_runs["viscosity_pa_s"], tiny_runs["shear_stress_pa"] / tiny_runs["shear_rate_1_per_s"]
+    )
+    np.testing.assert_allclose(tiny_runs["relative_viscosity"], tiny_runs["viscosity_pa_s"] / eta_f)
+    # the suspension is more viscous than solvent + Einstein, errors are positive
+    assert (tiny_runs["relative_viscosity"] > 1 + 2.5 * 0.57).all()
+    assert (tiny_runs["relative_viscosity_err"] > 0).all()
+    assert (tiny_runs["strain_start"] >= 0.4).all()
+    assert (tiny_runs["max_overlap"] < tiny_config["numerics"]["max_overlap_bound"]).all()
+    assert (tiny_runs.loc[tiny_runs["state"] == "frictionless", "frictional_fraction"] == 0).all()
+    # rheometer torque T = (2/3) pi R^3 tau for the 25 mm cone
+    np.testing.assert_allclose(
+        tiny_runs["torque_n_m"], 2 / 3 * math.pi * 0.0125**3 * tiny_runs["shear_stress_pa"]
+    )
+
+
+@pytest.mark.slow
+def test_tiny_friction_thickens_at_high_rate(tiny_runs: pd.DataFrame) -> None:
+    """Friction matters only once the stress exceeds the repulsion: at the high rate the
+    frictional suspension is far more viscous than the frictionless one."""
+    t = tiny_runs.set_index(["state", "shear_rate_1_per_s"])["relative_viscosity"]
+    assert t[("frictional", 1000.0)] > 2.0 * t[("frictionless", 1000.0)]
+    assert t[("frictional", 1000.0)] > 2.0 * t[("frictional", 10.0)]
+
+
+@pytest.mark.slow
+def test_tiny_run_files(tiny_runs: pd.DataFrame) -> None:
+    run_dir = tiny_runs.attrs["folder"] / "frictional" / "gd1000"
+    series = pd.read_csv(run_dir / "series.csv")
+    assert list(series.columns) == periodic.SERIES_COLUMNS
+    assert series["strain"].iloc[-1] == pytest.approx(1.2, rel=0.03)
+    assert np.all(np.isfinite(series.to_numpy()))
+    summary = json.loads((run_dir / "summary.json").read_text())
+    assert summary["spec"]["state"] == "frictional"
+    # OVITO trajectory: a frame before shear (step 0) and one at the end
+    text = (run_dir / "particles.dump").read_text().split("ITEM: TIMESTEP\n")[1:]
+    steps = [int(block.split("\n", 1)[0]) for block in text]
+    assert steps[0] == 0 and steps[-1] == summary["n_steps"]
+    assert "id type radius x y z vx vy vz fx fy fz" in text[0]
+    pairs = periodic.read_dump_local_frames(run_dir / "final_pairs.dump")
+    assert pairs[-1][0] == summary["n_steps"] and pairs[-1][1].shape[1] == 4
+
+
+def test_overlap_above_the_bound_fails_cleanly(tmp_path, tiny_config, tiny_packing, plugin_so):
+    spec = periodic.run_spec(tiny_config, "frictional", 1000.0)
+    spec["numerics"]["max_overlap_bound"] = 1e-5
+    spec["run"].update(strain=0.3, transient_strain=0.1, min_steady_strain=0.15)
+    out = tmp_path / "run"
+    with pytest.raises(ValueError, match="max overlap .* exceeds the bound"):
+        periodic.run_periodic_shear(spec, tiny_packing, out, plugin_so)
+    assert not out.exists()
+    assert (tmp_path / "run.log").exists()  # the LAMMPS log is kept
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp_")]
+
+
+def test_too_short_a_run_fails_cleanly(tmp_path, tiny_config, tiny_packing, plugin_so):
+    spec = periodic.run_spec(tiny_config, "frictionless", 10.0)
+    spec["run"].update(strain=0.3, transient_strain=0.2, min_steady_strain=0.5)
+    with pytest.raises(ValueError, match="steady window too short"):
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+    assert not (tmp_path / "run").exists()
+    # detected after the run too (series shorter than transient + window)
+    from stf import analysis
+
+    strain = np.linspace(0.0, 0.9, 91)
+    with pytest.raises(ValueError, match="steady window too short"):
+        analysis.steady_state(strain, np.ones_like(strain), min_start=0.4, min_window=0.6)
+
+
+def test_lammps_error_is_one_line(tmp_path, tiny_config, tiny_packing, plugin_so):
+    spec = periodic.run_spec(tiny_config, "frictional", 10.0)
+    spec["interactions"]["lubrication_form"] = "bogus"
+    with pytest.raises(LammpsError) as err:
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+    assert "\n" not in str(err.value) and "ERROR" in str(err.value)
+
+
+def test_states_override_and_reject_unknown_keys(tiny_config) -> None:
+    spec = periodic.run_spec(tiny_config, "frictionless", 100.0)
+    assert spec["interactions"]["friction_coefficient"] == 0.0
+    assert (
+        periodic.run_spec(tiny_config, "frictional", 100.0)["interactions"]["friction_coefficient"]
+        == tiny_config["interactions"]["friction_coefficient"]
+    )
+    bad = copy.deepcopy(tiny_config)
+    bad["periodic"]["states"]["odd"] = {"colour": 1}
+    with pytest.raises(ValueError, match="overrides nothing"):
+        periodic.run_spec(bad, "odd", 100.0)
+    with pytest.raises(ValueError, match="unknown periodic state"):
+        periodic.run_spec(tiny_config, "missing", 100.0)
+    ff = periodic.forcefield_variables(spec)
+    assert ff["ff_mu"] == 0.0 and ff["ff_kappa"] == pytest.approx(50.0)
+    assert ff["ff_eta"] == pytest.approx(1 / (6 * math.pi))
+
+
+def test_contact_statistics_of_known_pairs() -> None:
+    # (dist, type_i, type_j): a small-small overlap 0.02, a mixed gap 0.1, a large pair gap 0.3
+    rows = np.array([[1.98, 1, 1], [2.5, 1, 2], [3.1, 2, 2]])
+    stats = periodic.contact_statistics(rows, 1.4, h_max=0.25, n_particles=10, mu=1.0)
+    assert stats["max_overlap"] == pytest.approx(0.02)
+    assert stats["contact_number"] == pytest.approx(0.2)
+    assert stats["touching_fraction"] == pytest.approx(0.5)
+    assert stats["frictional_fraction"] == pytest.approx(0.5)
+    assert periodic.contact_statistics(rows, 1.4, 0.25, 10, mu=0.0)["frictional_fraction"] == 0.0

@@ -1,0 +1,39 @@
+"""The periodic rules: job graph of the default, tiny and paper configurations (dry runs)."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = Path(sys.executable).parent / "snakemake"
+TARGET = "results/micro/periodic/viscosity.csv"
+
+
+def dry_run(*extra: str) -> dict[str, int]:
+    proc = subprocess.run(
+        [str(SNAKEMAKE), "-n", "--cores", "2", TARGET, "--forceall", *extra],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    counts = dict(re.findall(r"^(\w+)\s+(\d+)$", proc.stdout, re.MULTILINE))
+    return {k: int(v) for k, v in counts.items()}
+
+
+def test_default_config_one_job_per_state_and_rate() -> None:
+    counts = dry_run()
+    assert counts["periodic_shear"] == 2 * 6  # frictional + frictionless, 6 rates
+    assert counts["periodic_table"] == 1
+    assert "periodic_packing" not in counts  # the default phi/seed reuse make_packing
+
+
+def test_paper_configuration_dry_runs() -> None:
+    """3 states x 6 solid fractions x 3 seeds x 8 rates; 6 x 3 - 1 extra packings."""
+    counts = dry_run("--configfile", "config/paper.yaml")
+    assert counts["periodic_shear"] == 3 * 6 * 3 * 8
+    assert counts["periodic_packing"] == 6 * 3 - 1
