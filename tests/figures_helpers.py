@@ -18,12 +18,10 @@ SKIP_SUFFIXES = (".so", ".o", ".a", ".html")
 SKIP_PARTS = ("build", "__pycache__", ".snakemake")
 # Scratch folders of running jobs (results/.../.tmp_*; a crashed job leaves its own behind).
 SCRATCH_PREFIX = ".tmp"
-# Columns/keys that measure the machine, not the physics (wall time, throughput). A table that
-# differs only in these is reported as "equal apart from timings"; everything else must be
-# byte-identical.
-# data_sha256 (law.json) is the hash of the micro table, which carries wall_time_s: it changes
-# with the table's timing columns alone.
-VOLATILE = re.compile(r"(wall_time|atom_steps_per_s|steps_per_second|slowdown|elapsed|data_sha256)")
+# Keys that measure the machine, not the physics (wall time, throughput). They appear only in
+# the per-run summary.json files; a summary that differs only in these is reported as "equal
+# apart from timings". Every table (CSV) and every other file must be byte-identical.
+VOLATILE = re.compile(r"(wall_time|atom_steps_per_s|steps_per_second|slowdown|elapsed)")
 
 
 def result_files(root: Path, skip_suffixes: Iterable[str] = SKIP_SUFFIXES) -> dict[str, str]:
@@ -76,24 +74,14 @@ def _strip_volatile(obj: object) -> object:
 
 
 def equal_apart_from_timings(a: Path, b: Path) -> bool:
-    """True if two CSV or JSON files are equal once the VOLATILE columns/keys are dropped."""
-    if a.suffix == ".json":
-        try:
-            ja, jb = json.loads(a.read_text()), json.loads(b.read_text())
-        except ValueError:
-            return False
-        return _strip_volatile(ja) == _strip_volatile(jb)
-    if a.suffix == ".csv":
-        import pandas as pd
-
-        try:
-            ta, tb = pd.read_csv(a, dtype=str), pd.read_csv(b, dtype=str)
-        except Exception:
-            return False
-        keep_a = [c for c in ta.columns if not VOLATILE.search(c)]
-        keep_b = [c for c in tb.columns if not VOLATILE.search(c)]
-        return keep_a == keep_b and ta[keep_a].equals(tb[keep_b])
-    return False
+    """True if two JSON summaries are equal once the VOLATILE keys are dropped."""
+    if a.suffix != ".json":
+        return False
+    try:
+        ja, jb = json.loads(a.read_text()), json.loads(b.read_text())
+    except ValueError:
+        return False
+    return _strip_volatile(ja) == _strip_volatile(jb)
 
 
 def compare_trees(
@@ -104,7 +92,7 @@ def compare_trees(
 ) -> list[str]:
     """Differences between the result trees ``a`` and ``b``; empty if identical.
 
-    Files must be byte-identical, except CSV/JSON tables that differ only in timing columns
+    Files must be byte-identical, except JSON run summaries that differ only in timing keys
     (:data:`VOLATILE`); their names are appended to ``timings`` if a list is given.
     """
     fa, fb = result_files(Path(a), skip_suffixes), result_files(Path(b), skip_suffixes)
@@ -134,7 +122,7 @@ def main(argv: list[str]) -> int:
     for line in problems:
         print(line)
     for name in timings:
-        print(f"equal apart from timing columns: {name}")
+        print(f"equal apart from timing keys: {name}")
     print(f"{count} files compared, {len(problems)} differences")
     return 1 if problems or count == 0 else 0
 

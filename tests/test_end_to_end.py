@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-
 from workflow_helpers import copy_workflow, snakemake, tiny_args
 
 pytestmark = pytest.mark.slow

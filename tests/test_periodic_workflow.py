@@ -34,6 +34,6 @@ def test_default_config_one_job_per_state_and_rate() -> None:
 
 def test_paper_configuration_dry_runs() -> None:
     """3 states x 6 solid fractions x 3 seeds x 8 rates; 6 x 3 - 1 extra packings."""
-    counts = dry_run("--configfile", "config/paper.yaml")
+    counts = dry_run("--configfile", "profiles/paper/paper.yaml")
     assert counts["periodic_shear"] == 3 * 6 * 3 * 8
     assert counts["periodic_packing"] == 6 * 3 - 1

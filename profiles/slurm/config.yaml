@@ -1,6 +1,6 @@
 # Cluster runs through snakemake-executor-plugin-slurm (pip install -e ".[slurm]").
 #
-#   snakemake --workflow-profile profiles/slurm --configfile config/paper.yaml
+#   snakemake --workflow-profile profiles/slurm --configfile profiles/paper/paper.yaml
 #
 # Use it as the *workflow* profile (it then replaces profiles/default/, whose mpiexec launcher
 # must not be used inside SLURM jobs). Every job becomes one sbatch job; LAMMPS jobs start

@@ -116,9 +116,9 @@ ROW_COLUMNS = [
     "timestep",
     "n_steps",
     "tau_int_samples",
-    "wall_time_s",
-    "atom_steps_per_s",
 ]
+# Timings (wall_time_s, atom_steps_per_s) stay in each run's summary.json, not in the
+# table, so that the same config gives the same table.
 
 SERIES_COLUMNS = [
     "step",
