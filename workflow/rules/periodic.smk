@@ -20,7 +20,7 @@ def periodic_packing(wildcards):
 
 
 rule periodic_packing:
-    # Packings for the phi sweep / extra seeds (same template and code as make_packing).
+    # Packings for the phi sweep / extra seeds (same template and script as make_packing).
     input:
         template=LMP_INPUTS / "packing.in",
     output:
@@ -34,6 +34,8 @@ rule periodic_packing:
         max_overlap=config["packing"]["max_overlap"],
         radius_ratio=config["suspension"]["radius_ratio"],
         volume_ratio=config["suspension"]["volume_ratio"],
+        solid_fraction=lambda wildcards: float(wildcards.phi),
+        seed=lambda wildcards: int(wildcards.seed),
     resources:
         tasks=config["packing"]["mpi_tasks"],
     threads: config["packing"]["mpi_tasks"]
@@ -42,7 +44,7 @@ rule periodic_packing:
     benchmark:
         "benchmarks/periodic/packing_phi{phi}_seed{seed}.tsv"
     script:
-        "../scripts/periodic_packing.py"
+        "../scripts/packing_make.py"
 
 
 rule periodic_shear:

@@ -1,4 +1,4 @@
-"""Rule make_packing: dense bidisperse packing with LAMMPS, plus its JSON summary."""
+"""Rules make_packing and periodic_packing: a dense bidisperse packing and its JSON summary."""
 
 import json
 

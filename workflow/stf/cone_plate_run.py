@@ -36,35 +36,8 @@ TEMPLATE = ROOT / "lammps_inputs" / "cone_plate.in"
 FILL_TEMPLATE = ROOT / "lammps_inputs" / "cone_plate_fill.in"
 FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
 
-#: the periodic table's columns first, then the cone-plate ones
-ROW_COLUMNS = [
-    "engine",
-    "geometry",
-    "state",
-    "phi",
-    "seed",
-    "n_particles",
-    "friction_coefficient",
-    "shear_rate_1_per_s",
-    "reduced_shear_rate",
-    "shear_stress_pa",
-    "shear_stress_err_pa",
-    "viscosity_pa_s",
-    "viscosity_err_pa_s",
-    "relative_viscosity",
-    "relative_viscosity_err",
-    "reduced_stress",
-    "reduced_stress_err",
-    "stokes_number",
-    "max_overlap",
-    "strain_start",
-    "strain_end",
-    "contact_number",
-    "contact_number_err",
-    "frictional_fraction",
-    "touching_fraction",
-    "torque_n_m",
-    "torque_err_n_m",
+#: the periodic table's core columns first, then the cone-plate ones
+ROW_COLUMNS = periodic.CORE_COLUMNS + [
     "plate_torque_n_m",
     "plate_torque_err_n_m",
     "drag_torque_n_m",

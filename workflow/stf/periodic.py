@@ -68,8 +68,8 @@ NUMERICS_KEYS = (
     "neighbor_skin_a",
 )
 
-#: columns of the combined table (first the ones other stages code against)
-ROW_COLUMNS = [
+#: columns every micro table starts with (the fit, cone-plate, YADE and figures code against them)
+CORE_COLUMNS = [
     "engine",
     "geometry",
     "state",
@@ -97,6 +97,10 @@ ROW_COLUMNS = [
     "touching_fraction",
     "torque_n_m",
     "torque_err_n_m",
+]
+
+#: columns of the combined periodic table
+ROW_COLUMNS = CORE_COLUMNS + [
     "normal_stress_difference_1_pa",
     "normal_stress_difference_2_pa",
     "particle_pressure_pa",
