@@ -7,16 +7,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from workflow_helpers import copy_workflow, snakemake, tiny_args
+from workflow_helpers import snakemake, tiny_args
 
 pytestmark = pytest.mark.slow
-
-
-@pytest.fixture(scope="module")
-def tiny_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    workdir = copy_workflow(tmp_path_factory.mktemp("tiny_workflow"))
-    snakemake(workdir, *tiny_args())
-    return workdir
 
 
 def test_nothing_left_to_do(tiny_run: Path) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from figures_helpers import JOB_FINISHED, compare_trees, result_files, run_args, smk, tiny_reference
+from figures_helpers import JOB_FINISHED, compare_trees, result_files, run_args, smk
 from workflow_helpers import copy_workflow
 
 pytestmark = pytest.mark.slow
@@ -25,8 +25,8 @@ FIGURE_RULES = (
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tiny_reference(tmp_path_factory.getbasetemp())
+def reference(tiny_run: Path) -> Path:
+    return tiny_run
 
 
 def test_packing_from_the_same_seed_is_identical(tmp_path: Path) -> None:
@@ -83,8 +83,7 @@ def test_report_has_every_figure_with_captions_from_the_config(
     html = (work / "results" / "report.html").read_text()
     assert "{{" not in html and "{%" not in html, "unrendered Jinja in a caption"
     for png in sorted((reference / "results" / "figures").glob("*.png")):
-        if png.stem != "crosscheck_parity":  # the cross-check stage marks its own figure
-            assert png.name in html, f"{png.name} missing from the report"
+        assert png.name in html, f"{png.name} missing from the report"
     # captions quote the tiny configuration that was run, not fixed text
     tiny = yaml.safe_load((work / "tests" / "config" / "tiny.yaml").read_text())
     rates = ", ".join(str(r) for r in tiny["periodic"]["shear_rates_1_per_s"])

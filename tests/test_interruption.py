@@ -33,7 +33,6 @@ from figures_helpers import (
     scratch_files,
     smk,
     snapshot_env,
-    tiny_reference,
 )
 from workflow_helpers import SNAKEMAKE
 
@@ -41,8 +40,8 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tiny_reference(tmp_path_factory.getbasetemp())
+def reference(tiny_run: Path) -> Path:
+    return tiny_run
 
 
 def _default_sigint() -> None:
