@@ -124,7 +124,9 @@ crosscheck:
   max_overlap_bound: 0.015       # fail above this overlap (YADE's film would vanish at 2 x roughness_a)
   contact_force_floor: 10.0      # reference force at low rates (F0)
   contact_force_per_rate: 300.0  # reference force per reduced rate (F0)
-  strain: 2.5                    # total strain per run
+  strain: 5.0                    # total strain per matched run (LAMMPS and YADE); 2.5 left the
+                                 # block errors underestimated (one state 2.4 sigma apart)
+  production_strain: 2.5         # total strain of the production LAMMPS runs compared with them
   transient_strain: 0.75         # always discarded (same steady-state analysis as the periodic runs)
   min_steady_strain: 1.0         # fail with less steady strain than this
   samples_per_strain: 50         # stress samples per strain unit

@@ -59,6 +59,7 @@ crosscheck:
   shear_rates_1_per_s: [10.0, 100.0, 300.0, 1000.0]
   stokes_number: 0.05
   strain: 10.0
+  production_strain: 10.0
   transient_strain: 2.0
   min_steady_strain: 6.0
   samples_per_strain: 50

@@ -89,6 +89,7 @@ crosscheck:                      # tiny: one matched state, one rate, 40 particl
     matched_frictionless: {friction_coefficient: 0.0}
   production_states: {matched_frictionless: frictionless}
   strain: 1.0
+  production_strain: 1.0
   transient_strain: 0.2
   min_steady_strain: 0.5
   samples_per_strain: 40

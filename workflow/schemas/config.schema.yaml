@@ -594,7 +594,13 @@ properties:
         minimum: 0
         default: 300.0
       strain:
-        description: total strain of each cross-check run
+        description: total strain of each matched cross-check run (LAMMPS and YADE)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 5.0
+      production_strain:
+        description: total strain of the production LAMMPS runs on the cross-check packing (compared with the matched ones)
         type: number
         exclusiveMinimum: 0
         maximum: 1000

@@ -271,6 +271,9 @@ def production_spec(config: dict, state: str, shear_rate_1_per_s: float) -> dict
     cc = config["crosscheck"]
     spec = periodic.run_spec(config, state, shear_rate_1_per_s, seed=cc["seed"])
     spec["run"] = {k: float(cc[k]) for k in RUN_FROM_CROSSCHECK}
+    # the production runs are only compared in level with the matched ones, and their
+    # thickened frictional state at 100 particles reaches the overlap bound in long runs
+    spec["run"]["strain"] = float(cc["production_strain"])
     spec["run"]["dump_interval_strain"] = 0.0
     return spec
 
