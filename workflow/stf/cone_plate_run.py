@@ -459,12 +459,6 @@ def run_cone_plate(
         raise
 
 
-def _finite(name: str, value: float) -> float:
-    if not math.isfinite(value):
-        raise ValueError(f"{name} is not finite ({value})")
-    return value
-
-
 def analyse_run(
     spec: Mapping[str, Any],
     folder: Path,
@@ -559,32 +553,13 @@ def analyse_run(
     z, z_err = window("contact_number")
     touch, _ = window("touching_fraction")
     ke, _ = window("kinetic_energy_total")
-    tau = _finite("shear stress", u.stress_to_pa(stats.mean))
-    tau_err = u.stress_to_pa(stats.stderr)
-    eta, eta_err = u.viscosity_pa_s(tau, rate), u.viscosity_pa_s(tau_err, rate)
     n_total = n_susp + n_wall
-    row: dict[str, Any] = {
-        "engine": "lammps",
-        "geometry": "cone_plate",
-        "state": spec["state"],
-        "phi": phi,
-        "seed": int(spec["seed"]),
-        "n_particles": n_susp,
-        "friction_coefficient": float(inter["friction_coefficient"]),
-        "shear_rate_1_per_s": rate,
-        "reduced_shear_rate": gd,
-        "shear_stress_pa": tau,
-        "shear_stress_err_pa": tau_err,
-        "viscosity_pa_s": eta,
-        "viscosity_err_pa_s": eta_err,
-        "relative_viscosity": u.relative_viscosity(eta),
-        "relative_viscosity_err": u.relative_viscosity(eta_err),
-        "reduced_stress": stats.mean,
-        "reduced_stress_err": stats.stderr,
-        "stokes_number": nm.stokes_number,
+    row: dict[str, Any] = periodic.flow_row(
+        spec, stats, u, nm, engine="lammps", geometry="cone_plate", phi=phi, n_particles=n_susp
+    )
+    tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
+    row |= {
         "max_overlap": max_overlap,
-        "strain_start": stats.x_start,
-        "strain_end": stats.x_end,
         "contact_number": z,
         "contact_number_err": z_err,
         "frictional_fraction": touch if inter["friction_coefficient"] > 0 else 0.0,
@@ -617,7 +592,7 @@ def analyse_run(
         "atom_steps_per_s": n_total * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
     }
     for key in ("relative_viscosity", "torque_n_m", "plate_torque_n_m", "contact_number"):
-        _finite(key, row[key])
+        periodic.finite(key, row[key])
     return series, row
 
 

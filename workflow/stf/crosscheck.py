@@ -436,38 +436,16 @@ def yade_row(
         strain, total, min_start=run["transient_strain"], min_window=run["min_steady_strain"]
     )
     sl = slice(stats.start_index, None)
-    rate = spec["shear_rate_1_per_s"]
-    tau = u.stress_to_pa(stats.mean)
-    tau_err = u.stress_to_pa(stats.stderr)
-    eta = u.viscosity_pa_s(tau, rate)
-    eta_err = u.viscosity_pa_s(tau_err, rate)
     z = raw["contact_number"].to_numpy()[sl]
     n = int(summary["n_particles"])
     # the summed tensors are the Cauchy stress (tension positive; xy > 0 in positive shear),
     # i.e. minus LAMMPS's pressure tensor: particle pressure = -trace / 3
     pxx, pyy, pzz = (raw[c].to_numpy()[sl].mean() for c in ("stress_xx", "stress_yy", "stress_zz"))
-    row = {
-        "engine": "yade",
-        "geometry": "periodic",
-        "state": spec["state"],
-        "phi": phi,
-        "seed": int(spec["seed"]),
-        "n_particles": n,
-        "friction_coefficient": float(inter["friction_coefficient"]),
-        "shear_rate_1_per_s": float(rate),
-        "reduced_shear_rate": gd,
-        "shear_stress_pa": tau,
-        "shear_stress_err_pa": tau_err,
-        "viscosity_pa_s": eta,
-        "viscosity_err_pa_s": eta_err,
-        "relative_viscosity": u.relative_viscosity(eta),
-        "relative_viscosity_err": u.relative_viscosity(eta_err),
-        "reduced_stress": stats.mean,
-        "reduced_stress_err": stats.stderr,
-        "stokes_number": nm.stokes_number,
+    row = periodic.flow_row(
+        spec, stats, u, nm, engine="yade", geometry="periodic", phi=phi, n_particles=n
+    )
+    row |= {
         "max_overlap": float(max(raw["max_overlap"].max(), 0.0)),
-        "strain_start": stats.x_start,
-        "strain_end": stats.x_end,
         "contact_number": float(z.mean()),
         "contact_number_err": float(analysis.block_standard_error(z)[0]) if z.size > 1 else 0.0,
         "frictional_fraction": float(raw["sliding_fraction"].to_numpy()[sl].mean()),

@@ -344,10 +344,55 @@ def packing_info(path: str | os.PathLike[str]) -> dict[str, float]:
 
 
 # ---- the run ---------------------------------------------------------------------------
-def _finite(name: str, value: float) -> float:
+def finite(name: str, value: float) -> float:
+    """``value`` if it is finite, else a ValueError naming it."""
     if not math.isfinite(value):
         raise ValueError(f"{name} is not finite ({value})")
     return value
+
+
+def flow_row(
+    spec: Mapping[str, Any],
+    stats: analysis.SteadyStats,
+    u: units.ReducedUnits,
+    nm: units.RunNumerics,
+    *,
+    engine: str,
+    geometry: str,
+    phi: float,
+    n_particles: int,
+) -> dict[str, Any]:
+    """The row columns every micro run shares: rate, stress, viscosity and their errors.
+
+    ``stats`` is the steady-state mean of the reduced shear stress (solvent and one-body
+    terms included); tau = stats.mean F0/a^2, eta = tau / gd, eta_r = eta / eta_f.
+    """
+    rate = float(spec["shear_rate_1_per_s"])
+    tau = finite("shear stress", u.stress_to_pa(stats.mean))
+    tau_err = u.stress_to_pa(stats.stderr)
+    eta, eta_err = u.viscosity_pa_s(tau, rate), u.viscosity_pa_s(tau_err, rate)
+    return {
+        "engine": engine,
+        "geometry": geometry,
+        "state": spec["state"],
+        "phi": phi,
+        "seed": int(spec["seed"]),
+        "n_particles": n_particles,
+        "friction_coefficient": float(spec["interactions"]["friction_coefficient"]),
+        "shear_rate_1_per_s": rate,
+        "reduced_shear_rate": nm.reduced_rate,
+        "shear_stress_pa": tau,
+        "shear_stress_err_pa": tau_err,
+        "viscosity_pa_s": eta,
+        "viscosity_err_pa_s": eta_err,
+        "relative_viscosity": u.relative_viscosity(eta),
+        "relative_viscosity_err": u.relative_viscosity(eta_err),
+        "reduced_stress": stats.mean,
+        "reduced_stress_err": stats.stderr,
+        "stokes_number": nm.stokes_number,
+        "strain_start": stats.x_start,
+        "strain_end": stats.x_end,
+    }
 
 
 def run_periodic_shear(
@@ -528,10 +573,10 @@ def analyse_run(
         return float(vals.mean()), float(analysis.block_standard_error(vals)[0])
 
     rate = spec["shear_rate_1_per_s"]
-    tau = _finite("shear stress", u.stress_to_pa(stats.mean))
-    tau_err = u.stress_to_pa(stats.stderr)
-    eta = u.viscosity_pa_s(tau, rate)
-    eta_err = u.viscosity_pa_s(tau_err, rate)
+    row: dict[str, Any] = flow_row(
+        spec, stats, u, nm, engine="lammps", geometry="periodic", phi=phi, n_particles=n
+    )
+    tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
     z, z_err = window_mean("contact_number")
     frict, _ = window_mean("frictional_fraction")
     touch, _ = window_mean("touching_fraction")
@@ -540,28 +585,8 @@ def analyse_run(
     ppart, _ = window_mean("particle_pressure_reduced")
     ke, _ = window_mean("kinetic_energy_fluct")
     pair_mean = float(pair_sigma[sl].mean())
-    row: dict[str, Any] = {
-        "engine": "lammps",
-        "geometry": "periodic",
-        "state": spec["state"],
-        "phi": phi,
-        "seed": int(spec["seed"]),
-        "n_particles": n,
-        "friction_coefficient": float(inter["friction_coefficient"]),
-        "shear_rate_1_per_s": float(rate),
-        "reduced_shear_rate": gd,
-        "shear_stress_pa": tau,
-        "shear_stress_err_pa": tau_err,
-        "viscosity_pa_s": eta,
-        "viscosity_err_pa_s": eta_err,
-        "relative_viscosity": u.relative_viscosity(eta),
-        "relative_viscosity_err": u.relative_viscosity(eta_err),
-        "reduced_stress": stats.mean,
-        "reduced_stress_err": stats.stderr,
-        "stokes_number": nm.stokes_number,
+    row |= {
         "max_overlap": max_overlap,
-        "strain_start": stats.x_start,
-        "strain_end": stats.x_end,
         "contact_number": z,
         "contact_number_err": z_err,
         "frictional_fraction": frict,
@@ -591,7 +616,7 @@ def analyse_run(
         "atom_steps_per_s": n * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
     }
     for key in ("relative_viscosity", "viscosity_pa_s", "contact_number"):
-        _finite(key, row[key])
+        finite(key, row[key])
     return series, row
 
 
