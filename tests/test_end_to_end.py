@@ -32,6 +32,10 @@ def test_viscosity_tables_are_finite(tiny_run: Path, geometry: str) -> None:
     assert np.all(table["viscosity_pa_s"] > 0)
 
 
-def test_every_log_exists(tiny_run: Path) -> None:
-    logs = list((tiny_run / "logs").rglob("*.log"))
-    assert logs, "no logs written"
+def test_lammps_logs_keep_their_thermo_output(tiny_run: Path) -> None:
+    packing = (tiny_run / "logs/packing/make_packing.log").read_text()
+    assert "Loop time of" in packing and "PACKING_PE" in packing
+    shear_logs = list((tiny_run / "logs/periodic").glob("*_gd*.log"))  # one per shear job
+    assert shear_logs, "no periodic shear logs"
+    for log in shear_logs:
+        assert "Loading plugin: " in log.read_text(), log

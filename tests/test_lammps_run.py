@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import pytest
@@ -13,8 +14,7 @@ BOX = "region box block 0 4 0 4 0 4\ncreate_box 1 box\nmass 1 1.0\n"
 
 
 def test_lmp_comes_from_the_environment() -> None:
-    assert lmp_executable().parent.name == "bin"
-    assert ".venv" in str(lmp_executable()) or "site-packages" not in str(lmp_executable())
+    assert lmp_executable().parent == Path(sys.executable).parent
     command = lammps_command(2)
     assert Path(command[0]).name == "mpiexec" and Path(command[0]).parent == lmp_executable().parent
 

@@ -599,13 +599,7 @@ def analyse_run(
 # ---- tables ---------------------------------------------------------------------------------
 def combine_rows(summaries: list[str | os.PathLike[str]]) -> pd.DataFrame:
     """results/micro/cone_plate/viscosity.csv from the runs' summary.json files."""
-    rows = []
-    for path in summaries:
-        with open(path) as fh:
-            data = json.load(fh)
-        rows.append({k: data[k] for k in ROW_COLUMNS})
-    table = pd.DataFrame(rows, columns=ROW_COLUMNS)
-    return table.sort_values(["state", "shear_rate_1_per_s"]).reset_index(drop=True)
+    return periodic.combine_rows(summaries, ROW_COLUMNS)
 
 
 CONSISTENCY_COLUMNS = [

@@ -620,12 +620,14 @@ def analyse_run(
     return series, row
 
 
-def combine_rows(summaries: list[str | os.PathLike[str]]) -> pd.DataFrame:
-    """The combined table from the runs' ``summary.json`` files (sorted)."""
+def combine_rows(
+    summaries: list[str | os.PathLike[str]], columns: list[str] = ROW_COLUMNS
+) -> pd.DataFrame:
+    """The combined table of ``columns`` from the runs' ``summary.json`` files (sorted)."""
     rows = []
     for path in summaries:
         with open(path) as fh:
             data = json.load(fh)
-        rows.append({k: data[k] for k in ROW_COLUMNS})
-    table = pd.DataFrame(rows, columns=ROW_COLUMNS)
+        rows.append({k: data[k] for k in columns})
+    table = pd.DataFrame(rows, columns=columns)
     return table.sort_values(["state", "phi", "seed", "shear_rate_1_per_s"]).reset_index(drop=True)
