@@ -7,6 +7,7 @@ squeeze law, from an independent numpy version of the tangential terms
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -373,6 +374,48 @@ def test_sheared_boundary_ranks_and_newton(plugin_so, tmp_path):
     assert crossing >= 2
     np.testing.assert_allclose(f0, fref, rtol=1e-8, atol=1e-10 * scale)
     np.testing.assert_allclose(t0, tref, rtol=1e-8, atol=1e-10 * scale)
+
+
+FILTER_STYLES = """
+comm_modify vel yes
+neighbor 1.0 bin
+neigh_modify every 1 delay 0 check yes
+pair_style hybrid/overlay zero 1.0 lubricate/stf 0.053 0.01 0.25 tangential yes
+pair_coeff * * zero
+pair_coeff * * lubricate/stf
+"""
+
+
+def test_pair_filter_keeps_every_pair_between_rebuilds(plugin_so, tmp_path):
+    """At each list rebuild the plugin keeps only the pairs that can reach h < hmax before
+    the next one (under hybrid the sub-style list has one cutoff for all type pairs, so about
+    a quarter of its pairs go here). After 319 steps of ballistic motion (fix nve/noforce,
+    velocities unchanged; 3 rebuilds, the state is 79 steps after the last one, pairs have
+    entered and left the range), forces and torques equal a fresh `run 0` on the final
+    state, where every pair is taken anew. A filter without the skin margin fails this."""
+    box = 10.0
+    x, rad, v, w = _random_cluster(80, seed=7, box=box)
+    data = write_sphere_data(
+        tmp_path / "filter.data", x, rad, 0.2 * v, w, box=(0, box, 0, box, 0, box)
+    )
+    final = tmp_path / "filter_final.data"
+    moving = run_plugin_input(
+        f"read_data {data}\n{FILTER_STYLES}\nfix 1 all nve/noforce\ntimestep 0.01\n"
+        f"run 319\nwrite_data {final}\n",
+        plugin_so,
+        tmp_path,
+        name="filter_moving",
+    )
+    builds = int(re.search(r"Neighbor list builds = (\d+)", moving.log).group(1))
+    assert builds >= 3
+    fresh = run_plugin_input(
+        f"read_data {final}\n{FILTER_STYLES}\nrun 0\n", plugin_so, tmp_path, name="filter_fresh"
+    )
+    f0 = fresh.vec("f")
+    scale = np.abs(f0).max()
+    assert scale > 0.01
+    np.testing.assert_allclose(moving.vec("f"), f0, rtol=1e-12, atol=1e-13 * scale)
+    np.testing.assert_allclose(moving.vec("tq"), fresh.vec("tq"), rtol=1e-12, atol=1e-13 * scale)
 
 
 def test_overdamped_squeeze_follows_exponential_gap_decay(plugin_so, tmp_path):

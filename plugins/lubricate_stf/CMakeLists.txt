@@ -26,6 +26,6 @@ add_library(lubricate_stf_plugin MODULE lubricate_stf_plugin.cpp pair_lubricate_
 target_include_directories(lubricate_stf_plugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                                         "${LAMMPS_HEADER_DIR}" "${MPI_HEADER_DIR}")
 target_compile_definitions(lubricate_stf_plugin PRIVATE LAMMPS_SMALLBIG)
-target_compile_options(lubricate_stf_plugin PRIVATE -Wall -Wextra -fPIC)
+target_compile_options(lubricate_stf_plugin PRIVATE -Wall -Wextra -fPIC -fno-math-errno)
 set_target_properties(lubricate_stf_plugin PROPERTIES PREFIX "" SUFFIX ".so"
                                                       POSITION_INDEPENDENT_CODE ON)

@@ -18,22 +18,26 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "update.h"
 #include "utils.h"
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
 
 static constexpr double PI = 3.14159265358979323846;
+static constexpr double DEN_FLOOR = 1.0e-300; // keeps 0/0 out of the branch-free kernel
 
 /* ---------------------------------------------------------------------- */
 
 PairLubricateSTF::PairLubricateSTF(LAMMPS *lmp)
     : Pair(lmp), eta_global(0.0), hmin_global(0.0), hmax_global(0.0), tangential(0),
       form(FORM_STANDARD), study_hcut(0.01), eta(nullptr), hmin(nullptr), hmax(nullptr),
-      cut(nullptr), maxrad(nullptr)
+      cut(nullptr), rlimfac(nullptr), hfloorfac(nullptr), cnorm(nullptr), maxrad(nullptr),
+      pairs(nullptr), npairs(0), maxpairs(0), pairs_ncalls(-1), pairs_inum(-1)
 {
   single_enable = 1;
   single_extra = 3;
@@ -50,6 +54,7 @@ PairLubricateSTF::PairLubricateSTF(LAMMPS *lmp)
 PairLubricateSTF::~PairLubricateSTF()
 {
   delete[] svector;
+  memory->destroy(pairs);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -57,6 +62,9 @@ PairLubricateSTF::~PairLubricateSTF()
     memory->destroy(hmin);
     memory->destroy(hmax);
     memory->destroy(cut);
+    memory->destroy(rlimfac);
+    memory->destroy(hfloorfac);
+    memory->destroy(cnorm);
     delete[] maxrad;
   }
 }
@@ -75,6 +83,9 @@ void PairLubricateSTF::allocate()
   memory->create(hmin, np1, np1, "pair:hmin");
   memory->create(hmax, np1, np1, "pair:hmax");
   memory->create(cut, np1, np1, "pair:cut");
+  memory->create(rlimfac, np1, np1, "pair:rlimfac");
+  memory->create(hfloorfac, np1, np1, "pair:hfloorfac");
+  memory->create(cnorm, np1, np1, "pair:cnorm");
   maxrad = new double[np1];
   for (int i = 0; i < np1; i++) maxrad[i] = 0.0;
 }
@@ -221,189 +232,235 @@ void PairLubricateSTF::pair_terms(int i, int j, double delx, double dely, double
 void PairLubricateSTF::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  const int newton_pair = force->newton_pair;
-  const int study = (form == FORM_STUDY) ? 1 : 0;
   // dispatch to a kernel specialised for the options (no per-pair branches on them)
-  if (evflag) {
-    if (tangential) {
-      if (study)
-        eval<1, 1, 1>(newton_pair);
-      else
-        eval<1, 0, 1>(newton_pair);
-    } else {
-      if (study)
-        eval<0, 1, 1>(newton_pair);
-      else
-        eval<0, 0, 1>(newton_pair);
-    }
-  } else {
-    if (tangential) {
-      if (study)
-        eval<1, 1, 0>(newton_pair);
-      else
-        eval<1, 0, 0>(newton_pair);
-    } else {
-      if (study)
-        eval<0, 1, 0>(newton_pair);
-      else
-        eval<0, 0, 0>(newton_pair);
+  using Kernel = void (PairLubricateSTF::*)();
+  static constexpr Kernel kernels[16] = {
+      &PairLubricateSTF::eval<0, 0, 0, 0>, &PairLubricateSTF::eval<0, 0, 0, 1>,
+      &PairLubricateSTF::eval<0, 0, 1, 0>, &PairLubricateSTF::eval<0, 0, 1, 1>,
+      &PairLubricateSTF::eval<0, 1, 0, 0>, &PairLubricateSTF::eval<0, 1, 0, 1>,
+      &PairLubricateSTF::eval<0, 1, 1, 0>, &PairLubricateSTF::eval<0, 1, 1, 1>,
+      &PairLubricateSTF::eval<1, 0, 0, 0>, &PairLubricateSTF::eval<1, 0, 0, 1>,
+      &PairLubricateSTF::eval<1, 0, 1, 0>, &PairLubricateSTF::eval<1, 0, 1, 1>,
+      &PairLubricateSTF::eval<1, 1, 0, 0>, &PairLubricateSTF::eval<1, 1, 0, 1>,
+      &PairLubricateSTF::eval<1, 1, 1, 0>, &PairLubricateSTF::eval<1, 1, 1, 1>};
+  const int which = (tangential ? 8 : 0) | (form == FORM_STUDY ? 4 : 0) | (evflag ? 2 : 0) |
+                    (force->newton_pair ? 1 : 0);
+  (this->*kernels[which])();
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   Flat pair list: the pairs of the neighbour list that can come into range before the next
+   list rebuild, in one array, taken anew whenever LAMMPS rebuilds its lists.
+   - Under pair_style hybrid the sub-style's list is built with one cutoff for all type pairs
+     (the largest, for the large spheres), so in a bidisperse packing a quarter to 40 % of
+     its pairs can never reach h < hmax a_m before the next rebuild. On the build step a pair is
+kept only if r < (a_i + a_j)(1 + hmax/2) + skin, the same guarantee LAMMPS's own per-type cutoffs
+give (no atom moves more than skin/2 between builds), with the exact radii. This assumes radii do
+not change between builds, as pair granular does.
+   - If the list was built on an earlier step (no force call after the build), all pairs
+     are kept.
+   - One long loop over pairs also avoids the exit branch of a short per-atom loop (about 4
+     neighbours each), which the CPU mispredicts almost every time.
+------------------------------------------------------------------------- */
+
+void PairLubricateSTF::refresh_pairs()
+{
+  if (neighbor->ncalls == pairs_ncalls && list->inum == pairs_inum) return;
+  const int inum = list->inum;
+  const int *const ilist = list->ilist;
+  const int *const numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  bigint total = 0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
+  if (total > MAXSMALLINT / 2)
+    error->one(FLERR, "Pair style lubricate/stf: too many neighbour pairs on one rank ({})", total);
+  if (total > maxpairs) {
+    maxpairs = static_cast<int>(total);
+    memory->destroy(pairs);
+    memory->create(pairs, 2 * maxpairs, "pair:pairs");
+  }
+
+  const bool filter = (neighbor->lastcall == update->ntimestep);
+  const double skin = neighbor->skin;
+  double **x = atom->x;
+  const double *const radius = atom->radius;
+  const int *const type = atom->type;
+  int n = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *const jlist = firstneigh[i];
+    const double *const rlimi = rlimfac[type[i]];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (filter) {
+        const double delx = x[i][0] - x[j][0];
+        const double dely = x[i][1] - x[j][1];
+        const double delz = x[i][2] - x[j][2];
+        const double reach = (radius[i] + radius[j]) * rlimi[type[j]] + skin;
+        if (delx * delx + dely * dely + delz * delz >= reach * reach) continue;
+      }
+      pairs[2 * n] = i;
+      pairs[2 * n + 1] = j;
+      n++;
     }
   }
-  if (vflag_fdotr) virial_fdotr_compute();
+  npairs = n;
+  pairs_ncalls = neighbor->ncalls;
+  pairs_inum = inum;
 }
 
 /* ----------------------------------------------------------------------
    Force kernel. The squeeze force on i is fpair * del (del = x_i - x_j) with
      fpair = -6 pi eta (a_i a_j)^2 / (a_i + a_j)^2 * (v_rel . del) / (r^2 h_reg)
    (one division per pair); the tangential part follows pair_terms() exactly.
+   The normal term is evaluated for every pair and masked by the range test, so the loop
+   has no data-dependent branch (out-of-range pairs come in no predictable order).
+   Coordinates, velocities and forces are read through their contiguous storage (x[0] ...).
 ------------------------------------------------------------------------- */
 
-template <int TANG, int STUDY, int EVFLAG> void PairLubricateSTF::eval(int newton_pair)
+template <int TANG, int STUDY, int EVFLAG, int NEWTON> void PairLubricateSTF::eval()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  double *radius = atom->radius;
-  int *type = atom->type;
+  refresh_pairs();
+  const int n = npairs;
+  if (n == 0) return; // also: a rank without atoms may have no per-atom arrays yet
+  const int *const pij = pairs;
+
+  const double *const x = atom->x[0];
+  const double *const v = atom->v[0];
+  double *const f = atom->f[0];
+  const double *const omega = TANG ? atom->omega[0] : nullptr;
+  double *const torque = TANG ? atom->torque[0] : nullptr;
+  const double *const radius = atom->radius;
+  const int *const type = atom->type;
   const int nlocal = atom->nlocal;
+  const int np1 = atom->ntypes + 1;
+  const double *const rlimf = rlimfac[0]; // contiguous [np1][np1] tables
+  const double *const hfloorf = hfloorfac[0];
+  const double *const cnormf = cnorm[0];
+  const double *const etaf = eta[0];
+  const double hcut_half = 0.5 * study_hcut;
 
-  const int inum = list->inum;
-  int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  const double hcut = study_hcut;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double xtmp = x[i][0];
-    const double ytmp = x[i][1];
-    const double ztmp = x[i][2];
-    const double vxi = v[i][0];
-    const double vyi = v[i][1];
-    const double vzi = v[i][2];
+  for (int k = 0; k < n; k++) {
+    const int i = pij[2 * k];
+    const int j = pij[2 * k + 1];
+    const bigint i3 = 3 * static_cast<bigint>(i);
+    const bigint j3 = 3 * static_cast<bigint>(j);
+    const double *const xi = x + i3;
+    const double *const xj = x + j3;
+    const double delx = xi[0] - xj[0];
+    const double dely = xi[1] - xj[1];
+    const double delz = xi[2] - xj[2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const int tij = type[i] * np1 + type[j];
     const double radi = radius[i];
-    const int itype = type[i];
-    const double *cutsqi = cutsq[itype];
-    const double *etai = eta[itype];
-    const double *hmini = hmin[itype];
-    const double *hmaxi = hmax[itype];
-    int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-    double txi = 0.0, tyi = 0.0, tzi = 0.0;
+    const double radj = radius[j];
+    const double radsum = radi + radj;
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xtmp - x[j][0];
-      const double dely = ytmp - x[j][1];
-      const double delz = ztmp - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const int jtype = type[j];
-      if (rsq >= cutsqi[jtype]) continue;
+    // in range: h < hmax a_m, i.e. r < (a_i + a_j)(1 + hmax/2), without a square root
+    const double rlim = radsum * rlimf[tij];
+    const bool inrange = rsq < rlim * rlim;
 
-      // range check h < hmax a_m without a square root
-      const double radj = radius[j];
-      const double radsum = radi + radj;
+    const double r = sqrt(rsq);
+    const double h = r - radsum;
+    const double hfloor = radsum * hfloorf[tij]; // hmin a_m
+    const double hreg = (h > hfloor) ? h : hfloor;
+
+    const double *const vi = v + i3;
+    const double *const vj = v + j3;
+    const double vrx = vi[0] - vj[0];
+    const double vry = vi[1] - vj[1];
+    const double vrz = vi[2] - vj[2];
+    const double vdotd = vrx * delx + vry * dely + vrz * delz;
+
+    // cnorm = -6 pi eta; the denominator is > 0 for r > 0 and 0 only with del = 0 (then
+    // the numerator is 0 too), so the floor keeps 0/0 out without a branch
+    double num, den;
+    if (STUDY) {
+      num = cnormf[tij] * 0.25 * radsum * radsum * vdotd;
+      den = rsq * hreg;
+    } else {
+      const double p = radi * radj;
+      num = cnormf[tij] * p * p * vdotd;
+      den = radsum * radsum * rsq * hreg;
+    }
+    den = (den > DEN_FLOOR) ? den : DEN_FLOOR;
+    bool on = inrange;
+    if (STUDY) on = on && !(h < hcut_half * radsum) && radi > 0.0 && radj > 0.0;
+    const double fpair = (num / den) * static_cast<double>(on); // finite: den >= DEN_FLOOR
+    double fx = fpair * delx;
+    double fy = fpair * dely;
+    double fz = fpair * delz;
+
+    double tix = 0.0, tiy = 0.0, tiz = 0.0, tjx = 0.0, tjy = 0.0, tjz = 0.0;
+    if (TANG && inrange && radi > 0.0 && radj > 0.0 && r > 0.0) {
       const double am = 0.5 * radsum;
-      const double rlim = radsum + hmaxi[jtype] * am;
-      if (rsq >= rlim * rlim) continue;
-      if (radj <= 0.0 || radi <= 0.0 || rsq <= 1.0e-24 * am * am) continue;
-
-      const double r = sqrt(rsq);
-      const double h = r - radsum;
-      const double hfloor = hmini[jtype] * am;
-      const double hreg = (h > hfloor) ? h : hfloor;
-      const double mu = etai[jtype];
-
-      const double vrx = vxi - v[j][0];
-      const double vry = vyi - v[j][1];
-      const double vrz = vzi - v[j][2];
-      const double vdotd = vrx * delx + vry * dely + vrz * delz;
-
-      double fpair;
-      if (STUDY) {
-        fpair = (h < hcut * am) ? 0.0 : -6.0 * PI * mu * am * am * vdotd / (rsq * hreg);
-      } else {
-        const double pij = radi * radj;
-        fpair = -6.0 * PI * mu * pij * pij * vdotd / (radsum * radsum * rsq * hreg);
+      const double lg = log(am / hreg);
+      if (lg > 0.0) {
+        double kk, lami, lamj, kp;
+        shear_coeffs_inline(radi, radj, r, kk, lami, lamj, kp);
+        const double mu = etaf[tij];
+        kk *= mu * lg;
+        kp *= mu * lg;
+        const double rinv = 1.0 / r;
+        const double ex = -delx * rinv, ey = -dely * rinv, ez = -delz * rinv;
+        const double *const wi = omega + i3;
+        const double *const wj = omega + j3;
+        const double cx = lami * wi[0] + lamj * wj[0];
+        const double cy = lami * wi[1] + lamj * wj[1];
+        const double cz = lami * wi[2] + lamj * wj[2];
+        double sx = vrx + (cy * ez - cz * ey);
+        double sy = vry + (cz * ex - cx * ez);
+        double sz = vrz + (cx * ey - cy * ex);
+        const double se = sx * ex + sy * ey + sz * ez;
+        sx -= se * ex;
+        sy -= se * ey;
+        sz -= se * ez;
+        const double ftx = -kk * sx, fty = -kk * sy, ftz = -kk * sz;
+        fx += ftx;
+        fy += fty;
+        fz += ftz;
+        const double qx = ey * ftz - ez * fty;
+        const double qy = ez * ftx - ex * ftz;
+        const double qz = ex * fty - ey * ftx;
+        double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
+        const double de = dx * ex + dy * ey + dz * ez;
+        dx -= de * ex;
+        dy -= de * ey;
+        dz -= de * ez;
+        tix = lami * qx - kp * dx;
+        tiy = lami * qy - kp * dy;
+        tiz = lami * qz - kp * dz;
+        tjx = lamj * qx + kp * dx;
+        tjy = lamj * qy + kp * dy;
+        tjz = lamj * qz + kp * dz;
       }
-      double fx = fpair * delx;
-      double fy = fpair * dely;
-      double fz = fpair * delz;
-
-      double tix = 0.0, tiy = 0.0, tiz = 0.0, tjx = 0.0, tjy = 0.0, tjz = 0.0;
-      if (TANG) {
-        const double lg = log(am / hreg);
-        if (lg > 0.0) {
-          double k, lami, lamj, kp;
-          shear_coeffs_inline(radi, radj, r, k, lami, lamj, kp);
-          k *= mu * lg;
-          kp *= mu * lg;
-          const double rinv = 1.0 / r;
-          const double ex = -delx * rinv, ey = -dely * rinv, ez = -delz * rinv;
-          const double *wi = omega[i];
-          const double *wj = omega[j];
-          const double cx = lami * wi[0] + lamj * wj[0];
-          const double cy = lami * wi[1] + lamj * wj[1];
-          const double cz = lami * wi[2] + lamj * wj[2];
-          double sx = vrx + (cy * ez - cz * ey);
-          double sy = vry + (cz * ex - cx * ez);
-          double sz = vrz + (cx * ey - cy * ex);
-          const double se = sx * ex + sy * ey + sz * ez;
-          sx -= se * ex;
-          sy -= se * ey;
-          sz -= se * ez;
-          const double ftx = -k * sx, fty = -k * sy, ftz = -k * sz;
-          fx += ftx;
-          fy += fty;
-          fz += ftz;
-          const double qx = ey * ftz - ez * fty;
-          const double qy = ez * ftx - ex * ftz;
-          const double qz = ex * fty - ey * ftx;
-          double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
-          const double de = dx * ex + dy * ey + dz * ez;
-          dx -= de * ex;
-          dy -= de * ey;
-          dz -= de * ez;
-          tix = lami * qx - kp * dx;
-          tiy = lami * qy - kp * dy;
-          tiz = lami * qz - kp * dz;
-          tjx = lamj * qx + kp * dx;
-          tjy = lamj * qy + kp * dy;
-          tjz = lamj * qz + kp * dz;
-        }
-      }
-
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-      if (TANG) {
-        txi += tix;
-        tyi += tiy;
-        tzi += tiz;
-      }
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        if (TANG) {
-          torque[j][0] += tjx;
-          torque[j][1] += tjy;
-          torque[j][2] += tjz;
-        }
-      }
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
+
+    double *const fi = f + i3;
+    fi[0] += fx;
+    fi[1] += fy;
+    fi[2] += fz;
     if (TANG) {
-      torque[i][0] += txi;
-      torque[i][1] += tyi;
-      torque[i][2] += tzi;
+      double *const tqi = torque + i3;
+      tqi[0] += tix;
+      tqi[1] += tiy;
+      tqi[2] += tiz;
     }
+    if (NEWTON || j < nlocal) {
+      double *const fj = f + j3;
+      fj[0] -= fx;
+      fj[1] -= fy;
+      fj[2] -= fz;
+      if (TANG) {
+        double *const tqj = torque + j3;
+        tqj[0] += tjx;
+        tqj[1] += tjy;
+        tqj[2] += tjz;
+      }
+    }
+    if (EVFLAG && inrange)
+      ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
   }
 }
 
@@ -573,6 +630,11 @@ double PairLubricateSTF::init_one(int i, int j)
   eta[j][i] = eta[i][j];
   hmin[j][i] = hmin[i][j];
   hmax[j][i] = hmax[i][j];
+  for (const auto &[a, b] : {std::pair<int, int>{i, j}, std::pair<int, int>{j, i}}) {
+    rlimfac[a][b] = 1.0 + 0.5 * hmax[i][j];
+    hfloorfac[a][b] = 0.5 * hmin[i][j];
+    cnorm[a][b] = -6.0 * PI * eta[i][j];
+  }
   const double rsum = maxrad[i] + maxrad[j];
   cut[i][j] = rsum + hmax[i][j] * 0.5 * rsum;
   cut[j][i] = cut[i][j];

@@ -43,10 +43,18 @@ class PairLubricateSTF : public Pair
   double study_hcut; // study form: no force below this gap (fraction of the mean radius)
 
   double **eta, **hmin, **hmax, **cut;
+  // kernel factors per type pair (set in init_one): 1 + hmax/2, hmin/2, -6 pi eta
+  double **rlimfac, **hfloorfac, **cnorm;
   double *maxrad; // largest radius of each atom type (set in init_style)
 
+  int *pairs;           // flat (i, j) pairs of the neighbour list, see refresh_pairs()
+  int npairs, maxpairs; // pairs in use and allocated
+  bigint pairs_ncalls;  // neighbor->ncalls when the pairs were taken
+  int pairs_inum;       // list->inum then
+  void refresh_pairs();
+
   virtual void allocate();
-  template <int TANG, int STUDY, int EVFLAG> void eval(int newton_pair);
+  template <int TANG, int STUDY, int EVFLAG, int NEWTON> void eval();
   void pair_terms(int i, int j, double delx, double dely, double delz, double rsq, int itype,
                   int jtype, double *fij, double *ti, double *tj, double &h, double &fn);
 };
