@@ -143,6 +143,24 @@ def test_wyart_cates_fit_on_both_branches():
         assert abs(r.parameters[k] - v) < 3 * r.errors[k], (k, r.parameters[k], r.errors[k])
 
 
+def test_wyart_cates_fit_finds_the_lowest_minimum_on_a_measured_curve():
+    """A measured flow curve (default periodic run, frictional, phi = 0.57) whose chi^2 has
+    several minima: the fit must not stop in a worse one. A fit that ran every start for a few
+    iterations and refined only the best stopped at chi^2 = 252.9 (phi_mu = 0.467, DST-like);
+    the continuous-thickening point below already gives 243.1."""
+    gd = np.array([3.0, 10.0, 30.0, 100.0, 300.0, 1000.0])
+    eta = np.array([2.654410, 1.967528, 1.679005, 9.674289, 22.310457, 25.917468])
+    err = np.array([0.060287, 0.027244, 0.048936, 0.994195, 2.833477, 3.490837])
+    data = FitData(gd, eta, err, phi=0.57, eta_f=0.05)
+    competing = dict(phi_0=0.6781, phi_mu=0.5955, sigma_star=1775.2)
+    model = wyart_cates_rate_viscosity(gd, **competing, phi=0.57, eta_f=0.05)
+    chi2_competing = float(np.sum(((model - eta) / err) ** 2))
+    assert chi2_competing == pytest.approx(243.1, abs=0.1)
+    r = fit_model(data, "wyart_cates")
+    assert r.chi2 <= chi2_competing + 1e-6
+    assert 0.57 < r.parameters["phi_mu"] < r.parameters["phi_0"]
+
+
 def test_intervals_have_nominal_coverage():
     """Over many noise draws the 1-sigma interval holds the truth ~68 % of the time."""
     hits, n_draws = [], 300

@@ -428,9 +428,10 @@ def _wyart_cates_setup(data: FitData) -> _Nonlinear:
     p0 = min(max(phi_j_of(float(data.eta.min())), phi + 1e-3), 0.74)
     pm = min(max(phi_j_of(float(data.eta.max())), 0.3), p0)
     s_min, s_max = float(data.sigma.min()), float(data.sigma.max())
-    centres = np.linspace(math.log(s_min), math.log(s_max), 4)
-    starts = [np.array([p0, p0 - pm, c]) for c in centres]
-    starts += [np.array([p0, 0.5 * (p0 - pm), c]) for c in centres[1:3]]
+    # the chi^2 surface has several minima (continuous vs discontinuous branch, sigma_star
+    # beyond the data): a grid of starts over phi_0 - phi_mu and sigma_star, each refined
+    centres = np.linspace(math.log(s_min) - 1.0, math.log(s_max) + 1.0, 6)
+    starts = [np.array([p0, w * (p0 - pm), c]) for c in centres for w in (1.0, 0.75, 0.5, 1.5)]
 
     def to_params(x: np.ndarray) -> dict[str, float]:
         return {
@@ -585,19 +586,15 @@ def _fit_nonlinear(data: FitData, model: str) -> FitResult:
         except ValueError:
             return None
 
-    # every start for a few iterations, then the best one to convergence
+    # every start to convergence (a start cut short can lose the global minimum), best kept
     margin = 1e-6 * (setup.upper - setup.lower)
     margin = np.where(np.isfinite(margin), margin, 0.0)
     best = None
     for x0 in setup.starts:
         x0 = np.clip(np.where(np.isfinite(x0), x0, 0.0), setup.lower + margin, setup.upper - margin)
-        sol = solve(x0, 40)
+        sol = solve(x0, 600)
         if sol is not None and (best is None or sol.cost < best.cost):
             best = sol
-    if best is not None and best.status <= 0:
-        refined = solve(best.x, 600)
-        if refined is not None and refined.cost <= best.cost:
-            best = refined
     if best is None:
         return _failed(model, data, "optimizer could not start")
     params = setup.to_params(best.x)
