@@ -137,6 +137,53 @@ void PairLubricateSTF::shear_coeffs(double radi, double radj, double r, double &
 }
 
 /* ----------------------------------------------------------------------
+   Tangential log(1/xi) force on i (ft; -ft acts on j) and torques on i and j of one pair, from
+   the unit vector e = (x_j - x_i)/r, the relative velocity v_i - v_j, the spins, the radii, r
+   and scale = eta log(1/xi). Shared by compute() and single().
+------------------------------------------------------------------------- */
+
+static inline void tangential_terms(double ex, double ey, double ez, double vrx, double vry,
+                                    double vrz, const double *wi, const double *wj, double radi,
+                                    double radj, double r, double scale, double *ft, double *ti,
+                                    double *tj)
+{
+  double k, lami, lamj, kp;
+  shear_coeffs_inline(radi, radj, r, k, lami, lamj, kp);
+  k *= scale;
+  kp *= scale;
+  // effective slip s = v_i - v_j + lam_i (w_i x e) + lam_j (w_j x e), tangential part
+  const double cx = lami * wi[0] + lamj * wj[0];
+  const double cy = lami * wi[1] + lamj * wj[1];
+  const double cz = lami * wi[2] + lamj * wj[2];
+  double sx = vrx + (cy * ez - cz * ey);
+  double sy = vry + (cz * ex - cx * ez);
+  double sz = vrz + (cx * ey - cy * ex);
+  const double se = sx * ex + sy * ey + sz * ez;
+  sx -= se * ex;
+  sy -= se * ey;
+  sz -= se * ez;
+  ft[0] = -k * sx;
+  ft[1] = -k * sy;
+  ft[2] = -k * sz;
+  // e x F_t (the torque of the tangential force about each centre, per unit lever arm)
+  const double qx = ey * ft[2] - ez * ft[1];
+  const double qy = ez * ft[0] - ex * ft[2];
+  const double qz = ex * ft[1] - ey * ft[0];
+  // tangential part of the rotation difference
+  double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
+  const double de = dx * ex + dy * ey + dz * ez;
+  dx -= de * ex;
+  dy -= de * ey;
+  dz -= de * ez;
+  ti[0] = lami * qx - kp * dx;
+  ti[1] = lami * qy - kp * dy;
+  ti[2] = lami * qz - kp * dz;
+  tj[0] = lamj * qx + kp * dx;
+  tj[1] = lamj * qy + kp * dy;
+  tj[2] = lamj * qz + kp * dz;
+}
+
+/* ----------------------------------------------------------------------
    Force on i (fij; -fij acts on j), torques on i and j, gap h and normal force component fn
    (along n = (x_i - x_j)/r, positive = repulsive) of one pair inside the cutoff.
 ------------------------------------------------------------------------- */
@@ -183,48 +230,12 @@ void PairLubricateSTF::pair_terms(int i, int j, double delx, double dely, double
   // log(1/xi) with xi = h_reg / a_m, never negative (no negative dissipation for hmax > 1)
   const double lg = log(am / hreg);
   if (lg <= 0.0) return;
-  double k, lami, lamj, kp;
-  shear_coeffs(radi, radj, r, k, lami, lamj, kp);
-  k *= mu * lg;
-  kp *= mu * lg;
-
-  double **omega = atom->omega;
-  // unit vector from i to j: e = -n
-  const double ex = -nx, ey = -ny, ez = -nz;
-  const double *wi = omega[i];
-  const double *wj = omega[j];
-  // effective slip w = v_i - v_j + lam_i (w_i x e) + lam_j (w_j x e)
-  const double cx = lami * wi[0] + lamj * wj[0];
-  const double cy = lami * wi[1] + lamj * wj[1];
-  const double cz = lami * wi[2] + lamj * wj[2];
-  double sx = vrx + (cy * ez - cz * ey);
-  double sy = vry + (cz * ex - cx * ez);
-  double sz = vrz + (cx * ey - cy * ex);
-  const double se = sx * ex + sy * ey + sz * ez;
-  sx -= se * ex;
-  sy -= se * ey;
-  sz -= se * ez;
-  const double ftx = -k * sx, fty = -k * sy, ftz = -k * sz;
-  fij[0] += ftx;
-  fij[1] += fty;
-  fij[2] += ftz;
-
-  // e x F_t (the torque of the tangential force about each centre, per unit lever arm)
-  const double qx = ey * ftz - ez * fty;
-  const double qy = ez * ftx - ex * ftz;
-  const double qz = ex * fty - ey * ftx;
-  // tangential part of the rotation difference
-  double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
-  const double de = dx * ex + dy * ey + dz * ez;
-  dx -= de * ex;
-  dy -= de * ey;
-  dz -= de * ez;
-  ti[0] = lami * qx - kp * dx;
-  ti[1] = lami * qy - kp * dy;
-  ti[2] = lami * qz - kp * dz;
-  tj[0] = lamj * qx + kp * dx;
-  tj[1] = lamj * qy + kp * dy;
-  tj[2] = lamj * qz + kp * dz;
+  double ft[3];
+  tangential_terms(-nx, -ny, -nz, vrx, vry, vrz, atom->omega[i], atom->omega[j], radi, radj, r,
+                   mu * lg, ft, ti, tj);
+  fij[0] += ft[0];
+  fij[1] += ft[1];
+  fij[2] += ft[2];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -392,48 +403,17 @@ template <int TANG, int STUDY, int EVFLAG, int NEWTON> void PairLubricateSTF::ev
     double fy = fpair * dely;
     double fz = fpair * delz;
 
-    double tix = 0.0, tiy = 0.0, tiz = 0.0, tjx = 0.0, tjy = 0.0, tjz = 0.0;
+    double ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
     if (TANG && inrange && radi > 0.0 && radj > 0.0 && r > 0.0) {
-      const double am = 0.5 * radsum;
-      const double lg = log(am / hreg);
+      const double lg = log(0.5 * radsum / hreg);
       if (lg > 0.0) {
-        double kk, lami, lamj, kp;
-        shear_coeffs_inline(radi, radj, r, kk, lami, lamj, kp);
-        const double mu = etaf[tij];
-        kk *= mu * lg;
-        kp *= mu * lg;
         const double rinv = 1.0 / r;
-        const double ex = -delx * rinv, ey = -dely * rinv, ez = -delz * rinv;
-        const double *const wi = omega + i3;
-        const double *const wj = omega + j3;
-        const double cx = lami * wi[0] + lamj * wj[0];
-        const double cy = lami * wi[1] + lamj * wj[1];
-        const double cz = lami * wi[2] + lamj * wj[2];
-        double sx = vrx + (cy * ez - cz * ey);
-        double sy = vry + (cz * ex - cx * ez);
-        double sz = vrz + (cx * ey - cy * ex);
-        const double se = sx * ex + sy * ey + sz * ez;
-        sx -= se * ex;
-        sy -= se * ey;
-        sz -= se * ez;
-        const double ftx = -kk * sx, fty = -kk * sy, ftz = -kk * sz;
-        fx += ftx;
-        fy += fty;
-        fz += ftz;
-        const double qx = ey * ftz - ez * fty;
-        const double qy = ez * ftx - ex * ftz;
-        const double qz = ex * fty - ey * ftx;
-        double dx = wi[0] - wj[0], dy = wi[1] - wj[1], dz = wi[2] - wj[2];
-        const double de = dx * ex + dy * ey + dz * ez;
-        dx -= de * ex;
-        dy -= de * ey;
-        dz -= de * ez;
-        tix = lami * qx - kp * dx;
-        tiy = lami * qy - kp * dy;
-        tiz = lami * qz - kp * dz;
-        tjx = lamj * qx + kp * dx;
-        tjy = lamj * qy + kp * dy;
-        tjz = lamj * qz + kp * dz;
+        double ft[3];
+        tangential_terms(-delx * rinv, -dely * rinv, -delz * rinv, vrx, vry, vrz, omega + i3,
+                         omega + j3, radi, radj, r, etaf[tij] * lg, ft, ti, tj);
+        fx += ft[0];
+        fy += ft[1];
+        fz += ft[2];
       }
     }
 
@@ -443,9 +423,9 @@ template <int TANG, int STUDY, int EVFLAG, int NEWTON> void PairLubricateSTF::ev
     fi[2] += fz;
     if (TANG) {
       double *const tqi = torque + i3;
-      tqi[0] += tix;
-      tqi[1] += tiy;
-      tqi[2] += tiz;
+      tqi[0] += ti[0];
+      tqi[1] += ti[1];
+      tqi[2] += ti[2];
     }
     if (NEWTON || j < nlocal) {
       double *const fj = f + j3;
@@ -454,9 +434,9 @@ template <int TANG, int STUDY, int EVFLAG, int NEWTON> void PairLubricateSTF::ev
       fj[2] -= fz;
       if (TANG) {
         double *const tqj = torque + j3;
-        tqj[0] += tjx;
-        tqj[1] += tjy;
-        tqj[2] += tjz;
+        tqj[0] += tj[0];
+        tqj[1] += tj[1];
+        tqj[2] += tj[2];
       }
     }
     if (EVFLAG && inrange)
