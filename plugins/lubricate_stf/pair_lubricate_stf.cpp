@@ -324,9 +324,10 @@ void PairLubricateSTF::refresh_pairs()
 /* ----------------------------------------------------------------------
    Force kernel. The squeeze force on i is fpair * del (del = x_i - x_j) with
      fpair = -6 pi eta (a_i a_j)^2 / (a_i + a_j)^2 * (v_rel . del) / (r^2 h_reg)
-   (one division per pair); the tangential part follows pair_terms() exactly.
-   The normal term is evaluated for every pair and masked by the range test, so the loop
-   has no data-dependent branch (out-of-range pairs come in no predictable order).
+   (one division per pair); the tangential part is tangential_terms(), as in single().
+   The normal term is evaluated for every pair and masked by the range test, so it has no
+   data-dependent branch (out-of-range pairs come in no predictable order); the tangential
+   block keeps its branch (masking it measured slower).
    Coordinates, velocities and forces are read through their contiguous storage (x[0] ...).
 ------------------------------------------------------------------------- */
 
