@@ -37,7 +37,7 @@ PairLubricateSTF::PairLubricateSTF(LAMMPS *lmp)
     : Pair(lmp), eta_global(0.0), hmin_global(0.0), hmax_global(0.0), tangential(0),
       form(FORM_STANDARD), study_hcut(0.01), eta(nullptr), hmin(nullptr), hmax(nullptr),
       cut(nullptr), rlimfac(nullptr), hfloorfac(nullptr), cnorm(nullptr), maxrad(nullptr),
-      pairs(nullptr), npairs(0), maxpairs(0), pairs_ncalls(-1), pairs_inum(-1)
+      pairs(nullptr), npairs(0), maxpairs(0), pairs_ncalls(-1)
 {
   single_enable = 1;
   single_extra = 3;
@@ -277,7 +277,7 @@ not change between builds, as pair granular does.
 
 void PairLubricateSTF::refresh_pairs()
 {
-  if (neighbor->ncalls == pairs_ncalls && list->inum == pairs_inum) return;
+  if (neighbor->ncalls == pairs_ncalls) return;
   const int inum = list->inum;
   const int *const ilist = list->ilist;
   const int *const numneigh = list->numneigh;
@@ -318,7 +318,6 @@ void PairLubricateSTF::refresh_pairs()
   }
   npairs = n;
   pairs_ncalls = neighbor->ncalls;
-  pairs_inum = inum;
 }
 
 /* ----------------------------------------------------------------------

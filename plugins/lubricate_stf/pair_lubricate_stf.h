@@ -50,7 +50,6 @@ class PairLubricateSTF : public Pair
   int *pairs;           // flat (i, j) pairs of the neighbour list, see refresh_pairs()
   int npairs, maxpairs; // pairs in use and allocated
   bigint pairs_ncalls;  // neighbor->ncalls when the pairs were taken
-  int pairs_inum;       // list->inum then
   void refresh_pairs();
 
   virtual void allocate();

@@ -110,9 +110,10 @@ def packing(workdir: Path, n: int, seed: int = 20261212) -> Path:
     return data
 
 
-def run_variant(workdir, plugin, data, variant, steps, nprocs):
+def variant_input(data, variant, steps):
+    """The LAMMPS input of one variant on the packing ``data``."""
     lub, lub_coeff, newton, shrink = VARIANTS[variant]
-    text = BASE.format(
+    return BASE.format(
         newton=newton,
         data=data,
         shrink=SHRINK if shrink else "",
@@ -121,8 +122,11 @@ def run_variant(workdir, plugin, data, variant, steps, nprocs):
         lub_coeff=lub_coeff,
         steps=steps,
     )
+
+
+def run_variant(workdir, plugin, data, variant, steps, nprocs):
     infile = workdir / f"{variant}.in"
-    infile.write_text(text)
+    infile.write_text(variant_input(data, variant, steps))
     log = workdir / f"{variant}_{data.stem}_np{nprocs}.log"
     try:
         out = run_lammps(infile, log, plugin=plugin, nprocs=nprocs, timeout_s=3600)
@@ -144,19 +148,8 @@ def count_instructions(workdir, plugin, data, variant, steps):
 
     if shutil.which("valgrind") is None:
         return None
-    lub, lub_coeff, newton, shrink = VARIANTS[variant]
     infile = workdir / f"cg_{variant}.in"
-    infile.write_text(
-        BASE.format(
-            newton=newton,
-            data=data,
-            shrink=SHRINK if shrink else "",
-            repcut22=3.0,
-            lub=lub,
-            lub_coeff=lub_coeff,
-            steps=steps,
-        )
-    )
+    infile.write_text(variant_input(data, variant, steps))
     args = lammps_arguments(infile, workdir / f"cg_{variant}.log", {"plugin": plugin})
     cmd = ["valgrind", "--tool=callgrind", "--trace-children=yes"]
     cmd += [f"--callgrind-out-file={workdir}/cg_{variant}.%p.out", str(lmp_executable()), *args]

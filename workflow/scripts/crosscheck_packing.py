@@ -13,7 +13,7 @@ from pathlib import Path
 
 from stf import crosscheck as cc
 from stf.lammps_run import fail_cleanly
-from stf.packing import make_packing, read_sphere_data
+from stf.packing import make_packing_for_rule, read_sphere_data
 
 snakemake = globals()["snakemake"]
 p = snakemake.params
@@ -22,19 +22,7 @@ out = snakemake.output
 with fail_cleanly(snakemake.log[0]):
     with tempfile.TemporaryDirectory(dir=Path(out.data).parent) as tmp:
         raw = Path(tmp) / "raw.data"
-        summary = make_packing(
-            snakemake.input.template,
-            raw,
-            snakemake.log[0],
-            n_particles=p.n_particles,
-            radius_ratio=p.radius_ratio,
-            volume_ratio=p.volume_ratio,
-            target_fraction=p.solid_fraction,
-            seed=p.seed,
-            overlap_bound=p.max_overlap,
-            nprocs=snakemake.resources.tasks,
-            launcher=snakemake.resources.mpi,
-        )
+        summary = make_packing_for_rule(snakemake, raw)
         packing = cc.from_sphere_data(read_sphere_data(raw))
     gap_before = cc.min_gap(packing)
     relaxed = cc.relax_packing(packing, p.relax_gap)

@@ -3,25 +3,12 @@
 import json
 
 from stf.lammps_run import fail_cleanly
-from stf.packing import make_packing
+from stf.packing import make_packing_for_rule
 
 snakemake = globals()["snakemake"]
-p = snakemake.params
 
 with fail_cleanly(snakemake.log[0]):
-    summary = make_packing(
-        snakemake.input.template,
-        snakemake.output.data,
-        snakemake.log[0],
-        n_particles=p.n_particles,
-        radius_ratio=p.radius_ratio,
-        volume_ratio=p.volume_ratio,
-        target_fraction=p.solid_fraction,
-        seed=p.seed,
-        overlap_bound=p.max_overlap,
-        nprocs=snakemake.resources.tasks,
-        launcher=snakemake.resources.mpi,
-    )
+    summary = make_packing_for_rule(snakemake, snakemake.output.data)
     with open(snakemake.output.summary, "w") as fh:
         json.dump(summary, fh, indent=2, sort_keys=True)
         fh.write("\n")
