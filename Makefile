@@ -1,5 +1,6 @@
 # Two commands for a newcomer:  `make run` (the default workflow) and `make test`.
-# Both bootstrap first: a .venv with the pinned LAMMPS/MPICH wheels and Snakemake 9,
+# Both bootstrap first: a .venv with the locked Python environment (requirements.lock: the
+# pinned LAMMPS/MPICH wheels, Snakemake 9 and its SLURM executor, the test and lint tools),
 # Debian's YADE (installed with apt-get when missing, as root), and a stack check.
 
 PYTHON ?= python3
@@ -9,17 +10,29 @@ STAMP  := $(VENV)/.installed
 CORES  ?= 2
 APT_PACKAGES := yade clang-format
 
-.PHONY: all bootstrap system-packages verify run test lint bench report clean
+.PHONY: all bootstrap system-packages verify run test test-slurm lint format lock bench report clean
 
 all: run
 
 bootstrap: $(STAMP) system-packages verify
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml requirements.lock
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[test]"
+	$(BIN)/python -m pip install --quiet -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
+
+# Re-resolve the locked environment from pyproject.toml in a scratch venv.
+lock:
+	rm -rf .lock-venv
+	$(PYTHON) -m venv .lock-venv
+	.lock-venv/bin/python -m pip install --quiet --upgrade pip
+	.lock-venv/bin/python -m pip install --quiet -e ".[test,lint,slurm]"
+	{ echo "# Locked Python environment of the project (make bootstrap installs exactly this, then the"; \
+	  echo "# project itself with --no-deps). Regenerate with \`make lock\` after changing pyproject.toml."; \
+	  .lock-venv/bin/python -m pip freeze --exclude-editable | sort -f; } > requirements.lock
+	rm -rf .lock-venv
 
 # YADE and clang-format come from Debian; install them only when missing.
 system-packages:
@@ -46,9 +59,24 @@ run: bootstrap
 test: bootstrap
 	$(BIN)/python -m pytest -n $(CORES) --durations=15 tests
 
-lint: $(STAMP)
+# The same checks as .pre-commit-config.yaml (pre-commit runs them on changed files).
+lint: $(STAMP) system-packages
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/snakefmt --check Snakefile workflow/rules
+	clang-format --dry-run -Werror plugins/*/*.cpp plugins/*/*.h
+
+format: $(STAMP)
+	$(BIN)/ruff check --fix .
+	$(BIN)/ruff format .
+	$(BIN)/snakefmt Snakefile workflow/rules
+	clang-format -i plugins/*/*.cpp plugins/*/*.h
+
+# The opt-in test on a real one-node SLURM (root; installs slurm-wlm and munge when missing).
+test-slurm: bootstrap
+	command -v slurmctld >/dev/null 2>&1 || { apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge; }
+	STF_SLURM_TEST=1 $(BIN)/python -m pytest -m slurm tests/test_figures_slurm.py
 
 bench: bootstrap
 	mkdir -p benchmarks
