@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rmm.plan import SweepPlan
 from rmm.plate import Plate
 from rmm.response import Load, Numerics, StfOptions, harmonic_solve
 
@@ -236,12 +237,12 @@ def cumulative_dissipation(
     return np.concatenate([[0.0], np.cumsum(np.maximum(inc, 0.0))])
 
 
-def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics):
+def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics, plan: SweepPlan):
     om = spec.omegas()
     f_re = om.real / (2 * np.pi)
     load = Load("strip", spec.width_m, spec.face, spec.width_m)  # F = 1 Pa * w: unit pressure
     cc = np.repeat(c[:, None], om.size, axis=1)
-    res = harmonic_solve(plate, f_re, load, cc, numerics, omega=om)
+    res = harmonic_solve(plate, f_re, load, cc, numerics, omega=om, plan=plan)
     pw = spec.pressure_spectrum(om)
     t = spec.times()
     uz = synthesize(spec, res.uz_top * pw)
@@ -286,9 +287,12 @@ def blast_response(
     relax = stf.relaxation
     prev_resid = np.inf
     max_it = stf.max_iterations if stf_idx else 1
+    plan = numerics.plan(plate, spec.omegas(), reuse=bool(stf_idx))
     while True:
         it += 1
-        uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t = _one_pass(plate, spec, c, numerics)
+        uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t = _one_pass(
+            plate, spec, c, numerics, plan
+        )
         for i in range(n_if):  # slip_v: (N-1, X, T), real
             if plate.interfaces[i].kind != "stf":  # a rate needs a film thickness
                 continue

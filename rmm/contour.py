@@ -8,9 +8,19 @@ K1 = k1_factor * max(|w| / c_min, k_flex) with c_min = 0.8 min(c_s) (below every
 speed for nu >= 0) and k_flex = (m |w|^2 / D_slip)^(1/4) the flexural wavenumber of the
 fully slipping stack (the largest flexural wavenumber any interface state can give);
 K2 = k2_factor / h_min (the field of the thinnest layer next to the load has decayed by
-exp(-k2_factor)). delta = min(delta_per_thickness / H, K1 / (2 pi)): the cap keeps the
-contour above the evanescent flexural pole, which for a complex frequency w = w_r + i eps
-(blast synthesis) rotates into the fourth quadrant.
+exp(-k2_factor)). delta = min(delta_per_thickness / H, K1 / (2 pi), max_dip_growth / X):
+the second cap keeps the contour above the evanescent flexural pole, which for a complex
+frequency w = w_r + i eps (blast synthesis) rotates into the fourth quadrant; the third
+bounds the growth of sin(k x), cos(k x) on the dip, |.| <= exp(delta x), which amplifies
+the quadrature error of the synthesis at |x| <= X (observation half-width) like
+exp(delta X).
+
+Node counts. The dip carries the Lamb poles (about K1 H / pi of them), each resolved by
+Gauss panels of width ~delta; measured, the nodes needed for a given accuracy grow like
+(K1 H)(K1 / delta) (bonded and slipping 5 x 0.02 m steel, 20-80 kHz, delta H = 0.2-0.5:
+1e-6 relative in u_z at about 0.7 (K1 H)(K1 / delta) nodes), so the dip gets
+max(dip_nodes, dip_node_factor (K1 H)(K1 / delta)) nodes, per frequency. Frequencies
+with the same count share one rectangular node array (``node_groups``).
 """
 
 from __future__ import annotations
@@ -33,10 +43,16 @@ class ContourSpec:
     delta_per_thickness: float = 0.2
     k1_factor: float = 1.5
     k2_factor: float = 20.0
+    dip_node_factor: float = 0.65
+    max_dip_growth: float = 2.0
 
     def __post_init__(self) -> None:
         if self.dip_nodes < PANEL or self.tail_nodes < PANEL:
             raise ValueError(f"contour node counts must be >= {PANEL}")
+        if not self.dip_node_factor >= 0:
+            raise ValueError("dip_node_factor must be >= 0")
+        if not self.max_dip_growth > 0:
+            raise ValueError("max_dip_growth must be > 0")
         if not self.delta_per_thickness > 0:
             raise ValueError("delta_per_thickness must be > 0")
         if not self.k1_factor > 1.0:
@@ -103,8 +119,9 @@ def _graded_tail(
     return k, wk
 
 
-def contour_limits(plate: Plate, omega: np.ndarray, spec: ContourSpec):
-    """K1, K2, delta (arrays over frequencies) for the given plate."""
+def contour_limits(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float = 0.0):
+    """K1, K2, delta (arrays over frequencies) for the given plate; ``x_max`` > 0 caps
+    delta at max_dip_growth / x_max."""
     aw = np.abs(np.asarray(omega, dtype=complex))
     cmin = 0.8 * min(lay.cs for lay in plate.layers)
     kflex = (plate.mass_per_area * aw**2 / plate.bending_stiffness_slipping()) ** 0.25
@@ -113,21 +130,60 @@ def contour_limits(plate: Plate, omega: np.ndarray, spec: ContourSpec):
     hmin = min(lay.thickness_m for lay in plate.layers)
     k2 = np.maximum(spec.k2_factor / hmin, 4.0 * k1)
     delta = np.minimum(spec.delta_per_thickness / plate.thickness, k1 / (2 * np.pi))
+    if x_max > 0:
+        delta = np.minimum(delta, spec.max_dip_growth / x_max)
     return k1, k2, delta
+
+
+def dip_node_counts(
+    plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float = 0.0
+) -> np.ndarray:
+    """Dip nodes per frequency: max(dip_nodes, dip_node_factor (K1 H)(K1 / delta)), rounded
+    up to whole panels and then to the next of the sizes 8 * 2^(m/4) (few distinct groups,
+    at most 19 % more nodes than the rule)."""
+    k1, _, delta = contour_limits(plate, omega, spec, x_max)
+    need = np.maximum(spec.dip_nodes, spec.dip_node_factor * k1 * plate.thickness * k1 / delta)
+    panels = np.ceil(need / PANEL)
+    grid = np.ceil(2.0 ** (np.ceil(4.0 * np.log2(panels)) / 4.0))
+    panels = np.where(need <= spec.dip_nodes, np.ceil(spec.dip_nodes / PANEL), grid)
+    return (PANEL * panels).astype(int)
+
+
+def node_groups(
+    plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float = 0.0
+) -> list[np.ndarray]:
+    """Indices of the frequencies that share a dip node count (ascending counts)."""
+    n = dip_node_counts(plate, np.atleast_1d(omega), spec, x_max)
+    return [np.nonzero(n == v)[0] for v in np.unique(n)]
+
+
+def tail_panel_estimate(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float):
+    """Upper bound of the tail nodes per frequency (no contour built): [K1, 2 K1] plus the
+    graded panels of ``_graded_tail`` on [2 K1, K2] (ratio 3/2 steps, then <= 9 / x_max)."""
+    k1, k2, _ = contour_limits(plate, omega, spec, x_max)
+    n_near = _round_panel(spec.tail_nodes // 2)
+    n_min = _round_panel(spec.tail_nodes - n_near) // PANEL
+    cap = 9.0 / x_max if x_max > 0 else np.inf
+    a = 2 * k1
+    geometric = np.log(np.maximum(k2 / a, 1.0)) / np.log(1.5) + 1
+    capped = (k2 - a) / cap + 1
+    panels = np.maximum(n_min, geometric + capped)
+    return n_near + PANEL * np.ceil(panels).astype(int)
 
 
 def contour(
     plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float = 0.0
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Complex nodes k (F, n) and weights dk (F, n) of the contour for each frequency.
+    """Complex nodes k (F, n) and weights dk (F, n) of the contour for each frequency
+    (the dip count of the most demanding frequency for all; see ``node_groups``).
 
     The real tail is split into [K1, 2 K1] (half of ``tail_nodes``, resolves the poles
     just left of K1) and [2 K1, K2] with graded panels (see ``_graded_tail``); when the
     result is to be synthesised at |x| <= x_max one 8-node panel spans at most 9 rad of k x.
     """
     omega = np.atleast_1d(np.asarray(omega))
-    k1, k2, delta = contour_limits(plate, omega, spec)
-    n1 = _round_panel(spec.dip_nodes)
+    k1, k2, delta = contour_limits(plate, omega, spec, x_max)
+    n1 = int(dip_node_counts(plate, omega, spec, x_max).max())
     n_near = _round_panel(spec.tail_nodes // 2)
     n_far = _round_panel(spec.tail_nodes - n_near)
     t, wt = _composite_gauss(np.zeros_like(k1), k1, n1, graded=GRADED)

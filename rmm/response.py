@@ -25,9 +25,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rmm.contour import ContourSpec, contour
+from rmm.contour import ContourSpec
+from rmm.plan import Group, SweepPlan, block_frequencies, check_memory
 from rmm.plate import Plate
-from rmm.system import DEFAULT_CHUNK, solve_fields
+from rmm.system import DEFAULT_CHUNK, SOLVERS, solve_fields
 
 EFFECTIVE_RATES = ("dissipation_weighted", "max", "rms")
 
@@ -96,13 +97,37 @@ class StfOptions:
 
 @dataclass(frozen=True)
 class Numerics:
+    """Contour, synthesis grid, batching, solver (``recursion`` O(N), default, or the
+    ``dense`` reference) and the memory bound of a sweep (bytes)."""
+
     contour: ContourSpec = field(default_factory=ContourSpec)
     observation_half_width_m: float = 0.5
     x_points: int = 201
     chunk: int = DEFAULT_CHUNK
+    solver: str = "recursion"
+    memory_limit_bytes: float = 2.0e9
+
+    def __post_init__(self) -> None:
+        if self.solver not in SOLVERS:
+            raise ValueError(f"solver must be one of {SOLVERS}, got {self.solver!r}")
 
     def x_grid(self) -> np.ndarray:
         return np.linspace(0.0, self.observation_half_width_m, self.x_points)
+
+    def plan(self, plate: Plate, omega: np.ndarray, reuse: bool = True) -> SweepPlan:
+        """Contour (and, with ``reuse`` and if it fits the memory bound, layer matrices) of a
+        sweep; raises MemoryBoundError (a ValueError) before any expensive work."""
+        fits = check_memory(
+            plate,
+            np.atleast_1d(omega),
+            self.contour,
+            self.observation_half_width_m,
+            self.x_points,
+            self.chunk,
+            self.memory_limit_bytes,
+        )
+        cache = reuse and fits and self.solver == "recursion"
+        return SweepPlan.build(plate, omega, self.contour, self.observation_half_width_m, cache)
 
 
 def effective_rate(x: np.ndarray, rate: np.ndarray, statistic: str) -> np.ndarray:
@@ -136,6 +161,58 @@ class HarmonicResult:
     dissipated_power: np.ndarray  # (N-1, F) W/m inside |x| <= X
 
 
+def _synthesise_slip(k: np.ndarray, wk: np.ndarray, slip_k: np.ndarray, x: np.ndarray):
+    """Delta u_x(x) = (i/pi) int_C Delta U_x(k) sin(k x) dk on the uniform grid x for a
+    block of frequencies: k, wk (F, K), slip_k (F, K, J) -> (F, J, X). sin(k x) =
+    (e^(ikx) - e^(-ikx)) / 2i from powers of exp(+-i k dx) (cumulative products)."""
+    dx = x[1] - x[0]
+    ep = np.empty(k.shape + (x.size,), dtype=complex)
+    em = np.empty_like(ep)
+    ep[..., 0] = 1.0
+    em[..., 0] = 1.0
+    ep[..., 1:] = np.exp(1j * k * dx)[..., None]
+    em[..., 1:] = np.exp(-1j * k * dx)[..., None]
+    np.cumprod(ep, axis=-1, out=ep)
+    np.cumprod(em, axis=-1, out=em)
+    ep -= em  # 2i sin(k x)
+    a = np.swapaxes(wk[..., None] * slip_k, 1, 2)  # (F, J, K)
+    # einsum, not BLAS: a threaded zgemm of this shape is ~30x slower on a busy machine
+    return np.einsum("fjk,fkx->fjx", a, ep) / (2 * np.pi)
+
+
+def _solve_block(
+    plate: Plate,
+    load: Load,
+    om: np.ndarray,
+    c_eq: np.ndarray,
+    blk: Group,
+    numerics: Numerics,
+    x: np.ndarray,
+):
+    """u_z(top, 0), int p u_n dx and the slip Delta u_x(x) of a block of frequencies."""
+    nf, nk = blk.k.shape
+    n = plate.n_layers
+    pk = load.spectrum(blk.k)
+    w_bot, w_top = solve_fields(
+        plate,
+        np.repeat(om, nk),
+        blk.k.ravel(),
+        np.repeat(c_eq, nk, axis=1),
+        pk.ravel(),
+        face=load.face,
+        chunk=numerics.chunk,
+        solver=numerics.solver,
+        mats=blk.mats,
+    )
+    w_bot = w_bot.reshape(nf, nk, n, 4)
+    w_top = w_top.reshape(nf, nk, n, 4)
+    uz_top = np.sum(blk.wk * w_top[:, :, n - 1, 1], axis=1) / np.pi
+    un = w_bot[:, :, 0, 1] if load.face == "bottom" else -w_top[:, :, n - 1, 1]
+    pu = np.sum(blk.wk * pk * un, axis=1) / np.pi
+    slip_k = w_bot[:, :, 1:, 0] - w_top[:, :, :-1, 0]  # (F, K, N-1)
+    return uz_top, pu, _synthesise_slip(blk.k, blk.wk, slip_k, x)
+
+
 def harmonic_solve(
     plate: Plate,
     frequency_hz: np.ndarray,
@@ -143,44 +220,32 @@ def harmonic_solve(
     c_eq: np.ndarray,
     numerics: Numerics = Numerics(),
     omega: np.ndarray | None = None,
+    plan: SweepPlan | None = None,
 ) -> HarmonicResult:
     """Solve the plate at fixed interface C (shape (N-1, F)); omega overrides 2 pi f
-    (complex frequencies for the blast synthesis)."""
+    (complex frequencies for the blast synthesis). ``plan``: the contour (and layer
+    matrices) of exactly these frequencies, prepared once by ``Numerics.plan`` and reused
+    across the STF iteration; built here (without cached matrices) if not given."""
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     om = 2 * np.pi * f if omega is None else np.atleast_1d(np.asarray(omega))
     n_if = plate.n_layers - 1
     c_eq = np.asarray(c_eq, dtype=float).reshape(n_if, f.size)
     x = numerics.x_grid()
-    k, wk = contour(plate, om, numerics.contour, x_max=x[-1])
-    nf, nk = k.shape
-    pk = load.spectrum(k)
-    c_flat = np.repeat(c_eq, nk, axis=1)
-    om_flat = np.repeat(om, nk)
-    w_bot, w_top = solve_fields(
-        plate, om_flat, k.ravel(), c_flat, pk.ravel(), face=load.face, chunk=numerics.chunk
-    )
-    n = plate.n_layers
-    w_bot = w_bot.reshape(nf, nk, n, 4)
-    w_top = w_top.reshape(nf, nk, n, 4)
-    uz_top = np.sum(wk * w_top[:, :, n - 1, 1], axis=1) / np.pi
-    if load.face == "bottom":
-        un = w_bot[:, :, 0, 1]
-    else:
-        un = -w_top[:, :, n - 1, 1]
-    pu = np.sum(wk * pk * un, axis=1) / np.pi
-    p_in = 0.5 * np.real(om) * np.imag(pu)
-    slip_k = w_bot[:, :, 1:, 0] - w_top[:, :, :-1, 0]  # (F, K, N-1)
+    if plan is None:
+        plan = numerics.plan(plate, om, reuse=False)
+    nf = f.size
+    uz_top = np.empty(nf, dtype=complex)
+    pu = np.empty(nf, dtype=complex)
     slip = np.empty((nf, n_if, x.size), dtype=complex)
-    dx = x[1] - x[0]
-    for i in range(nf):
-        # sin(k x) on the uniform x grid from powers of exp(i k dx)
-        z = np.empty((nk, x.size), dtype=complex)
-        z[:, 0] = 1.0
-        z[:, 1:] = np.exp(1j * k[i] * dx)[:, None]
-        ekx = np.cumprod(z, axis=1)
-        sinkx = (ekx - 1.0 / ekx) * (-0.5j)
-        # einsum, not BLAS: a threaded zgemm of this shape is ~30x slower on a busy machine
-        slip[i] = (1j / np.pi) * np.einsum("kj,kx->jx", wk[i][:, None] * slip_k[i], sinkx)
+    for g in plan.groups:
+        fb = block_frequencies(numerics.chunk, g.k.shape[1])
+        for i0 in range(0, g.idx.size, fb):
+            blk = g.take(np.arange(i0, min(i0 + fb, g.idx.size)))
+            i = blk.idx
+            uz_top[i], pu[i], slip[i] = _solve_block(
+                plate, load, om[i], c_eq[:, i], blk, numerics, x
+            )
+    p_in = 0.5 * np.real(om) * np.imag(pu)
     diss = np.zeros((n_if, nf))
     s2 = 2.0 * np.trapezoid(np.abs(slip) ** 2, x, axis=-1).T  # (N-1, F)
     finite = np.isfinite(c_eq) & (c_eq > 0)
@@ -302,8 +367,11 @@ def frequency_response(
     relax = np.full(f.size, stf.relaxation)
     prev_resid = np.full(f.size, np.inf)
     max_it = stf.max_iterations if stf_idx else 1
+    plan = numerics.plan(plate, 2 * np.pi * f, reuse=bool(stf_idx))
     for it in range(1, max_it + 1):
-        res = harmonic_solve(plate, f[active], load, c[:, active], numerics)
+        res = harmonic_solve(
+            plate, f[active], load, c[:, active], numerics, plan=plan.subset(active)
+        )
         e, pk = _rates(plate, res, stf)
         uz[active] = res.uz_top
         p_in[active] = res.input_power

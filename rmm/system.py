@@ -31,6 +31,46 @@ def _sqrt_up(z: np.ndarray) -> np.ndarray:
     return np.where(s.imag < 0, -s, s)
 
 
+def _wave_parts(layer: Layer, omega: np.ndarray, k: np.ndarray):
+    """Vertical wavenumbers and the entries of the partial-wave state vectors (see
+    ``layer_waves``), broadcast to the batch shape."""
+    omega = np.asarray(omega)
+    k = np.asarray(k, dtype=complex)
+    mu = layer.mu_c
+    w2 = layer.density_kg_m3 * omega.astype(complex) ** 2
+    ks2 = w2 / mu
+    k2 = k * k
+    alpha = _sqrt_up(w2 / (layer.lambda_c + 2 * mu) - k2)
+    beta = _sqrt_up(ks2 - k2)
+    shape = np.broadcast_shapes(omega.shape, k.shape)
+    h = layer.thickness_m
+    ph = (np.exp(1j * alpha * h), np.exp(1j * beta * h))
+    return shape, k, mu, k2, ks2, alpha, beta, ph
+
+
+def layer_waves_t(layer: Layer, omega: np.ndarray, k: np.ndarray):
+    """Batch-last partial-wave state vectors: E_up, E_dn (4, 2, S...), ph (2, S...)."""
+    shape, k, mu, k2, ks2, alpha, beta, ph = _wave_parts(layer, omega, k)
+    e_up = np.empty((4, 2) + shape, dtype=complex)
+    e_dn = np.empty((4, 2) + shape, dtype=complex)
+    ik = 1j * k
+    szz_p = mu * (2 * k2 - ks2)
+    sxz_s = mu * (ks2 - 2 * k2)
+    for s, e in ((1.0, e_up), (-1.0, e_dn)):
+        e[0, 0] = ik
+        e[1, 0] = 1j * s * alpha
+        e[2, 0] = szz_p
+        e[3, 0] = -2 * mu * k * s * alpha
+        e[0, 1] = -1j * s * beta
+        e[1, 1] = ik
+        e[2, 1] = -2 * mu * k * s * beta
+        e[3, 1] = sxz_s
+    phs = np.empty((2,) + shape, dtype=complex)
+    phs[0] = ph[0]
+    phs[1] = ph[1]
+    return e_up, e_dn, phs
+
+
 def layer_waves(
     layer: Layer, omega: np.ndarray, k: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -41,36 +81,12 @@ def layer_waves(
     For phi = exp(i k x + i s alpha z): w = (ik, i s alpha, mu(2k^2 - ks^2), -2 mu k s alpha);
     for psi = exp(i k x + i s beta z): w = (-i s beta, ik, -2 mu k s beta, mu(ks^2 - 2k^2)).
     """
-    omega = np.asarray(omega)
-    k = np.asarray(k, dtype=complex)
-    mu = layer.mu_c
-    lam = layer.lambda_c
-    rho = layer.density_kg_m3
-    w2 = rho * omega.astype(complex) ** 2
-    kp2 = w2 / (lam + 2 * mu)
-    ks2 = w2 / mu
-    k2 = k * k
-    alpha = _sqrt_up(kp2 - k2)
-    beta = _sqrt_up(ks2 - k2)
-    shape = np.broadcast_shapes(omega.shape, k.shape)
-    e_up = np.empty(shape + (4, 2), dtype=complex)
-    e_dn = np.empty(shape + (4, 2), dtype=complex)
-    ik = 1j * k
-    szz_p = mu * (2 * k2 - ks2)
-    sxz_s = mu * (ks2 - 2 * k2)
-    for s, e in ((1.0, e_up), (-1.0, e_dn)):
-        e[..., 0, 0] = ik
-        e[..., 1, 0] = 1j * s * alpha
-        e[..., 2, 0] = szz_p
-        e[..., 3, 0] = -2 * mu * k * s * alpha
-        e[..., 0, 1] = -1j * s * beta
-        e[..., 1, 1] = ik
-        e[..., 2, 1] = -2 * mu * k * s * beta
-        e[..., 3, 1] = sxz_s
-    h = layer.thickness_m
-    ph = np.stack([np.exp(1j * alpha * h), np.exp(1j * beta * h)], axis=-1)
-    ph = np.broadcast_to(ph, shape + (2,))
-    return e_up, e_dn, ph
+    e_up, e_dn, ph = layer_waves_t(layer, omega, k)
+    return (
+        np.moveaxis(e_up, (0, 1), (-2, -1)),
+        np.moveaxis(e_dn, (0, 1), (-2, -1)),
+        np.moveaxis(ph, 0, -1),
+    )
 
 
 def _all_layer_waves(plate: Plate, omega: np.ndarray, k: np.ndarray) -> list:
@@ -225,6 +241,204 @@ def fields_from_amplitudes(waves: list, amps: np.ndarray) -> tuple[np.ndarray, n
     return w_bot, w_top
 
 
+# ---- O(N) layer recursion (the default solver) --------------------------------------------
+#
+# The node system is banded: the 2 rows of the bottom face act on layer 1's amplitudes only,
+# the 4 rows of interface j on layers j and j+1, the 2 rows of the top face on layer N. The
+# recursion carries 2 row-equilibrated equations on layer j's 4 amplitudes (everything below
+# node j eliminated), stacks them on interface j's 4 rows (6 x 8 + right-hand side) and
+# eliminates layer j's amplitudes by Gaussian elimination with partial pivoting over the 6
+# rows; what remains are 2 equations on layer j+1. At the top face the carried rows and the
+# face rows form a 4x4 system; back-substitution through the stored pivot rows recovers
+# every layer. This is band LU with partial pivoting (LAPACK gbsv), the pivot search
+# restricted to the rows that can hold a non-zero; all operations run on batch-last arrays,
+# vectorised over the systems.
+
+
+class LayerMatrices:
+    """State vectors at the faces of every layer for unit amplitudes, batch-last.
+
+    ``bot[j]``, ``top[j]`` (4, 4, S): w = (u_x, u_z, sigma_zz, sigma_xz) at the bottom / top
+    of layer j from its amplitudes (up P, up SV, down P, down SV); up-going waves are
+    referenced at the bottom, down-going at the top (only |exp(i alpha h)| <= 1 appears).
+    Identical layers share their arrays. Independent of the interface C: built once per
+    contour and reused by every step of the STF iteration.
+    """
+
+    def __init__(self, plate: Plate, omega: np.ndarray, k: np.ndarray) -> None:
+        omega = np.asarray(omega)
+        k = np.atleast_1d(np.asarray(k, dtype=complex))
+        cache: dict = {}
+        self.bot: list[np.ndarray] = []
+        self.top: list[np.ndarray] = []
+        for layer in plate.layers:
+            key = layer.key()
+            if key not in cache:
+                e_up, e_dn, ph = layer_waves_t(layer, omega, k)
+                bot = np.concatenate([e_up, e_dn * ph[None]], axis=1)
+                top = np.concatenate([e_up * ph[None], e_dn], axis=1)
+                cache[key] = (bot, top)
+            self.bot.append(cache[key][0])
+            self.top.append(cache[key][1])
+        self.size = self.bot[0].shape[-1]
+
+    @staticmethod
+    def nbytes_per_system(plate: Plate) -> int:
+        """Bytes per (w, k) system held by the layer matrices (2 complex 4x4 per layer)."""
+        return 2 * 16 * 16 * len({lay.key() for lay in plate.layers})
+
+    def subset(self, idx: np.ndarray | slice) -> LayerMatrices:
+        """The matrices of the systems ``idx`` (index along the batch axis)."""
+        out = LayerMatrices.__new__(LayerMatrices)
+        memo: dict = {}
+        out.bot = [memo.setdefault(id(b), b[..., idx]) for b in self.bot]
+        out.top = [memo.setdefault(id(t), t[..., idx]) for t in self.top]
+        out.size = out.bot[0].shape[-1]
+        return out
+
+
+def _unit_rows(m: np.ndarray) -> np.ndarray:
+    """Scale rows (axis 0; columns axis 1, batch last) to unit 2-norm, in place."""
+    mv = m.view(np.float64)  # (rows, cols, 2S): real and imaginary parts interleaved
+    s2 = np.einsum("ijs,ijs->is", mv, mv)
+    s = np.sqrt(s2[:, 0::2] + s2[:, 1::2])
+    m *= np.where(s > 0, 1.0 / np.where(s > 0, s, 1.0), 1.0)[:, None]
+    return m
+
+
+def _eliminate(m: np.ndarray, n_elim: int, buf: np.ndarray) -> None:
+    """In-place Gaussian elimination with partial pivoting of the first ``n_elim`` columns
+    of m (rows, cols, S), batch-last. Afterwards row p (p < n_elim) holds the pivot row of
+    step p in columns p.., and rows n_elim.. hold the reduced equations in columns n_elim..
+    ``buf`` (>= (rows - 1, cols, S)) is scratch space: no temporaries of the batch size
+    are allocated (fresh large arrays cost page faults that dominate these small updates)."""
+    rows, cols, s_n = m.shape
+    mf = m.view()
+    mf.shape = (-1,)  # raises unless m is C-contiguous (the swaps write through mf)
+    batch = np.arange(s_n)
+    for p in range(n_elim):
+        col = m[p:, p]
+        idx = np.argmax(col.real**2 + col.imag**2, axis=0) + p
+        # swap rows p and idx of every system in columns p.. (flat indices (cols - p, S))
+        flat = (idx * (cols * s_n) + batch)[None, :] + (np.arange(p, cols) * s_n)[:, None]
+        piv = mf[flat]
+        mf[flat] = m[p, p:]
+        m[p, p:] = piv
+        lmul = buf[: rows - p - 1, 0]
+        np.divide(m[p + 1 :, p], m[p, p], out=lmul)
+        prod = buf[: rows - p - 1, 1 : cols - p]
+        np.multiply(lmul[:, None], m[p, p + 1 :][None], out=prod)
+        np.subtract(m[p + 1 :, p + 1 :], prod, out=m[p + 1 :, p + 1 :])
+
+
+def _back_substitute(m: np.ndarray, n: int, known: np.ndarray | None) -> np.ndarray:
+    """Unknowns x (n, S) from the pivot rows of ``_eliminate`` (rows 0..n-1 of m):
+    columns 0..n-1 are the unknowns, then those multiplying ``known`` (n_known, S), then
+    the right-hand side."""
+    x = np.empty((n,) + m.shape[2:], dtype=complex)
+    for p in range(n - 1, -1, -1):
+        acc = m[p, -1].copy()
+        for q in range(p + 1, n):
+            acc -= m[p, q] * x[q]
+        if known is not None:
+            acc -= np.einsum("j...,j...->...", m[p, n : n + known.shape[0]], known)
+        x[p] = acc / m[p, p]
+    return x
+
+
+def _interface_rows(
+    top_below: np.ndarray, bot_above: np.ndarray, a: np.ndarray, b: np.ndarray, out: np.ndarray
+) -> np.ndarray:
+    """The 4 rows (4, 8, S) of an interface, written to ``out``: continuity of u_z,
+    sigma_zz, sigma_xz and the slip law a sigma_xz(below) + b (u_x(above) - u_x(below)) = 0
+    (``_interface_weights``)."""
+    rows = out
+    rows[:3, :4] = top_below[1:]
+    np.negative(bot_above[1:], out=rows[:3, 4:])
+    rows[3, :4] = a * top_below[3] - b * top_below[0]
+    rows[3, 4:] = b * bot_above[0]
+    return rows
+
+
+def recursion_amplitudes(
+    plate: Plate,
+    mats: LayerMatrices,
+    omega: np.ndarray,
+    c: np.ndarray,
+    pz: np.ndarray,
+    px: np.ndarray,
+    face: str,
+) -> np.ndarray:
+    """Amplitudes (4, N, S) of S systems by the O(N) layer recursion (batch-last).
+
+    omega, pz, px: (S,); c: (N-1, S). The rows and their equilibration are those of the
+    dense solve (``assemble`` + ``equilibrate``), so both agree to rounding.
+    """
+    if face not in ("bottom", "top"):
+        raise ValueError(f"face must be 'bottom' or 'top', got {face!r}")
+    n = plate.n_layers
+    s_n = mats.size
+    zs = _stress_scale(plate)
+    # stage j: rows 0-1 = the 2 equations carried on layer j (columns 0-3, rhs column 8),
+    # rows 2-5 = interface j (columns 0-7: layers j and j+1); the top stage is 4 x 5
+    stages = np.zeros((n - 1, 6, 9, s_n), dtype=complex)
+    top = np.empty((4, 5, s_n), dtype=complex)
+    buf = np.empty((5, 9, s_n), dtype=complex)
+    first = stages[0, :2] if n > 1 else top[:2]
+    first[:, :4] = mats.bot[0][2:4]
+    if face == "bottom":
+        first[0, -1] = -pz
+        first[1, -1] = -px
+    else:
+        first[:, -1] = 0.0
+    _unit_rows(first)
+    for j in range(n - 1):
+        m = stages[j]
+        a, b = _interface_weights(omega, c[j], zs)
+        _interface_rows(mats.top[j], mats.bot[j + 1], a, b, out=m[2:, :8])
+        _unit_rows(m[2:])
+        _eliminate(m, 4, buf)
+        nxt = stages[j + 1, :2] if j + 2 < n else top[:2]
+        nxt[:, :4] = m[4:6, 4:8]
+        nxt[:, -1] = m[4:6, 8]
+        _unit_rows(nxt)
+    top[2:, :4] = mats.top[n - 1][2:4]
+    if face == "top":
+        top[2, 4] = -pz
+        top[3, 4] = px
+    else:
+        top[2:, 4] = 0.0
+    _unit_rows(top[2:])
+    _eliminate(top, 4, buf)
+    amps = np.empty((4, n, s_n), dtype=complex)
+    amps[:, n - 1] = _back_substitute(top, 4, None)
+    for j in range(n - 2, -1, -1):
+        amps[:, j] = _back_substitute(stages[j], 4, amps[:, j + 1])
+    return amps
+
+
+def recursion_fields(
+    plate: Plate,
+    mats: LayerMatrices,
+    omega: np.ndarray,
+    c: np.ndarray,
+    pz: np.ndarray,
+    px: np.ndarray,
+    face: str,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(w_bot, w_top) (4, N, S) of S systems by the O(N) recursion (batch-last)."""
+    amps = recursion_amplitudes(plate, mats, omega, c, pz, px, face)
+    w_bot = np.empty_like(amps)
+    w_top = np.empty_like(amps)
+    for j in range(plate.n_layers):
+        w_bot[:, j] = np.einsum("ij...,j...->i...", mats.bot[j], amps[:, j])
+        w_top[:, j] = np.einsum("ij...,j...->i...", mats.top[j], amps[:, j])
+    return w_bot, w_top
+
+
+SOLVERS = ("recursion", "dense")
+
+
 def solve_fields(
     plate: Plate,
     omega: np.ndarray,
@@ -234,11 +448,18 @@ def solve_fields(
     face: str = "bottom",
     px: np.ndarray | float = 0.0,
     chunk: int = DEFAULT_CHUNK,
+    solver: str = "recursion",
+    mats: LayerMatrices | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Direct batched solve for S = len(k) systems in chunks; returns (w_bot, w_top) (S, N, 4).
+    """Solve S = len(k) systems in chunks; returns (w_bot, w_top) (S, N, 4).
 
     omega, pz, px broadcast against k (1-D); c has shape (N-1, S) or (N-1,).
+    ``solver``: ``recursion`` (O(N) layer recursion, default) or ``dense`` (batched dense
+    LU of the row-equilibrated node matrix, the reference). ``mats``: layer matrices of
+    these S systems, prepared once (``LayerMatrices``) and reused (recursion only).
     """
+    if solver not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
     k = np.asarray(k, dtype=complex).ravel()
     s_total = k.size
     omega = np.broadcast_to(np.asarray(omega), k.shape)
@@ -252,6 +473,12 @@ def solve_fields(
     w_top = np.empty((s_total, n, 4), dtype=complex)
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
+        if solver == "recursion":
+            sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+            wb, wt = recursion_fields(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
+            w_bot[sl] = wb.transpose(2, 1, 0)
+            w_top[sl] = wt.transpose(2, 1, 0)
+            continue
         waves = _all_layer_waves(plate, omega[sl], k[sl])
         m = assemble(plate, omega[sl], k[sl], c[:, sl], waves=waves)
         f = load_vector(n, pz[sl], px[sl], face)

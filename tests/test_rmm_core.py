@@ -227,7 +227,9 @@ def test_contour_at_complex_frequency_matches_real_axis():
         vals = []
         for spec in (
             ContourSpec(),
-            ContourSpec(delta_per_thickness=1e-9, dip_nodes=2400, tail_nodes=640),
+            ContourSpec(
+                delta_per_thickness=1e-9, dip_nodes=2400, tail_nodes=640, dip_node_factor=0
+            ),
         ):
             k, w = contour(plate, np.array([om]), spec)
             _, wt = solve_fields(plate, om, k[0], plate.interface_c(), 1.0)

@@ -1,0 +1,156 @@
+"""The k-contour and layer matrices of a frequency sweep, built once and reused.
+
+A sweep is split into groups of frequencies that share a dip node count
+(``rmm.contour.node_groups``: the count grows with K1 H and K1 / delta). For each group
+the plan holds the contour nodes k (F_g, K), weights dk and, when they fit in the memory
+bound, the layer matrices of every (w, k) system (``rmm.system.LayerMatrices``), which do
+not depend on the interface C: the STF iteration re-solves only with new interface rows.
+
+Memory: ``estimate_bytes`` bounds what a sweep holds at once (outputs, cached matrices,
+one block of systems being solved and synthesised); ``check_memory`` refuses a request
+above ``Numerics.memory_limit_bytes`` before any expensive work, naming the cause.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from rmm.contour import (
+    ContourSpec,
+    contour,
+    dip_node_counts,
+    node_groups,
+    tail_panel_estimate,
+)
+from rmm.plate import Plate
+from rmm.system import LayerMatrices
+
+#: complex arrays of the slip synthesis alive per (w, k, x) point (powers, sin, products)
+_SYNTH_ARRAYS = 3
+#: bytes per (frequency, interface, x) of the outputs: complex slip, rate and |slip| floats
+_OUTPUT_BYTES = 16 + 3 * 8
+
+
+class MemoryBoundError(ValueError):
+    """A request would exceed the configured memory bound."""
+
+
+@dataclass
+class Group:
+    """Frequencies ``idx`` (into the sweep) sharing one node array k, dk (F_g, K)."""
+
+    idx: np.ndarray
+    k: np.ndarray
+    wk: np.ndarray
+    mats: LayerMatrices | None
+
+    def take(self, sel: np.ndarray) -> Group:
+        """The rows ``sel`` (positions in idx) of this group."""
+        mats = None
+        if self.mats is not None:
+            nk = self.k.shape[1]
+            if sel.size and np.all(np.diff(sel) == 1):  # a block: views, no copy
+                flat = slice(int(sel[0]) * nk, (int(sel[-1]) + 1) * nk)
+            else:
+                flat = (sel[:, None] * nk + np.arange(nk)[None, :]).ravel()
+            mats = self.mats.subset(flat)
+        return Group(self.idx[sel], self.k[sel], self.wk[sel], mats)
+
+
+def block_frequencies(chunk: int, n_nodes: int) -> int:
+    """Frequencies solved and synthesised together: ~``chunk`` systems, at least one."""
+    return max(1, chunk // max(n_nodes, 1))
+
+
+def _node_counts(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float):
+    return dip_node_counts(plate, omega, spec, x_max) + tail_panel_estimate(
+        plate, omega, spec, x_max
+    )
+
+
+def estimate_bytes(
+    plate: Plate,
+    omega: np.ndarray,
+    spec: ContourSpec,
+    x_max: float,
+    x_points: int,
+    chunk: int,
+    cache: bool,
+) -> int:
+    """Upper bound of the bytes a sweep holds at once (see module docstring)."""
+    omega = np.atleast_1d(omega)
+    n_k = _node_counts(plate, omega, spec, x_max)
+    n_if = max(plate.n_layers - 1, 1)
+    out = omega.size * n_if * x_points * _OUTPUT_BYTES
+    per_system = 3 * 16 + LayerMatrices.nbytes_per_system(plate)
+    cached = int(n_k.sum()) * per_system if cache else 0
+    k_max = int(n_k.max())
+    block = block_frequencies(chunk, k_max) * k_max
+    # solver working set: stages (N-1) x 6 x 9, fields 2 x N x 4 (twice: batch-last and
+    # batch-first), the layer matrices of the block
+    working = block * (16 * (54 * n_if + 16 * plate.n_layers) + per_system)
+    synth = block * x_points * 16 * _SYNTH_ARRAYS
+    return int(out + cached + working + synth)
+
+
+def check_memory(
+    plate: Plate,
+    omega: np.ndarray,
+    spec: ContourSpec,
+    x_max: float,
+    x_points: int,
+    chunk: int,
+    limit: float,
+) -> bool:
+    """Raise MemoryBoundError if even an uncached sweep exceeds ``limit`` bytes; return
+    whether the layer matrices can be cached within it."""
+    need = estimate_bytes(plate, omega, spec, x_max, x_points, chunk, cache=False)
+    if need > limit:
+        n_k = int(_node_counts(plate, np.atleast_1d(omega), spec, x_max).max())
+        raise MemoryBoundError(
+            f"rmm.numerics.memory_limit_bytes = {limit:.3g}: this request needs ~{need:.3g} "
+            f"bytes ({np.size(omega)} frequencies, up to {n_k} contour nodes each at "
+            f"observation_half_width_m = {x_max:g}, {x_points} x points, "
+            f"{plate.n_layers - 1} interfaces); use fewer frequencies, x_points or a "
+            "smaller observation half-width, or raise the bound"
+        )
+    return estimate_bytes(plate, omega, spec, x_max, x_points, chunk, cache=True) <= limit
+
+
+class SweepPlan:
+    """Contour groups (and cached layer matrices) of the frequencies ``omega``."""
+
+    def __init__(self, omega: np.ndarray, groups: list[Group]) -> None:
+        self.omega = np.atleast_1d(np.asarray(omega))
+        self.groups = groups
+
+    @classmethod
+    def build(
+        cls, plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float, cache: bool
+    ) -> SweepPlan:
+        """Contour of every frequency (grouped by node count); layer matrices if ``cache``."""
+        omega = np.atleast_1d(np.asarray(omega))
+        groups = []
+        for idx in node_groups(plate, omega, spec, x_max):
+            k, wk = contour(plate, omega[idx], spec, x_max=x_max)
+            mats = None
+            if cache:
+                mats = LayerMatrices(plate, np.repeat(omega[idx], k.shape[1]), k.ravel())
+            groups.append(Group(idx, k, wk, mats))
+        return cls(omega, groups)
+
+    def subset(self, active: np.ndarray) -> SweepPlan:
+        """The plan of the frequencies ``active`` (indices into omega), renumbered 0.."""
+        active = np.asarray(active)
+        pos = np.full(self.omega.size, -1)
+        pos[active] = np.arange(active.size)
+        groups = []
+        for g in self.groups:
+            sel = np.nonzero(pos[g.idx] >= 0)[0]
+            if sel.size:
+                sub = g.take(sel)
+                sub.idx = pos[sub.idx]
+                groups.append(sub)
+        return SweepPlan(self.omega[active], groups)
