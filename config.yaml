@@ -180,6 +180,10 @@ rmm:
     k2_factor: 20.0               # K2 * (thinnest layer): the near field has decayed by e^-20
     x_points: 201                 # x samples on [0, X] for the slip synthesis
     chunk_systems: 4096           # (w, k) systems per batched solve (memory ~ 60 MB)
+    dip_node_factor: 0.65         # dip nodes >= 0.65 (K1 H)(K1/delta): grow with frequency (320 up to ~20 kHz)
+    max_dip_growth: 2.0           # delta * observation_half_width_m <= 2 (dip amplifies errors like e^(delta X))
+    solver: recursion             # recursion: O(N) layer recursion; dense: batched dense LU (reference)
+    memory_limit_bytes: 2.0e+9    # refuse a run estimated above 2 GB (bytes) before solving
   stf_iteration:                  # equivalent-linear iteration of the STF films
     effective_rate: dissipation_weighted   # gd_eff = int gd^3 dx / int gd^2 dx | max | rms
     relaxation: 1.0               # log C <- log C + r (log C_target - log C); r halves on oscillation
@@ -191,9 +195,10 @@ rmm:
     positive_duration_s: 1.0e-3   # t*
     decay: 1.0                    # b
     width_m: 0.5                  # ... over 0.5 m: peak force 5e6 N/m, slip rates ~150-300 1/s (the fluid thickens)
-    window_s: 0.02                # synthesis window T (energies over [0, T])
+    window_s: 0.02                # synthesis window T (energy series over [0, T), totals at energy_window_fraction T)
     time_samples: 128             # samples in T (Nyquist 3.2 kHz; the pulse spectrum is ~1/w there)
     shift_factor: 3.0             # complex-frequency shift eps = 3 / T
+    energy_window_fraction: 0.5   # energy totals at t = 0.5 T (the end of the window carries ringing x e^(2 eps t))
   workflow:                       # used only by the Snakemake rules (ignored by the CLI)
     # load F of the *_thick cases (N/m), or auto: the slip rate is linear in F at the low-rate
     # C (~2e-4 1/s per N/m for this plate), so auto takes F = factor x gd_onset / (rate per N/m)

@@ -8,7 +8,14 @@ Frequency synthesis with a complex-frequency shift (causality, no wrap-around): 
 is solved at w_m = 2 pi m / T + i eps, m = 0..M, and
 u(t) = exp(eps t) (1/T) sum_m U(w_m) exp(-i Re(w_m) t) (conjugate-symmetric sum, real
 FFT), eps = shift_factor / T. Energies over the event, as cumulative time series E(t_j)
-at the samples t_j (the totals are the last values, E(t_last), t_last = T - T/n):
+at the samples t_j; the totals are the values at t_e = energy_window_fraction x T (the
+sample at or just below it), not at the end of the window: the synthesised fields carry a
+band-limit (Nyquist) ringing and the damped wrap-around, both multiplied by exp(eps t) on
+undoing the shift, so the squared slip velocity picks up an error growing like exp(2 eps t)
+that adds ~2 % to E_i over the last tenth of the window (0.654 -> 0.667 J/m for the default
+STF plate; +14 % with shift_factor 4), while E_i(t) has long saturated (the event is over
+after ~10 t*: E_i(10 ms) = E_i(15 ms) to 3e-4). At t_e = T/2 the amplification is
+exp(-eps T) = e^-3 of that at T and the totals change by < 1e-3 between T = 20 and 40 ms.
 E_in(t) = int_0^t p(s) int_{|x|<w/2} v_n(x, s) dx ds (work done by the pulse on the
 loaded strip; the strip's v_n integral is synthesised from the harmonic int p u_n dx), and
 per interface E_i(t) = int_0^t C_i int_{-X}^{X} (Delta v_x(x, s))^2 dx ds (the viscous
@@ -26,7 +33,8 @@ zero-padded synthesis. Increments of E_i are >= 0 up to rounding (a negative rou
 residue, where the slip velocity vanishes, is set to 0), so E_i(t) is non-decreasing.
 
 STF interfaces use one equivalent-linear C per interface for the whole event, iterated
-like the harmonic case with gd_eff the dissipation-weighted rate over (x, t) (or max/rms).
+like the harmonic case with gd_eff the dissipation-weighted rate over (x, t) (or max/rms),
+t <= t_e (the same window as the energies).
 """
 
 from __future__ import annotations
@@ -50,6 +58,7 @@ class BlastSpec:
     time_samples: int = 128
     shift_factor: float = 3.0
     face: str = "bottom"
+    energy_window_fraction: float = 0.5
 
     def __post_init__(self) -> None:
         for name in ("peak_pressure_pa", "positive_duration_s", "width_m", "window_s"):
@@ -61,6 +70,8 @@ class BlastSpec:
             raise ValueError("blast time_samples must be an even number >= 16")
         if not self.shift_factor > 0:
             raise ValueError("blast shift_factor must be > 0")
+        if not 0 < self.energy_window_fraction <= 1:
+            raise ValueError("blast energy_window_fraction must be in (0, 1]")
 
     @property
     def force_per_length(self) -> float:
@@ -82,6 +93,11 @@ class BlastSpec:
 
     def times(self) -> np.ndarray:
         return np.arange(self.time_samples) * (self.window_s / self.time_samples)
+
+    def energy_index(self) -> int:
+        """Sample index of t_e, the time at which the energy totals are taken."""
+        n = self.time_samples
+        return min(n - 1, int(np.floor(self.energy_window_fraction * n + 1e-9)))
 
     def omegas(self) -> np.ndarray:
         """w_m = 2 pi m / T + i eps for m = 0..time_samples/2."""
@@ -110,8 +126,8 @@ class BlastResult:
     pressure_pa: np.ndarray
     uz_top: np.ndarray  # m
     vz_top: np.ndarray  # m/s
-    input_energy: float  # J/m, = input_energy_t[-1]
-    absorbed_energy: np.ndarray  # (N-1,) J/m, = absorbed_energy_t[:, -1]
+    input_energy: float  # J/m, = input_energy_t at energy_time_s
+    absorbed_energy: np.ndarray  # (N-1,) J/m, = absorbed_energy_t[:, i] at energy_time_s
     input_energy_t: np.ndarray  # (T,) cumulative work of the pulse, J/m
     absorbed_energy_t: np.ndarray  # (N-1, T) cumulative energy absorbed per interface, J/m
     c_eq: np.ndarray  # (N-1,)
@@ -119,6 +135,7 @@ class BlastResult:
     peak_rate: np.ndarray  # (N-1,)
     converged: bool
     iterations: int
+    energy_time_s: float = float("nan")  # t_e of the totals (BlastSpec.energy_window_fraction)
 
     @property
     def absorbed_fraction(self) -> float:
@@ -126,7 +143,8 @@ class BlastResult:
 
     def table(self) -> dict[str, np.ndarray]:
         """Columns of the blast CSV: the time series, then the cumulative energies (J/m):
-        input, absorbed by all interfaces, absorbed per interface i = 1..N-1."""
+        input, absorbed by all interfaces, absorbed per interface i = 1..N-1 (over the whole
+        window; the totals are their values at energy_time_s)."""
         cols = {
             "time_s": self.time_s,
             "pressure_pa": self.pressure_pa,
@@ -141,6 +159,7 @@ class BlastResult:
 
     def summary(self) -> dict:
         return {
+            "energy_time_s": float(self.energy_time_s),
             "input_energy_j_per_m": float(self.input_energy),
             "absorbed_energy_j_per_m": [float(e) for e in self.absorbed_energy],
             "absorbed_energy_total_j_per_m": float(self.absorbed_energy.sum()),
@@ -288,24 +307,26 @@ def blast_response(
     prev_resid = np.inf
     max_it = stf.max_iterations if stf_idx else 1
     plan = numerics.plan(plate, spec.omegas(), reuse=bool(stf_idx))
+    i_e = spec.energy_index()
     while True:
         it += 1
         uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t = _one_pass(
             plate, spec, c, numerics, plan
         )
+        t_w = t[: i_e + 1]  # rate statistics over the energy window
         for i in range(n_if):  # slip_v: (N-1, X, T), real
             if plate.interfaces[i].kind != "stf":  # a rate needs a film thickness
                 continue
-            rate = np.abs(slip_v[i]) / hf[i]
+            rate = np.abs(slip_v[i, :, : i_e + 1]) / hf[i]
             peak[i] = rate.max()
             if stf.effective_rate == "max":
                 eff[i] = peak[i]
             else:
-                g2 = np.trapezoid(np.trapezoid(rate**2, t, axis=-1), x)
+                g2 = np.trapezoid(np.trapezoid(rate**2, t_w, axis=-1), x)
                 if stf.effective_rate == "rms":
-                    eff[i] = np.sqrt(g2 / (x[-1] * t[-1]))
+                    eff[i] = np.sqrt(g2 / (x[-1] * t_w[-1]))
                 else:
-                    g3 = np.trapezoid(np.trapezoid(rate**3, t, axis=-1), x)
+                    g3 = np.trapezoid(np.trapezoid(rate**3, t_w, axis=-1), x)
                     eff[i] = g3 / g2 if g2 > 0 else 0.0
         if not stf_idx or it >= max_it:
             break
@@ -331,8 +352,8 @@ def blast_response(
         pressure_pa=p_t,
         uz_top=uz,
         vz_top=vz,
-        input_energy=float(e_in[-1]),
-        absorbed_energy=e_abs[:, -1].copy(),
+        input_energy=float(e_in[i_e]),
+        absorbed_energy=e_abs[:, i_e].copy(),
         input_energy_t=e_in,
         absorbed_energy_t=e_abs,
         c_eq=c,
@@ -340,4 +361,5 @@ def blast_response(
         peak_rate=peak,
         converged=converged,
         iterations=it,
+        energy_time_s=float(t[i_e]),
     )

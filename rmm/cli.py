@@ -3,7 +3,10 @@
 
 PLATE.yaml has the schema of the ``rmm:`` section of config.yaml (a file with an ``rmm:``
 section, such as config.yaml itself, is accepted too). Relative law paths are taken relative to the
-current directory. Bad input exits with status 2 and one line naming the field.
+current directory. Bad input exits with status 2 and one line naming the field or the cause
+(YAML syntax error, an --out/--summary that is a directory or cannot be created, a viscosity
+law returning eta <= 0 or NaN, a request above numerics.memory_limit_bytes), before the solve
+where it can be known then; no partial output file is left behind.
 
 response CSV columns: frequency_hz, uz_top_abs_m, input_power_w_per_m,
 response_per_power_m_per_w, dissipated_fraction, then per interface i = 1..N-1
@@ -19,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -30,13 +34,46 @@ import yaml
 def _read_section(path: Path) -> dict[str, Any]:
     if not path.is_file():
         raise ValueError(f"plate file {str(path)!r} does not exist")
-    with path.open() as fh:
-        data = yaml.safe_load(fh)
+    try:
+        with path.open() as fh:
+            data = yaml.safe_load(fh)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        what = getattr(exc, "problem", None) or type(exc).__name__
+        raise ValueError(f"plate file {str(path)!r}: YAML syntax error{where}: {what}") from exc
     if data is None:
         data = {}
     if isinstance(data, dict) and "rmm" in data and "layers" not in data:
         data = data["rmm"] or {}  # a file with an rmm: section, e.g. the workflow's config.yaml
     return data
+
+
+def check_output(path: Path, option: str) -> None:
+    """Refuse an output path that is a directory or whose directory cannot be created or
+    written (before any work)."""
+    if path.is_dir():
+        raise ValueError(f"{option} {str(path)!r} is a directory; give a file name")
+    parent = path.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(
+            f"{option} {str(path)!r}: cannot create its directory ({exc.strerror})"
+        ) from exc
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise ValueError(f"{option} {str(path)!r}: directory {str(parent)!r} is not writable")
+
+
+def _write_atomic(out: Path, write) -> None:
+    """write(tmp) then rename onto ``out``; on failure remove tmp and raise ValueError."""
+    tmp = out.with_name(out.name + ".tmp")
+    try:
+        write(tmp)
+        tmp.replace(out)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise ValueError(f"cannot write {str(out)!r}: {exc.strerror or exc}") from exc
 
 
 def write_table(columns: dict[str, np.ndarray], out: Path) -> None:
@@ -48,9 +85,7 @@ def write_table(columns: dict[str, np.ndarray], out: Path) -> None:
         if df[k].dtype == bool:
             df[k] = df[k].map({True: "true", False: "false"})
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    df.to_csv(tmp, index=False, float_format="%.10g")
-    tmp.replace(out)
+    _write_atomic(out, lambda tmp: df.to_csv(tmp, index=False, float_format="%.10g"))
 
 
 def run_response(cfg: dict, base_dir: str | Path = ".") -> dict[str, np.ndarray]:
@@ -89,15 +124,17 @@ def main(argv: list[str] | None = None) -> int:
             law = itf.get("law")
             if isinstance(law, str) and not Path(law).is_file():
                 raise ValueError(f"rmm.interfaces[{i}].law = {law!r}: law file does not exist")
+        check_output(args.out, "--out")
+        if getattr(args, "summary", None):
+            check_output(args.summary, "--summary")
         if args.command == "response":
             write_table(run_response(cfg), args.out)
         else:
             res = run_blast(cfg)
+            text = json.dumps(json_safe(res.summary()), indent=2, allow_nan=False) + "\n"
             write_table(res.table(), args.out)
             if args.summary:
-                args.summary.parent.mkdir(parents=True, exist_ok=True)
-                text = json.dumps(json_safe(res.summary()), indent=2, allow_nan=False)
-                args.summary.write_text(text + "\n")
+                _write_atomic(args.summary, lambda tmp: tmp.write_text(text))
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -18,7 +18,8 @@ Keys (SI units; defaults are the original study's plate):
 - ``frequencies_hz``: list, or {start, stop, count, spacing: log|linear}.
 - ``observation_half_width_m``: half-width X of the plate section over which dissipation
   and slip-rate statistics are taken.
-- ``numerics``: contour and batching parameters; ``stf_iteration``: equivalent-linear
+- ``numerics``: contour, batching, solver (``recursion`` O(N) or the ``dense`` reference)
+  and the memory bound of a run (bytes); ``stf_iteration``: equivalent-linear
   iteration; ``blast``: Friedlander pulse and synthesis window; ``workflow``: case
   parameters used only by the Snakemake rules (ignored by the CLI).
 """
@@ -62,6 +63,10 @@ DEFAULTS: dict[str, Any] = {
         "k2_factor": 20.0,
         "x_points": 201,
         "chunk_systems": 4096,
+        "dip_node_factor": 0.65,
+        "max_dip_growth": 2.0,
+        "solver": "recursion",
+        "memory_limit_bytes": 2.0e9,
     },
     "stf_iteration": {
         "effective_rate": "dissipation_weighted",
@@ -78,6 +83,7 @@ DEFAULTS: dict[str, Any] = {
         "window_s": 0.02,
         "time_samples": 128,
         "shift_factor": 3.0,
+        "energy_window_fraction": 0.5,
     },
     "workflow": {
         "thickening_amplitude_n_per_m": "auto",
@@ -102,6 +108,10 @@ _NUMERICS = {
     "k2_factor": ("open", 0.0, 200.0),
     "x_points": ("int", 3, 100000),
     "chunk_systems": ("int", 1, 10000000),
+    "dip_node_factor": ("half", 0.0, 100.0),
+    "max_dip_growth": ("lclosed", 0.0, 20.0),
+    "solver": ("enum", "recursion", "dense"),
+    "memory_limit_bytes": ("lclosed", 0.0, 1.0e13),
 }
 _STF = {
     "effective_rate": ("enum", "dissipation_weighted", "max", "rms"),
@@ -118,6 +128,7 @@ _BLAST = {
     "window_s": ("pos",),
     "time_samples": ("even", 16, 1 << 20),
     "shift_factor": ("open", 0.0, 50.0),
+    "energy_window_fraction": ("lclosed", 0.0, 1.0),
 }
 
 
@@ -469,10 +480,14 @@ def build_model(cfg: Mapping[str, Any], base_dir: str | Path = ".", laws: Mappin
             delta_per_thickness=nm["delta_per_thickness"],
             k1_factor=nm["k1_factor"],
             k2_factor=nm["k2_factor"],
+            dip_node_factor=nm["dip_node_factor"],
+            max_dip_growth=nm["max_dip_growth"],
         ),
         observation_half_width_m=cfg["observation_half_width_m"],
         x_points=nm["x_points"],
         chunk=nm["chunk_systems"],
+        solver=nm["solver"],
+        memory_limit_bytes=nm["memory_limit_bytes"],
     )
     stf = StfOptions(**cfg["stf_iteration"])
     blast = BlastSpec(face=ld["face"], **cfg["blast"])

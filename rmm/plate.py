@@ -124,9 +124,19 @@ class Interface:
         raise ValueError("an stf interface has no fixed C")
 
     def c_from_rate(self, rate: np.ndarray) -> np.ndarray:
-        """STF: C = eta(gd) / h_f (Pa s / m)."""
+        """STF: C = eta(gd) / h_f (Pa s / m); ValueError if the law gives eta <= 0 or NaN
+        (a negative C would be an active film, NaN a silent garbage result)."""
         assert self.law is not None and self.film_thickness_m is not None
-        eta = np.asarray(self.law(np.asarray(rate, dtype=float)), dtype=float)
+        rate = np.asarray(rate, dtype=float)
+        eta = np.asarray(self.law(rate), dtype=float)
+        bad = ~(np.isfinite(eta) & (eta > 0))
+        if np.any(bad):
+            i = np.flatnonzero(np.broadcast_to(bad, eta.shape))[0]
+            g = np.broadcast_to(rate, eta.shape).ravel()[i]
+            raise ValueError(
+                f"stf law {self.law_name or 'eta(gd)'!r} returned eta = {eta.ravel()[i]:.4g} Pa s "
+                f"at shear rate {g:.4g} 1/s; a viscosity must be finite and > 0"
+            )
         return eta / self.film_thickness_m
 
 

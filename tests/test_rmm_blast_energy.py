@@ -52,7 +52,7 @@ def strong() -> object:
     )
 
 
-def test_table_energy_columns_end_at_the_json_totals(tmp_path):
+def test_table_energy_columns_at_energy_time_are_the_json_totals(tmp_path):
     cfg = {
         "interfaces": [{"type": "viscous", "c_eq_pa_s_per_m": 2.0e6}],
         "observation_half_width_m": 0.2,
@@ -75,8 +75,10 @@ def test_table_energy_columns_end_at_the_json_totals(tmp_path):
         "absorbed_energy_j_per_m",
         *per_if,
     ]
-    last = df.iloc[-1]
-    # the CSV keeps 10 significant digits: final rows equal the JSON totals to 1e-9
+    # the totals are the row at energy_time_s = energy_window_fraction x window_s (4 ms)
+    assert s["energy_time_s"] == pytest.approx(0.004, rel=1e-12)
+    last = df.iloc[int(np.flatnonzero(np.isclose(df["time_s"], s["energy_time_s"]))[0])]
+    # the CSV keeps 10 significant digits: that row equals the JSON totals to 1e-9
     assert last["input_energy_j_per_m"] == pytest.approx(s["input_energy_j_per_m"], rel=1e-9)
     assert last["absorbed_energy_j_per_m"] == pytest.approx(
         s["absorbed_energy_total_j_per_m"], rel=1e-9
@@ -96,7 +98,8 @@ def test_bonded_plate_absorbs_nothing():
     r = blast_response(Plate.uniform(STEEL, 5), SPEC, NUM)
     cols = r.table()
     assert np.all(r.absorbed_energy_t == 0.0) and np.all(cols["absorbed_energy_j_per_m"] == 0.0)
-    assert r.input_energy > 0 and cols["input_energy_j_per_m"][-1] == r.input_energy
+    i_e = SPEC.energy_index()
+    assert r.input_energy > 0 and cols["input_energy_j_per_m"][i_e] == r.input_energy
 
 
 def test_lossless_plate_absorbs_at_most_the_input_work_at_every_instant(strong):
@@ -104,7 +107,8 @@ def test_lossless_plate_absorbs_at_most_the_input_work_at_every_instant(strong):
     assert np.all(np.diff(strong.absorbed_energy_t, axis=1) >= 0)  # per interface
     assert 0.2 < e_abs[-1] / e_in[-1] < 1.0  # a regime where a wrong factor 2 would show
     assert np.all(e_abs <= e_in + 1e-9 * e_in[-1])
-    assert strong.absorbed_fraction == pytest.approx(e_abs[-1] / e_in[-1], rel=1e-12)
+    i_e = SPEC.energy_index()
+    assert strong.absorbed_fraction == pytest.approx(e_abs[i_e] / e_in[i_e], rel=1e-12)
 
 
 def test_energies_are_the_exact_time_integrals_of_the_synthesised_fields(strong):

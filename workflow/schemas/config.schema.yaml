@@ -790,6 +790,10 @@ properties:
           k2_factor: {description: "K2 times the thinnest layer thickness (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 200, default: 20.0}
           x_points: {description: "x samples on [0, X] of the slip synthesis", type: integer, minimum: 3, default: 201}
           chunk_systems: {description: "(w, k) systems per batched solve (bounds memory)", type: integer, minimum: 1, default: 4096}
+          dip_node_factor: {description: "dip nodes >= this x (K1 H)(K1/delta): the count grows with the number of propagating modes and the panels per contour depth (dimensionless)", type: number, minimum: 0, exclusiveMaximum: 100, default: 0.65}
+          max_dip_growth: {description: "bound on delta X (X = observation_half_width_m): the dip amplifies the quadrature error of the x-synthesis like exp(delta X); delta is lowered to this / X (and the dip nodes grow)", type: number, exclusiveMinimum: 0, maximum: 20, default: 2.0}
+          solver: {description: "recursion (O(N) layer recursion, banded LU with partial pivoting) or dense (batched dense LU, the reference)", enum: [recursion, dense], default: recursion}
+          memory_limit_bytes: {description: "a run whose estimated memory (bytes) exceeds this is refused before any solve", type: number, exclusiveMinimum: 0, maximum: 1.0e+13, default: 2.0e+9}
       stf_iteration:
         description: equivalent-linear iteration of the STF films
         type: object
@@ -811,9 +815,10 @@ properties:
           positive_duration_s: {description: "positive-phase duration t* in s", type: number, exclusiveMinimum: 0, default: 1.0e-3}
           decay: {description: "decay coefficient b (dimensionless)", type: number, minimum: 0, default: 1.0}
           width_m: {description: "loaded width in m", type: number, exclusiveMinimum: 0, default: 0.5}
-          window_s: {description: "synthesis window T in s (energies over [0, T])", type: number, exclusiveMinimum: 0, default: 0.02}
+          window_s: {description: "synthesis window T in s (energy series over [0, T), totals at energy_window_fraction T)", type: number, exclusiveMinimum: 0, default: 0.02}
           time_samples: {description: "samples in T (even)", type: integer, minimum: 16, multipleOf: 2, default: 128}
           shift_factor: {description: "complex-frequency shift eps T (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 50, default: 3.0}
+          energy_window_fraction: {description: "energy totals are taken at t_e = this x window_s (the synthesis error grows like exp(2 eps t) towards the end of the window)", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5}
       workflow:
         description: parameters of the workflow's cases (ignored by the CLI)
         type: object
