@@ -19,8 +19,9 @@ Node counts. The dip carries the Lamb poles (about K1 H / pi of them), each reso
 Gauss panels of width ~delta; measured, the nodes needed for a given accuracy grow like
 (K1 H)(K1 / delta) (bonded and slipping 5 x 0.02 m steel, 20-80 kHz, delta H = 0.2-0.5:
 1e-6 relative in u_z at about 0.7 (K1 H)(K1 / delta) nodes), so the dip gets
-max(dip_nodes, dip_node_factor (K1 H)(K1 / delta)) nodes, per frequency. Frequencies
-with the same count share one rectangular node array (``node_groups``).
+max(dip_nodes, dip_node_factor (K1 H)(K1 / delta)) nodes, per frequency, and at least one
+8-node panel per KX_PANEL = 9 rad of k X (the oscillation of sin(k x) up to X, as on the
+tail). Frequencies with the same count share one rectangular node array (``node_groups``).
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ import numpy as np
 from rmm.plate import Plate
 
 PANEL = 8  # Gauss-Legendre nodes per panel
+KX_PANEL = 9.0  # at most this many radians of k x_max per panel (synthesis at |x| <= x_max)
 
 
 @dataclass(frozen=True)
@@ -138,15 +140,23 @@ def contour_limits(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: fl
 def dip_node_counts(
     plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float = 0.0
 ) -> np.ndarray:
-    """Dip nodes per frequency: max(dip_nodes, dip_node_factor (K1 H)(K1 / delta)), rounded
-    up to whole panels and then to the next of the sizes 8 * 2^(m/4) (few distinct groups,
-    at most 19 % more nodes than the rule)."""
+    """Dip nodes per frequency: max(dip_nodes, dip_node_factor (K1 H)(K1 / delta), one
+    panel per KX_PANEL rad of k x_max), rounded up to whole panels and then to the next of
+    the sizes 8 * 2^(m/4) (few distinct groups, at most 19 % more nodes than the rule)."""
     k1, _, delta = contour_limits(plate, omega, spec, x_max)
     need = np.maximum(spec.dip_nodes, spec.dip_node_factor * k1 * plate.thickness * k1 / delta)
+    need = np.maximum(need, PANEL * k1 * x_max / KX_PANEL)  # oscillation of sin(k x)
     panels = np.ceil(need / PANEL)
     grid = np.ceil(2.0 ** (np.ceil(4.0 * np.log2(panels)) / 4.0))
     panels = np.where(need <= spec.dip_nodes, np.ceil(spec.dip_nodes / PANEL), grid)
     return (PANEL * panels).astype(int)
+
+
+def _near_nodes(k1: np.ndarray, spec: ContourSpec, x_max: float) -> int:
+    """Nodes on [K1, 2 K1]: half of tail_nodes, at least one panel per KX_PANEL rad of
+    k x_max (for all the frequencies of k1)."""
+    need = PANEL * float(np.max(k1)) * x_max / KX_PANEL
+    return _round_panel(max(spec.tail_nodes // 2, int(np.ceil(need))))
 
 
 def node_groups(
@@ -161,9 +171,9 @@ def tail_panel_estimate(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_ma
     """Upper bound of the tail nodes per frequency (no contour built): [K1, 2 K1] plus the
     graded panels of ``_graded_tail`` on [2 K1, K2] (ratio 3/2 steps, then <= 9 / x_max)."""
     k1, k2, _ = contour_limits(plate, omega, spec, x_max)
-    n_near = _round_panel(spec.tail_nodes // 2)
-    n_min = _round_panel(spec.tail_nodes - n_near) // PANEL
-    cap = 9.0 / x_max if x_max > 0 else np.inf
+    n_near = np.array([_near_nodes(k, spec, x_max) for k in k1])
+    n_min = _round_panel(spec.tail_nodes - _round_panel(spec.tail_nodes // 2)) // PANEL
+    cap = KX_PANEL / x_max if x_max > 0 else np.inf
     a = 2 * k1
     geometric = np.log(np.maximum(k2 / a, 1.0)) / np.log(1.5) + 1
     capped = (k2 - a) / cap + 1
@@ -179,19 +189,21 @@ def contour(
 
     The real tail is split into [K1, 2 K1] (half of ``tail_nodes``, resolves the poles
     just left of K1) and [2 K1, K2] with graded panels (see ``_graded_tail``); when the
-    result is to be synthesised at |x| <= x_max one 8-node panel spans at most 9 rad of k x.
+    result is to be synthesised at |x| <= x_max one 8-node panel spans at most KX_PANEL
+    = 9 rad of k x on every segment.
     """
     omega = np.atleast_1d(np.asarray(omega))
     k1, k2, delta = contour_limits(plate, omega, spec, x_max)
     n1 = int(dip_node_counts(plate, omega, spec, x_max).max())
-    n_near = _round_panel(spec.tail_nodes // 2)
-    n_far = _round_panel(spec.tail_nodes - n_near)
+    n_near = _near_nodes(k1, spec, x_max)
+    n_far = _round_panel(spec.tail_nodes - _round_panel(spec.tail_nodes // 2))
     t, wt = _composite_gauss(np.zeros_like(k1), k1, n1, graded=GRADED)
     arg = np.pi * t / k1[:, None]
     k_dip = t - 1j * delta[:, None] * np.sin(arg)
     w_dip = wt * (1.0 - 1j * delta[:, None] * np.cos(arg) * np.pi / k1[:, None])
     k_near, w_near = _composite_gauss(k1, 2 * k1, n_near)
-    k_far, w_far = _graded_tail(2 * k1, k2, n_far // PANEL, 9.0 / x_max if x_max > 0 else np.inf)
+    cap = KX_PANEL / x_max if x_max > 0 else np.inf
+    k_far, w_far = _graded_tail(2 * k1, k2, n_far // PANEL, cap)
     k = np.concatenate([k_dip, k_near.astype(complex), k_far.astype(complex)], axis=1)
     w = np.concatenate([w_dip, w_near.astype(complex), w_far.astype(complex)], axis=1)
     return k, w
