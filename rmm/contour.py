@@ -171,7 +171,8 @@ def tail_panel_estimate(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_ma
     """Upper bound of the tail nodes per frequency (no contour built): [K1, 2 K1] plus the
     graded panels of ``_graded_tail`` on [2 K1, K2] (ratio 3/2 steps, then <= 9 / x_max)."""
     k1, k2, _ = contour_limits(plate, omega, spec, x_max)
-    n_near = np.array([_near_nodes(k, spec, x_max) for k in k1])
+    need = np.maximum(spec.tail_nodes // 2, np.ceil(PANEL * k1 * x_max / KX_PANEL))
+    n_near = PANEL * np.maximum(1, np.ceil(need / PANEL)).astype(int)  # _near_nodes per f
     n_min = _round_panel(spec.tail_nodes - _round_panel(spec.tail_nodes // 2)) // PANEL
     cap = KX_PANEL / x_max if x_max > 0 else np.inf
     a = 2 * k1

@@ -185,3 +185,151 @@ def test_cli_blast_outputs(tmp_path):
     s = json.loads(summary.read_text())
     assert s["input_energy_j_per_m"] > 0 and len(s["absorbed_energy_j_per_m"]) == 4
     assert s["shear_rate_eff_1_per_s"] == [None] * 4  # a viscous interface has no film rate
+
+
+def _fails_cleanly(tmp_path, capsys, argv, *words) -> str:
+    """CLI exit 2, one stderr line naming the cause, no output or stray .tmp left."""
+    before = set(tmp_path.rglob("*"))
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("error: "), err
+    for w in words:
+        assert w in err, err
+    new = set(tmp_path.rglob("*")) - before
+    assert not [p for p in new if p.is_file()], new  # no partial CSV/JSON, no .tmp
+    return err
+
+
+FAST_NUMERICS = {"dip_nodes": 48, "tail_nodes": 32, "x_points": 21, "k2_factor": 6.0}
+
+
+def _viscous_cfg() -> dict:
+    return {
+        "interfaces": [{"type": "viscous", "c_eq_pa_s_per_m": 2.0e3}],
+        "frequencies_hz": [500.0],
+        "observation_half_width_m": 0.2,
+        "numerics": dict(FAST_NUMERICS),
+    }
+
+
+def test_cli_yaml_syntax_error_is_one_line(tmp_path, capsys):
+    plate = tmp_path / "plate.yaml"
+    plate.write_text(
+        "layers:\n  - {thickness_m: 0.02, youngs_modulus_pa: 2.0e+11\nlayer_count: 5\n"
+    )
+    out = tmp_path / "t.csv"
+    _fails_cleanly(
+        tmp_path, capsys, ["response", str(plate), "--out", str(out)], "YAML syntax error", "line"
+    )
+
+
+@pytest.mark.parametrize("command", ["response", "blast"])
+def test_cli_output_that_is_a_directory_or_cannot_be_created(tmp_path, capsys, command):
+    plate = tmp_path / "plate.yaml"
+    plate.write_text(yaml.safe_dump(_viscous_cfg()))
+    outdir = tmp_path / "outdir"
+    outdir.mkdir()
+    _fails_cleanly(
+        tmp_path, capsys, [command, str(plate), "--out", str(outdir)], "--out", "is a directory"
+    )
+    blocker = tmp_path / "afile"
+    blocker.write_text("x")  # a regular file where a directory is needed: cannot be created
+    _fails_cleanly(
+        tmp_path,
+        capsys,
+        [command, str(plate), "--out", str(blocker / "t.csv")],
+        "--out",
+        "cannot create its directory",
+    )
+    if command == "blast":
+        ok = tmp_path / "b.csv"
+        _fails_cleanly(
+            tmp_path,
+            capsys,
+            [command, str(plate), "--out", str(ok), "--summary", str(outdir)],
+            "--summary",
+            "is a directory",
+        )
+
+
+@pytest.mark.parametrize(
+    ("law", "amplitude", "rate"),
+    [
+        ({"c0": -1.0, "c1": 0.0, "c2": 0.0}, 1.0, "0.001"),  # negative from the start
+        ({"c0": 1.0, "c1": -0.1, "c2": 1.0e-4}, 1.0e6, None),  # negative at the film's rate
+    ],
+)
+def test_cli_law_with_nonpositive_viscosity_is_refused(tmp_path, capsys, law, amplitude, rate):
+    cfg = _viscous_cfg()
+    cfg["interfaces"] = [
+        {
+            "type": "stf",
+            "film_thickness_m": 1.0e-3,
+            "law": {"model": "quadratic", "parameters": law},
+        }
+    ]
+    cfg["load"] = {"type": "line", "amplitude_n_per_m": amplitude, "face": "bottom"}
+    plate = tmp_path / "plate.yaml"
+    plate.write_text(yaml.safe_dump(cfg))
+    err = _fails_cleanly(
+        tmp_path,
+        capsys,
+        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
+        "stf law 'quadratic' returned eta = -",
+        "finite and > 0",
+    )
+    if rate is not None:
+        assert f"at shear rate {rate} 1/s" in err
+
+
+def test_law_returning_nan_is_refused():
+    from rmm.plate import Interface, Layer, Plate
+    from rmm.response import Load, frequency_response
+
+    law = lambda g: np.where(g > 1e-2, np.nan, 2.0)  # noqa: E731
+    plate = Plate.uniform(
+        Layer(0.02, 200e9, 0.3, 7850.0), 3, Interface("stf", film_thickness_m=1e-3, law=law)
+    )
+    with pytest.raises(ValueError, match="returned eta = nan"):
+        frequency_response(plate, np.array([500.0]), Load(amplitude_n_per_m=1e5))
+
+
+def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, capsys):
+    import time
+
+    cfg = _viscous_cfg()
+    cfg["frequencies_hz"] = {"start": 100.0, "stop": 20000.0, "count": 100000}
+    cfg["numerics"]["x_points"] = 201  # the outputs alone: 1e5 x 4 x 201 x 40 B = 3.2 GB
+    plate = tmp_path / "plate.yaml"
+    plate.write_text(yaml.safe_dump(cfg))
+    t0 = time.perf_counter()
+    _fails_cleanly(
+        tmp_path,
+        capsys,
+        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
+        "rmm.numerics.memory_limit_bytes = 2e+09",
+        "100000 frequencies",
+    )
+    assert time.perf_counter() - t0 < 30  # refused from the estimate, not after a solve
+    # the same sweep is accepted under a larger bound (estimate only; not run here)
+    from rmm.config import build_model, validate_plate_config
+    from rmm.plan import check_memory
+
+    m = build_model(validate_plate_config(cfg))
+    num = m["numerics"]
+    om = 2 * np.pi * m["frequencies"]
+    args = (m["plate"], om, num.contour, num.observation_half_width_m, num.x_points, num.chunk)
+    assert check_memory(*args, 1.0e12) is True
+    # and a wide observation window exceeds it through its node count
+    cfg = _viscous_cfg()
+    cfg["observation_half_width_m"] = 30.0
+    cfg["numerics"]["x_points"] = 3001
+    cfg["frequencies_hz"] = {"start": 100.0, "stop": 20000.0, "count": 40}
+    plate.write_text(yaml.safe_dump(cfg))
+    _fails_cleanly(
+        tmp_path,
+        capsys,
+        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
+        "memory_limit_bytes",
+        "observation_half_width_m = 30",
+    )
