@@ -258,3 +258,119 @@ def test_dispersion_table_matches_rayleigh_lamb():
     # the slipping stack has its own, slower flexural branch (D/N^2 -> larger k)
     slip = k[(src == "rmm_determinant") & (case == "slip")]
     assert slip.max() > det.max()
+
+
+MATERIALS = (  # E (Pa), nu, rho (kg/m^3): steel, aluminium, polymer, titanium, concrete
+    (200e9, 0.30, 7850.0),
+    (70e9, 0.33, 2700.0),
+    (3e9, 0.40, 1200.0),
+    (110e9, 0.34, 4500.0),
+    (30e9, 0.20, 2400.0),
+)
+
+
+def _random_plate(rng) -> Plate:
+    n = int(rng.integers(2, 11))
+    layers = []
+    for _ in range(n):
+        e, nu, rho = MATERIALS[rng.integers(len(MATERIALS))]
+        eta = float(rng.choice([0.0, 0.01]))
+        layers.append(Layer(float(rng.uniform(0.005, 0.04)), e, nu, rho, eta))
+    itf = []
+    for _ in range(n - 1):
+        kind = str(rng.choice(["bonded", "slip", "viscous", "viscous"]))
+        c = float(10 ** rng.uniform(-3, 12))
+        itf.append(
+            Interface("viscous", c_eq_pa_s_per_m=c) if kind == "viscous" else Interface(kind)
+        )
+    return Plate.from_lists(layers, itf)
+
+
+def test_recursion_equals_dense_solve_on_random_plates():
+    """O(N) recursion vs batched dense LU: 2-10 layers of 5 materials, bonded/slip/viscous
+    interfaces with C = 1e-3..1e12 Pa s/m, 20 Hz - 80 kHz, loads on either face, contour
+    nodes and real k. Both are backward stable (residual < 1e-14 of the same equilibrated
+    system); their fields agree to 1e-8 + 1e-14 cond(M): 1e-8 for most systems, looser
+    only below ~100 Hz where P and SV potentials become degenerate (cond ~1e10) and the
+    fields of both solvers are uncertain at that level."""
+    from rmm.system import LayerMatrices, assemble, equilibrate, load_vector, recursion_amplitudes
+
+    rng = np.random.default_rng(7)
+    freqs = np.concatenate([[20.0, 8.0e4], 10 ** rng.uniform(np.log10(20.0), np.log10(8e4), 22)])
+    n_well = 0
+    for f_hz in freqs:
+        plate = _random_plate(rng)
+        om = 2 * np.pi * f_hz
+        spec = ContourSpec(dip_nodes=64, tail_nodes=64, dip_node_factor=0.0)
+        k, _ = contour(plate, np.array([om]), spec)
+        cs_min = min(lay.cs for lay in plate.layers)
+        k = np.concatenate([k[0, ::2], np.linspace(0.01, 3.0, 16) * om / cs_min])
+        face = str(rng.choice(["bottom", "top"]))
+        c = plate.interface_c()
+        dense = solve_fields(plate, om, k, c, 1.0, face=face, solver="dense")
+        rec = solve_fields(plate, om, k, c, 1.0, face=face)
+        m, f = equilibrate(
+            assemble(plate, om, k, c), load_vector(plate.n_layers, k * 0 + 1, 0, face)
+        )
+        s = k.size
+        amps = recursion_amplitudes(
+            plate, LayerMatrices(plate, np.full(s, om), k), np.full(s, om),
+            np.repeat(c[:, None], s, axis=1), np.ones(s, complex), np.zeros(s, complex), face,
+        ).transpose(2, 1, 0).reshape(s, -1)  # fmt: skip
+        resid = np.linalg.norm(np.einsum("sij,sj->si", m, amps) - f, axis=1)
+        scale = np.linalg.norm(m, ord=2, axis=(1, 2)) * np.linalg.norm(amps, axis=1)
+        assert np.all(resid / scale < 1e-14)
+        cond = np.linalg.cond(m)
+        tol = 1e-8 + 1e-14 * cond
+        for a, b in zip(dense, rec, strict=True):
+            for part in (slice(0, 2), slice(2, 4)):  # displacements, stresses
+                ref = np.abs(a[:, :, part]).max(axis=(1, 2))
+                err = np.abs(a[:, :, part] - b[:, :, part]).max(axis=(1, 2))
+                assert np.all(err <= tol * ref), (f_hz, np.max(err / (tol * ref)))
+        n_well += int(np.sum(cond < 1e6))
+    assert n_well > 0.6 * 24 * 48  # most systems (cond < 1e6) are held to ~1e-8 itself
+
+
+@pytest.mark.parametrize("kind", ["bonded", "slip"])
+def test_node_count_grows_with_frequency_and_u_converges_at_80_khz(kind):
+    """At 80 kHz (K1 H = 30) the default rule puts ~3400 nodes on the dip and u_z(top, 0)
+    is within 1e-5 of a converged reference (delta H = 0.3, 8000 nodes); the fixed 320
+    nodes of the rule's floor are off by > 1e-3 there."""
+    from rmm.contour import dip_node_counts
+
+    plate = Plate.uniform(STEEL, 5, Interface(kind))
+    f_hz = 80000.0
+    n = dip_node_counts(
+        plate, 2 * np.pi * np.array([2000.0, 20000.0, 40000.0, f_hz]), ContourSpec()
+    )
+    assert n[0] == n[1] == 320 and n[2] > 320 and n[3] > 3000
+    ref, _ = _point_response(
+        plate, f_hz, ContourSpec(dip_nodes=8000, tail_nodes=640, delta_per_thickness=0.3)
+    )
+    u, _ = _point_response(plate, f_hz)
+    assert abs(u / ref - 1) < 1e-5
+    u_fixed, _ = _point_response(plate, f_hz, ContourSpec(dip_node_factor=0.0))
+    assert abs(u_fixed / ref - 1) > 1e-3
+
+
+def test_wide_observation_window_is_resolved():
+    """X = 10 m: delta X is capped at max_dip_growth and every contour segment has one
+    panel per 9 rad of k X, so the dissipated fraction inside |x| <= X of a strongly damped
+    plate agrees with a twice finer contour to 1e-5 and does not exceed 1 (without the
+    x-resolution of the dip it came out 580 at 8 kHz)."""
+    from rmm.contour import contour_limits
+
+    plate = Plate.uniform(STEEL, 5, Interface("viscous", c_eq_pa_s_per_m=1.0e7))
+    f = np.array([1000.0, 8000.0])
+    c = np.full((4, 2), 1.0e7)
+    x_half = 10.0
+    spec = ContourSpec()
+    _, _, delta = contour_limits(plate, 2 * np.pi * f, spec, x_half)
+    assert np.all(delta * x_half <= spec.max_dip_growth + 1e-12)
+    fracs = []
+    for sp in (spec, ContourSpec(dip_nodes=640, tail_nodes=640, dip_node_factor=1.3)):
+        num = Numerics(contour=sp, observation_half_width_m=x_half, x_points=401)
+        r = harmonic_solve(plate, f, Load(), c, num)
+        fracs.append(r.dissipated_power.sum(0) / r.input_power)
+    assert np.all(np.abs(fracs[0] / fracs[1] - 1) < 1e-5)
+    assert np.all((fracs[0] > 0.9) & (fracs[0] < 1.0))
