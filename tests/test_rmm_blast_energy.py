@@ -135,3 +135,26 @@ def test_energies_are_the_exact_time_integrals_of_the_synthesised_fields(strong)
         )
     assert max(errors[32]) < 1e-4
     assert errors[1][0] > 0.01
+
+
+def test_absorbed_energy_is_insensitive_to_window_and_shift(strong):
+    """Totals at t_e = T/2 (energy_window_fraction): the same within 0.3 % for T = 12 and
+    18 ms and shift factors 3 and 4.5 (absorbed 3.166-3.170 J/m, input within 0.5 %: the
+    rebounding plate still works against the pulse's tail after 6 ms). The end-of-window
+    values, which the totals used to be, carry the ringing amplified by exp(2 eps t) and
+    spread by a factor ~3 (3.7-12.4 J/m)."""
+    import dataclasses
+
+    plate = Plate.uniform(STEEL, 5, Interface("viscous", c_eq_pa_s_per_m=C_STRONG))
+    runs = [strong]
+    for window, samples, shift in ((0.018, 96, 3.0), (0.012, 64, 4.5)):
+        spec = dataclasses.replace(SPEC, window_s=window, time_samples=samples, shift_factor=shift)
+        runs.append(blast_response(plate, spec, NUM))
+    absorbed = np.array([r.absorbed_energy.sum() for r in runs])
+    e_in = np.array([r.input_energy for r in runs])
+    at_end = np.array([r.absorbed_energy_t.sum(axis=0)[-1] for r in runs])
+    assert np.ptp(absorbed) / absorbed.mean() < 3e-3
+    assert np.ptp(e_in) / e_in.mean() < 1e-2
+    assert np.ptp(at_end) / at_end.mean() > 0.5
+    assert np.all(at_end > 1.1 * absorbed)
+    assert [r.energy_time_s for r in runs] == pytest.approx([0.006, 0.009, 0.006], rel=1e-12)
