@@ -161,23 +161,38 @@ class HarmonicResult:
     dissipated_power: np.ndarray  # (N-1, F) W/m inside |x| <= X
 
 
+def _powers(k: np.ndarray, dx: float, n: int, sign: float) -> np.ndarray:
+    """exp(sign i k m dx) for m = 0..n-1 (..., n), by cumulative products."""
+    e = np.empty(k.shape + (n,), dtype=complex)
+    e[..., 0] = 1.0
+    e[..., 1:] = np.exp(sign * 1j * k * dx)[..., None]
+    return np.cumprod(e, axis=-1, out=e)
+
+
 def _synthesise_slip(k: np.ndarray, wk: np.ndarray, slip_k: np.ndarray, x: np.ndarray):
     """Delta u_x(x) = (i/pi) int_C Delta U_x(k) sin(k x) dk on the uniform grid x for a
-    block of frequencies: k, wk (F, K), slip_k (F, K, J) -> (F, J, X). sin(k x) =
-    (e^(ikx) - e^(-ikx)) / 2i from powers of exp(+-i k dx) (cumulative products)."""
+    block of frequencies: k, wk (F, K), slip_k (F, K, J) -> (F, J, X).
+
+    Complex (dip) nodes: 2i sin(k x) = e^(ikx) - e^(-ikx); real (tail) nodes, about two
+    thirds: sin(k x) = Im e^(ikx) is real, so the sum splits into two real contractions
+    (a quarter of the complex work). Powers of exp(+-i k dx) by cumulative products.
+    """
     dx = x[1] - x[0]
-    ep = np.empty(k.shape + (x.size,), dtype=complex)
-    em = np.empty_like(ep)
-    ep[..., 0] = 1.0
-    em[..., 0] = 1.0
-    ep[..., 1:] = np.exp(1j * k * dx)[..., None]
-    em[..., 1:] = np.exp(-1j * k * dx)[..., None]
-    np.cumprod(ep, axis=-1, out=ep)
-    np.cumprod(em, axis=-1, out=em)
-    ep -= em  # 2i sin(k x)
-    a = np.swapaxes(wk[..., None] * slip_k, 1, 2)  # (F, J, K)
+    a = np.swapaxes(wk[..., None] * slip_k, 1, 2) / np.pi  # (F, J, K): (1/pi) dk Delta U_x
+    real = np.all(k.imag == 0, axis=0)
+    out = np.zeros(a.shape[:2] + (x.size,), dtype=complex)
     # einsum, not BLAS: a threaded zgemm of this shape is ~30x slower on a busy machine
-    return np.einsum("fjk,fkx->fjx", a, ep) / (2 * np.pi)
+    if not np.all(real):
+        kc = k[:, ~real]
+        two_i_sin = _powers(kc, dx, x.size, 1.0) - _powers(kc, dx, x.size, -1.0)
+        out += 0.5 * np.einsum("fjk,fkx->fjx", a[:, :, ~real], two_i_sin)
+    if np.any(real):
+        sin = np.ascontiguousarray(_powers(k[:, real].real, dx, x.size, 1.0).imag)
+        ar = a[:, :, real]
+        re = np.einsum("fjk,fkx->fjx", np.ascontiguousarray(ar.real), sin)
+        im = np.einsum("fjk,fkx->fjx", np.ascontiguousarray(ar.imag), sin)
+        out += 1j * re - im  # i (re + i im)
+    return out
 
 
 def _solve_block(

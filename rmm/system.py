@@ -302,7 +302,9 @@ def _unit_rows(m: np.ndarray) -> np.ndarray:
     mv = m.view(np.float64)  # (rows, cols, 2S): real and imaginary parts interleaved
     s2 = np.einsum("ijs,ijs->is", mv, mv)
     s = np.sqrt(s2[:, 0::2] + s2[:, 1::2])
-    m *= np.where(s > 0, 1.0 / np.where(s > 0, s, 1.0), 1.0)[:, None]
+    s[s == 0] = 1.0
+    np.reciprocal(s, out=s)
+    m *= s[:, None]
     return m
 
 
@@ -310,23 +312,29 @@ def _eliminate(m: np.ndarray, n_elim: int, buf: np.ndarray) -> None:
     """In-place Gaussian elimination with partial pivoting of the first ``n_elim`` columns
     of m (rows, cols, S), batch-last. Afterwards row p (p < n_elim) holds the pivot row of
     step p in columns p.., and rows n_elim.. hold the reduced equations in columns n_elim..
-    ``buf`` (>= (rows - 1, cols, S)) is scratch space: no temporaries of the batch size
-    are allocated (fresh large arrays cost page faults that dominate these small updates)."""
+    The pivot is the entry of largest |Re| + |Im| (as LAPACK's izamax). ``buf`` (>= (rows
+    - 1, cols, S)) is scratch space: no temporaries of the batch size are allocated (fresh
+    large arrays cost page faults that dominate these small updates)."""
     rows, cols, s_n = m.shape
     mf = m.view()
     mf.shape = (-1,)  # raises unless m is C-contiguous (the swaps write through mf)
     batch = np.arange(s_n)
+    mag = np.empty((rows, s_n))
     for p in range(n_elim):
-        col = m[p:, p]
-        idx = np.argmax(col.real**2 + col.imag**2, axis=0) + p
+        r = rows - p
+        colv = m[p:, p].view(np.float64)  # (r, 2S)
+        np.abs(colv[:, 0::2], out=mag[:r])
+        mag[:r] += np.abs(colv[:, 1::2])
+        idx = np.argmax(mag[:r], axis=0) + p
         # swap rows p and idx of every system in columns p.. (flat indices (cols - p, S))
         flat = (idx * (cols * s_n) + batch)[None, :] + (np.arange(p, cols) * s_n)[:, None]
         piv = mf[flat]
         mf[flat] = m[p, p:]
         m[p, p:] = piv
-        lmul = buf[: rows - p - 1, 0]
-        np.divide(m[p + 1 :, p], m[p, p], out=lmul)
-        prod = buf[: rows - p - 1, 1 : cols - p]
+        lmul = buf[: r - 1, 0]
+        inv = np.reciprocal(piv[0])
+        np.multiply(m[p + 1 :, p], inv, out=lmul)
+        prod = buf[: r - 1, 1 : cols - p]
         np.multiply(lmul[:, None], m[p, p + 1 :][None], out=prod)
         np.subtract(m[p + 1 :, p + 1 :], prod, out=m[p + 1 :, p + 1 :])
 
@@ -360,6 +368,22 @@ def _interface_rows(
     return rows
 
 
+class Workspace:
+    """Scratch arrays of the recursion for S systems, reused across chunks (allocating
+    fresh arrays of this size per chunk costs page faults comparable to the arithmetic).
+
+    stage j: rows 0-1 = the 2 equations carried on layer j (columns 0-3, rhs column 8),
+    rows 2-5 = interface j (columns 0-7: layers j and j+1); the top stage is 4 x 5.
+    """
+
+    def __init__(self, n_layers: int, size: int) -> None:
+        self.size = size
+        self.stages = np.empty((max(n_layers - 1, 0), 6, 9, size), dtype=complex)
+        self.top = np.empty((4, 5, size), dtype=complex)
+        self.buf = np.empty((5, 9, size), dtype=complex)
+        self.amps = np.empty((4, n_layers, size), dtype=complex)
+
+
 def recursion_amplitudes(
     plate: Plate,
     mats: LayerMatrices,
@@ -368,22 +392,24 @@ def recursion_amplitudes(
     pz: np.ndarray,
     px: np.ndarray,
     face: str,
+    work: Workspace | None = None,
 ) -> np.ndarray:
     """Amplitudes (4, N, S) of S systems by the O(N) layer recursion (batch-last).
 
     omega, pz, px: (S,); c: (N-1, S). The rows and their equilibration are those of the
-    dense solve (``assemble`` + ``equilibrate``), so both agree to rounding.
+    dense solve (``assemble`` + ``equilibrate``), so both agree to rounding. The result
+    lives in ``work`` (overwritten by the next call with it).
     """
     if face not in ("bottom", "top"):
         raise ValueError(f"face must be 'bottom' or 'top', got {face!r}")
     n = plate.n_layers
     s_n = mats.size
     zs = _stress_scale(plate)
-    # stage j: rows 0-1 = the 2 equations carried on layer j (columns 0-3, rhs column 8),
-    # rows 2-5 = interface j (columns 0-7: layers j and j+1); the top stage is 4 x 5
-    stages = np.zeros((n - 1, 6, 9, s_n), dtype=complex)
-    top = np.empty((4, 5, s_n), dtype=complex)
-    buf = np.empty((5, 9, s_n), dtype=complex)
+    if work is None or work.size != s_n:
+        work = Workspace(n, s_n)
+    stages, top, buf = work.stages, work.top, work.buf
+    stages[:, :2, 4:8] = 0.0  # carried rows do not involve layer j+1
+    stages[:, 2:, 8] = 0.0  # interface rows have no source
     first = stages[0, :2] if n > 1 else top[:2]
     first[:, :4] = mats.bot[0][2:4]
     if face == "bottom":
@@ -399,9 +425,8 @@ def recursion_amplitudes(
         _unit_rows(m[2:])
         _eliminate(m, 4, buf)
         nxt = stages[j + 1, :2] if j + 2 < n else top[:2]
-        nxt[:, :4] = m[4:6, 4:8]
+        nxt[:, :4] = m[4:6, 4:8]  # not rescaled: the dense LU's elimination does not either
         nxt[:, -1] = m[4:6, 8]
-        _unit_rows(nxt)
     top[2:, :4] = mats.top[n - 1][2:4]
     if face == "top":
         top[2, 4] = -pz
@@ -410,7 +435,7 @@ def recursion_amplitudes(
         top[2:, 4] = 0.0
     _unit_rows(top[2:])
     _eliminate(top, 4, buf)
-    amps = np.empty((4, n, s_n), dtype=complex)
+    amps = work.amps
     amps[:, n - 1] = _back_substitute(top, 4, None)
     for j in range(n - 2, -1, -1):
         amps[:, j] = _back_substitute(stages[j], 4, amps[:, j + 1])
@@ -425,14 +450,18 @@ def recursion_fields(
     pz: np.ndarray,
     px: np.ndarray,
     face: str,
+    work: Workspace | None = None,
+    out: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(w_bot, w_top) (4, N, S) of S systems by the O(N) recursion (batch-last)."""
-    amps = recursion_amplitudes(plate, mats, omega, c, pz, px, face)
-    w_bot = np.empty_like(amps)
-    w_top = np.empty_like(amps)
+    """(w_bot, w_top) (4, N, S) of S systems by the O(N) recursion (batch-last), written to
+    ``out`` if given (any strides, e.g. transposed views of (S, N, 4) arrays)."""
+    amps = recursion_amplitudes(plate, mats, omega, c, pz, px, face, work)
+    if out is None:
+        out = (np.empty_like(amps), np.empty_like(amps))
+    w_bot, w_top = out
     for j in range(plate.n_layers):
-        w_bot[:, j] = np.einsum("ij...,j...->i...", mats.bot[j], amps[:, j])
-        w_top[:, j] = np.einsum("ij...,j...->i...", mats.top[j], amps[:, j])
+        np.einsum("ij...,j...->i...", mats.bot[j], amps[:, j], out=w_bot[:, j])
+        np.einsum("ij...,j...->i...", mats.top[j], amps[:, j], out=w_top[:, j])
     return w_bot, w_top
 
 
@@ -471,13 +500,13 @@ def solve_fields(
     n = plate.n_layers
     w_bot = np.empty((s_total, n, 4), dtype=complex)
     w_top = np.empty((s_total, n, 4), dtype=complex)
+    work = Workspace(n, min(chunk, s_total)) if solver == "recursion" else None
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
         if solver == "recursion":
             sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
-            wb, wt = recursion_fields(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
-            w_bot[sl] = wb.transpose(2, 1, 0)
-            w_top[sl] = wt.transpose(2, 1, 0)
+            out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
+            recursion_fields(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work, out)
             continue
         waves = _all_layer_waves(plate, omega[sl], k[sl])
         m = assemble(plate, omega[sl], k[sl], c[:, sl], waves=waves)
