@@ -161,12 +161,22 @@ class HarmonicResult:
     dissipated_power: np.ndarray  # (N-1, F) W/m inside |x| <= X
 
 
-def _powers(k: np.ndarray, dx: float, n: int, sign: float) -> np.ndarray:
-    """exp(sign i k m dx) for m = 0..n-1 (..., n), by cumulative products."""
-    e = np.empty(k.shape + (n,), dtype=complex)
-    e[..., 0] = 1.0
-    e[..., 1:] = np.exp(sign * 1j * k * dx)[..., None]
-    return np.cumprod(e, axis=-1, out=e)
+def _powers(k: np.ndarray, dx: float, n: int, sign: float, block: int = 16) -> np.ndarray:
+    """exp(sign i k m dx) for m = 0..n-1 (..., n): E^(block q + r) = (E^block)^q E^r, the
+    two short power sequences by cumulative products, then one broadcast product (a
+    cumulative product over all n is sequential and ~10x slower)."""
+    e1 = np.exp(sign * 1j * k * dx)
+    n_q = -(-n // block)
+    low = np.empty(k.shape + (block,), dtype=complex)
+    low[..., 0] = 1.0
+    low[..., 1:] = e1[..., None]
+    np.cumprod(low, axis=-1, out=low)
+    high = np.empty(k.shape + (n_q,), dtype=complex)
+    high[..., 0] = 1.0
+    high[..., 1:] = (low[..., -1] * e1)[..., None]
+    np.cumprod(high, axis=-1, out=high)
+    out = high[..., :, None] * low[..., None, :]
+    return out.reshape(k.shape + (n_q * block,))[..., :n]
 
 
 def _synthesise_slip(k: np.ndarray, wk: np.ndarray, slip_k: np.ndarray, x: np.ndarray):
