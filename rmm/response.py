@@ -235,7 +235,12 @@ def _solve_block(
     un = w_bot[:, :, 0, 1] if load.face == "bottom" else -w_top[:, :, n - 1, 1]
     pu = np.sum(blk.wk * pk * un, axis=1) / np.pi
     slip_k = w_bot[:, :, 1:, 0] - w_top[:, :, :-1, 0]  # (F, K, N-1)
-    return uz_top, pu, _synthesise_slip(blk.k, blk.wk, slip_k, x)
+    # a bonded interface (C = inf) has Delta u_x = 0 exactly (its row is Delta u_x = 0)
+    slipping = ~np.all(np.isinf(c_eq), axis=1)
+    slip = np.zeros((nf, slip_k.shape[2], x.size), dtype=complex)
+    if np.any(slipping):
+        slip[:, slipping] = _synthesise_slip(blk.k, blk.wk, slip_k[:, :, slipping], x)
+    return uz_top, pu, slip
 
 
 def harmonic_solve(
@@ -275,7 +280,7 @@ def harmonic_solve(
     s2 = 2.0 * np.trapezoid(np.abs(slip) ** 2, x, axis=-1).T  # (N-1, F)
     finite = np.isfinite(c_eq) & (c_eq > 0)
     aw2 = np.abs(om) ** 2
-    diss[finite] = (0.5 * c_eq * aw2[None, :] * s2)[finite]
+    diss[finite] = 0.5 * c_eq[finite] * (aw2[None, :] * s2)[finite]
     return HarmonicResult(
         frequency_hz=f,
         uz_top=uz_top,

@@ -1,16 +1,20 @@
 """Benchmark of the RMM solver (not a test): ``python tests/benchmarks/bench_rmm.py``.
 
-1. The same (w, k) grid solved by the vectorised batched solve (rmm.system.solve_fields)
-   and by a per-(w, k) Python loop (assemble one 20x20 system, numpy.linalg.solve):
-   speed-up and systems per second.
-2. Wall time of the default frequency sweep (config.yaml rmm section, bonded and STF
-   with the study's quadratic law at the unit load) and of one blast run (STF).
-Prints a table and the machine load (numbers on a loaded machine are provisional).
+1. The same (w, k) grid solved by the O(N) layer recursion (rmm.system.solve_fields,
+   the default; also with the layer matrices prepared once, as in the STF iteration), by
+   the batched dense LU (solver="dense") and by a per-(w, k) Python loop (assemble one
+   20x20 system, numpy.linalg.solve): systems per second and ratios, all in one process.
+2. Time of the default frequency sweep (config.yaml rmm section, 40 frequencies, bonded
+   and STF with the study's quadratic law at the unit load; recursion and dense) and of one
+   blast run (STF).
+Wall times are the best of ``--repeat`` runs; CPU seconds of this process are shown too
+(less sensitive to other processes on a shared machine). Prints the machine load.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import time
 from pathlib import Path
@@ -22,7 +26,14 @@ from rmm.blast import blast_response
 from rmm.config import STUDY_QUADRATIC_LAW, build_model, validate_plate_config
 from rmm.contour import contour
 from rmm.response import frequency_response
-from rmm.system import _all_layer_waves, assemble, equilibrate, load_vector, solve_fields
+from rmm.system import (
+    LayerMatrices,
+    _all_layer_waves,
+    assemble,
+    equilibrate,
+    load_vector,
+    solve_fields,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -36,24 +47,20 @@ def _default_cfg(law) -> dict:
     return validate_plate_config(section)
 
 
-def bench_grid(n_freq: int, repeat: int) -> dict:
-    cfg = _default_cfg(STUDY_QUADRATIC_LAW)
-    m = build_model(cfg)
-    plate = m["plate"]
-    f = np.geomspace(100.0, 20000.0, n_freq)
-    om = 2 * np.pi * f
-    k, _ = contour(plate, om, m["numerics"].contour)
-    nk = k.shape[1]
-    c = np.full(plate.n_layers - 1, 2.0e3)  # a 1 mm film of ~2 Pa s
-    om_flat = np.repeat(om, nk)
-    k_flat = k.ravel()
-    best_vec = np.inf
+def _best(fn, repeat: int) -> tuple[float, float]:
+    """Best wall and CPU seconds of ``repeat`` calls."""
+    wall, cpu = np.inf, np.inf
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        wb, wt = solve_fields(plate, om_flat, k_flat, c, 1.0)
-        best_vec = min(best_vec, time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    loop_uz = np.empty(k_flat.size, dtype=complex)
+        t0, c0 = time.perf_counter(), time.process_time()
+        fn()
+        wall = min(wall, time.perf_counter() - t0)
+        cpu = min(cpu, time.process_time() - c0)
+    return wall, cpu
+
+
+def _loop(plate, om_flat, k_flat, c) -> np.ndarray:
+    """u_z(top) of every system, one system at a time (the reference loop)."""
+    out = np.empty(k_flat.size, dtype=complex)
     for s in range(k_flat.size):
         oo = om_flat[s : s + 1]
         kk = k_flat[s : s + 1]
@@ -64,56 +71,103 @@ def bench_grid(n_freq: int, repeat: int) -> dict:
         amps = np.linalg.solve(mat[0], rhs[0])
         eu, ed, ph = waves[-1]
         up, dn = amps[-4:-2], amps[-2:]
-        loop_uz[s] = (eu[0] @ (ph[0] * up) + ed[0] @ dn)[1]
-    t_loop = time.perf_counter() - t0
-    err = np.max(np.abs(loop_uz - wt[:, -1, 1])) / np.max(np.abs(wt[:, -1, 1]))
+        out[s] = (eu[0] @ (ph[0] * up) + ed[0] @ dn)[1]
+    return out
+
+
+def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
+    cfg = _default_cfg(STUDY_QUADRATIC_LAW)
+    m = build_model(cfg)
+    plate = m["plate"]
+    f = np.geomspace(100.0, 20000.0, n_freq)
+    om = 2 * np.pi * f
+    k, _ = contour(plate, om, m["numerics"].contour)
+    c = np.full(plate.n_layers - 1, 2.0e3)  # a 1 mm film of ~2 Pa s
+    om_flat = np.repeat(om, k.shape[1])
+    k_flat = k.ravel()
     n = k_flat.size
-    return {
-        "systems": n,
-        "size": 4 * plate.n_layers,
-        "t_vec": best_vec,
-        "t_loop": t_loop,
-        "speedup": t_loop / best_vec,
-        "sys_per_s_vec": n / best_vec,
-        "sys_per_s_loop": n / t_loop,
-        "max_rel_diff": err,
+    out: dict = {"systems": n, "size": 4 * plate.n_layers}
+    res = {}
+    mats = LayerMatrices(plate, om_flat, k_flat)
+    runs = {
+        "recursion": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0),
+        "recursion_reused": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, mats=mats),
+        "dense": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="dense"),
     }
+    for name, fn in runs.items():
+        res[name] = fn()[1][:, -1, 1]
+        out[name] = _best(fn, repeat)
+    sub = slice(0, min(loop_systems, n))
+    t0, c0 = time.perf_counter(), time.process_time()
+    loop_uz = _loop(plate, om_flat[sub], k_flat[sub], c)
+    frac = n / loop_uz.size
+    out["loop"] = ((time.perf_counter() - t0) * frac, (time.process_time() - c0) * frac)
+    scale = np.max(np.abs(res["dense"]))
+    out["diff_rec_dense"] = np.max(np.abs(res["recursion"] - res["dense"])) / scale
+    out["diff_loop_dense"] = np.max(np.abs(loop_uz - res["dense"][sub])) / scale
+    return out
 
 
-def bench_sweep() -> dict:
+def bench_sweep(repeat: int) -> dict:
     cfg = _default_cfg(STUDY_QUADRATIC_LAW)
     out = {}
-    for name, itf in (("bonded", {"type": "bonded"}), ("stf_unit", None)):
-        c = dict(cfg)
-        if itf is not None:
-            c["interfaces"] = [itf] * len(cfg["interfaces"])
-        m = build_model(c)
-        t0 = time.perf_counter()
-        res = frequency_response(m["plate"], m["frequencies"], m["load"], m["numerics"], m["stf"])
-        out[name] = (time.perf_counter() - t0, res.frequency_hz.size, int(res.iterations.max()))
+    for solver in ("recursion", "dense"):
+        for name, itf in (("bonded", {"type": "bonded"}), ("stf_unit", None)):
+            c = dict(cfg)
+            if itf is not None:
+                c["interfaces"] = [itf] * len(cfg["interfaces"])
+            m = build_model(c)
+            num = dataclasses.replace(m["numerics"], solver=solver)
+            args = (m["plate"], m["frequencies"], m["load"], num, m["stf"])
+            res = frequency_response(*args)
+            wall, cpu = _best(lambda a=args: frequency_response(*a), repeat)
+            out[f"{name} ({solver})"] = (
+                wall,
+                cpu,
+                res.frequency_hz.size,
+                int(res.iterations.max()),
+            )
     m = build_model(cfg)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     b = blast_response(m["plate"], m["blast"], m["numerics"], m["stf"])
-    out["blast_stf"] = (time.perf_counter() - t0, m["blast"].time_samples // 2 + 1, b.iterations)
+    out["blast_stf (recursion)"] = (
+        time.perf_counter() - t0,
+        time.process_time() - c0,
+        m["blast"].time_samples // 2 + 1,
+        b.iterations,
+    )
     return out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--freqs", type=int, default=8, help="frequencies of the loop comparison")
+    ap.add_argument("--freqs", type=int, default=8, help="frequencies of the solver comparison")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--loop-systems", type=int, default=1500, help="systems timed in the loop")
     args = ap.parse_args()
-    g = bench_grid(args.freqs, args.repeat)
-    print(f"grid: {g['systems']} systems of {g['size']}x{g['size']} (same grid both ways)")
-    print(f"{'method':<28}{'wall s':>10}{'systems/s':>14}")
-    print(f"{'vectorised (batched)':<28}{g['t_vec']:>10.3f}{g['sys_per_s_vec']:>14.0f}")
-    print(f"{'per-(w,k) Python loop':<28}{g['t_loop']:>10.3f}{g['sys_per_s_loop']:>14.0f}")
-    print(f"speed-up {g['speedup']:.1f}x, max relative difference {g['max_rel_diff']:.1e}")
-    print(f"{'run (default config)':<28}{'wall s':>10}{'freqs':>8}{'iters':>7}")
-    for name, (t, nf, it) in bench_sweep().items():
-        print(f"{name:<28}{t:>10.2f}{nf:>8d}{it:>7d}")
-    load = os.getloadavg()
-    print(f"load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} on {os.cpu_count()} cores")
+    load0 = os.getloadavg()
+    g = bench_grid(args.freqs, args.repeat, args.loop_systems)
+    n = g["systems"]
+    print(f"grid: {n} systems of {g['size']}x{g['size']} (same grid for every method)")
+    print(f"{'method':<34}{'wall s':>9}{'cpu s':>9}{'systems/s':>12}{'x loop':>9}{'x dense':>9}")
+    for name in ("recursion", "recursion_reused", "dense", "loop"):
+        wall, cpu = g[name]
+        print(
+            f"{name:<34}{wall:>9.3f}{cpu:>9.3f}{n / wall:>12.0f}"
+            f"{g['loop'][0] / wall:>9.1f}{g['dense'][0] / wall:>9.2f}"
+        )
+    print(
+        f"max |u_z| difference / max |u_z|: recursion vs dense {g['diff_rec_dense']:.1e}, "
+        f"loop vs dense {g['diff_loop_dense']:.1e} (loop timed on {args.loop_systems} systems)"
+    )
+    print(f"{'run (default config)':<34}{'wall s':>9}{'cpu s':>9}{'freqs':>8}{'iters':>7}")
+    for name, (wall, cpu, nf, it) in bench_sweep(args.repeat).items():
+        print(f"{name:<34}{wall:>9.3f}{cpu:>9.3f}{nf:>8d}{it:>7d}")
+    load1 = os.getloadavg()
+    print(
+        f"load average (1 min) {load0[0]:.2f} at start, {load1[0]:.2f} at end, "
+        f"on {os.cpu_count()} cores"
+    )
 
 
 if __name__ == "__main__":
