@@ -7,8 +7,9 @@
 2. Time of the default frequency sweep (config.yaml rmm section, 40 frequencies, bonded
    and STF with the study's quadratic law at the unit load; recursion and dense) and of one
    blast run (STF).
-Wall times are the best of ``--repeat`` runs; CPU seconds of this process are shown too
-(less sensitive to other processes on a shared machine). Prints the machine load.
+Wall times are the best of ``--repeat`` runs (the solver runs interleaved); CPU seconds of
+this process are shown too (less sensitive to other processes on a shared machine). Prints
+the machine load.
 """
 
 from __future__ import annotations
@@ -96,7 +97,11 @@ def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
     }
     for name, fn in runs.items():
         res[name] = fn()[1][:, -1, 1]
-        out[name] = _best(fn, repeat)
+        out[name] = (np.inf, np.inf)
+    for _ in range(repeat):  # interleaved, so that a change of machine load hits all methods
+        for name, fn in runs.items():
+            wall, cpu = _best(fn, 1)
+            out[name] = (min(out[name][0], wall), min(out[name][1], cpu))
     sub = slice(0, min(loop_systems, n))
     t0, c0 = time.perf_counter(), time.process_time()
     loop_uz = _loop(plate, om_flat[sub], k_flat[sub], c)
@@ -142,7 +147,7 @@ def bench_sweep(repeat: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--freqs", type=int, default=8, help="frequencies of the solver comparison")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--loop-systems", type=int, default=1500, help="systems timed in the loop")
     args = ap.parse_args()
     load0 = os.getloadavg()
