@@ -6,6 +6,10 @@ the plan holds the contour nodes k (F_g, K), weights dk and, when they fit in th
 bound, the layer matrices of every (w, k) system (``rmm.system.LayerMatrices``), which do
 not depend on the interface C: the STF iteration re-solves only with new interface rows.
 
+Sampling: ``check_x_sampling`` refuses an x grid too coarse for the slip pattern (the
+trapezoidal dissipation integral needs dx <= pi / (4 K1); measured on a C = 1e7 Pa s/m plate
+at 20 kHz, X = 10 m: dx K1 / pi = 1.2, 0.61, 0.30, 0.15 gave 0.573, 0.774, 0.8017, 0.8021).
+
 Memory: ``estimate_bytes`` bounds what a sweep holds at once (outputs, cached matrices,
 one block of systems being solved and synthesised); ``check_memory`` refuses a request
 above ``Numerics.memory_limit_bytes`` before any expensive work, naming the cause.
@@ -20,6 +24,7 @@ import numpy as np
 from rmm.contour import (
     ContourSpec,
     contour,
+    contour_limits,
     dip_node_counts,
     node_groups,
     tail_panel_estimate,
@@ -93,6 +98,29 @@ def estimate_bytes(
     working = block * (16 * (54 * n_if + 16 * plate.n_layers) + per_system)
     synth = block * x_points * 16 * _SYNTH_ARRAYS
     return int(out + cached + working + synth)
+
+
+#: largest x spacing of the slip synthesis, in units of pi / K1
+DX_K1_OVER_PI = 0.25
+
+
+def check_x_sampling(
+    plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float, x_points: int
+) -> None:
+    """ValueError unless dx = x_max / (x_points - 1) <= DX_K1_OVER_PI pi / K1 at every
+    frequency (K1 bounds the wavenumbers of the propagating modes that pattern the slip)."""
+    k1, _, _ = contour_limits(plate, np.atleast_1d(omega), spec, x_max)
+    k1_max = float(np.max(k1))
+    dx = x_max / (x_points - 1)
+    dx_max = DX_K1_OVER_PI * np.pi / k1_max
+    if dx > dx_max:
+        need = int(np.ceil(x_max / dx_max)) + 1
+        f_max = float(np.max(np.abs(omega))) / (2 * np.pi)
+        raise ValueError(
+            f"rmm.numerics.x_points = {x_points} is too few for observation_half_width_m = "
+            f"{x_max:g}: the slip synthesis needs dx <= pi/(4 K1) = {dx_max:.3g} m up to "
+            f"{f_max:.4g} Hz (dx = {dx:.3g} m); use x_points >= {need}"
+        )
 
 
 def check_memory(

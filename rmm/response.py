@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rmm.contour import ContourSpec
-from rmm.plan import Group, SweepPlan, block_frequencies, check_memory
+from rmm.plan import Group, SweepPlan, block_frequencies, check_memory, check_x_sampling
 from rmm.plate import Plate
 from rmm.system import DEFAULT_CHUNK, SOLVERS, solve_fields
 
@@ -116,7 +116,15 @@ class Numerics:
 
     def plan(self, plate: Plate, omega: np.ndarray, reuse: bool = True) -> SweepPlan:
         """Contour (and, with ``reuse`` and if it fits the memory bound, layer matrices) of a
-        sweep; raises MemoryBoundError (a ValueError) before any expensive work."""
+        sweep; raises ValueError (x grid too coarse, ``check_x_sampling``) or MemoryBoundError
+        (a ValueError) before any expensive work."""
+        check_x_sampling(
+            plate,
+            np.atleast_1d(omega),
+            self.contour,
+            self.observation_half_width_m,
+            self.x_points,
+        )
         fits = check_memory(
             plate,
             np.atleast_1d(omega),

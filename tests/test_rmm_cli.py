@@ -320,11 +320,21 @@ def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, 
     om = 2 * np.pi * m["frequencies"]
     args = (m["plate"], om, num.contour, num.observation_half_width_m, num.x_points, num.chunk)
     assert check_memory(*args, 1.0e12) is True
-    # and a wide observation window exceeds it through its node count
+    # a wide observation window: too coarse an x grid is refused, and with a fine enough
+    # one the node count exceeds the bound
     cfg = _viscous_cfg()
     cfg["observation_half_width_m"] = 30.0
-    cfg["numerics"]["x_points"] = 3001
+    cfg["numerics"]["x_points"] = 201
     cfg["frequencies_hz"] = {"start": 100.0, "stop": 20000.0, "count": 40}
+    plate.write_text(yaml.safe_dump(cfg))
+    _fails_cleanly(
+        tmp_path,
+        capsys,
+        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
+        "rmm.numerics.x_points = 201",
+        "observation_half_width_m = 30",
+    )
+    cfg["numerics"]["x_points"] = 4001
     plate.write_text(yaml.safe_dump(cfg))
     _fails_cleanly(
         tmp_path,

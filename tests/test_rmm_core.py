@@ -357,7 +357,8 @@ def test_wide_observation_window_is_resolved():
     """X = 10 m: delta X is capped at max_dip_growth and every contour segment has one
     panel per 9 rad of k X, so the dissipated fraction inside |x| <= X of a strongly damped
     plate agrees with a twice finer contour to 1e-5 and does not exceed 1 (without the
-    x-resolution of the dip it came out 580 at 8 kHz)."""
+    x-resolution of the dip it came out 580 at 8 kHz); an x grid too coarse for the slip
+    pattern is refused."""
     from rmm.contour import contour_limits
 
     plate = Plate.uniform(STEEL, 5, Interface("viscous", c_eq_pa_s_per_m=1.0e7))
@@ -369,8 +370,11 @@ def test_wide_observation_window_is_resolved():
     assert np.all(delta * x_half <= spec.max_dip_growth + 1e-12)
     fracs = []
     for sp in (spec, ContourSpec(dip_nodes=640, tail_nodes=640, dip_node_factor=1.3)):
-        num = Numerics(contour=sp, observation_half_width_m=x_half, x_points=401)
+        num = Numerics(contour=sp, observation_half_width_m=x_half, x_points=801)
         r = harmonic_solve(plate, f, Load(), c, num)
         fracs.append(r.dissipated_power.sum(0) / r.input_power)
     assert np.all(np.abs(fracs[0] / fracs[1] - 1) < 1e-5)
     assert np.all((fracs[0] > 0.9) & (fracs[0] < 1.0))
+    coarse = Numerics(observation_half_width_m=x_half, x_points=401)  # dx K1 / pi = 0.49
+    with pytest.raises(ValueError, match=r"rmm.numerics.x_points = 401 .* x_points >= 7"):
+        harmonic_solve(plate, f, Load(), c, coarse)
