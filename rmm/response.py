@@ -28,7 +28,7 @@ import numpy as np
 from rmm.contour import ContourSpec
 from rmm.plan import Group, SweepPlan, block_frequencies, check_memory, check_x_sampling
 from rmm.plate import Plate
-from rmm.system import DEFAULT_CHUNK, SOLVERS, solve_fields
+from rmm.system import DEFAULT_CHUNK, SOLVERS, solve_displacements
 
 EFFECTIVE_RATES = ("dissipation_weighted", "max", "rms")
 
@@ -226,7 +226,7 @@ def _solve_block(
     nf, nk = blk.k.shape
     n = plate.n_layers
     pk = load.spectrum(blk.k)
-    w_bot, w_top = solve_fields(
+    uz_bot, uz_top_k, slip_k = solve_displacements(
         plate,
         np.repeat(om, nk),
         blk.k.ravel(),
@@ -237,12 +237,11 @@ def _solve_block(
         solver=numerics.solver,
         mats=blk.mats,
     )
-    w_bot = w_bot.reshape(nf, nk, n, 4)
-    w_top = w_top.reshape(nf, nk, n, 4)
-    uz_top = np.sum(blk.wk * w_top[:, :, n - 1, 1], axis=1) / np.pi
-    un = w_bot[:, :, 0, 1] if load.face == "bottom" else -w_top[:, :, n - 1, 1]
+    uz_top_k = uz_top_k.reshape(nf, nk)
+    uz_top = np.sum(blk.wk * uz_top_k, axis=1) / np.pi
+    un = uz_bot.reshape(nf, nk) if load.face == "bottom" else -uz_top_k
     pu = np.sum(blk.wk * pk * un, axis=1) / np.pi
-    slip_k = w_bot[:, :, 1:, 0] - w_top[:, :, :-1, 0]  # (F, K, N-1)
+    slip_k = slip_k.reshape(nf, nk, n - 1)
     # a bonded interface (C = inf) has Delta u_x = 0 exactly (its row is Delta u_x = 0)
     slipping = ~np.all(np.isinf(c_eq), axis=1)
     slip = np.zeros((nf, slip_k.shape[2], x.size), dtype=complex)

@@ -517,6 +517,55 @@ def solve_fields(
     return w_bot, w_top
 
 
+def _dot4(m_row: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """sum_j m_row[j] a[j] over the 4 amplitudes (batch-last)."""
+    return np.einsum("j...,j...->...", m_row, a)
+
+
+def solve_displacements(
+    plate: Plate,
+    omega: np.ndarray,
+    k: np.ndarray,
+    c: np.ndarray,
+    pz: np.ndarray,
+    face: str = "bottom",
+    chunk: int = DEFAULT_CHUNK,
+    solver: str = "recursion",
+    mats: LayerMatrices | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What the harmonic response needs of S systems: u_z at the bottom face (S,), u_z at
+    the top face (S,) and the slip Delta u_x = u_x(above) - u_x(below) at each interface
+    (S, N-1). Arguments as ``solve_fields``; the recursion evaluates only these components
+    (a quarter of the work of all fields)."""
+    if solver == "dense":
+        w_bot, w_top = solve_fields(plate, omega, k, c, pz, face, 0.0, chunk, solver)
+        return w_bot[:, 0, 1], w_top[:, -1, 1], w_bot[:, 1:, 0] - w_top[:, :-1, 0]
+    if solver not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    k = np.asarray(k, dtype=complex).ravel()
+    s_total = k.size
+    omega = np.broadcast_to(np.asarray(omega), k.shape)
+    pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
+    px = np.zeros(k.shape, dtype=complex)
+    c = np.asarray(c, dtype=float)
+    if c.ndim == 1:
+        c = np.broadcast_to(c[:, None], (c.size, s_total))
+    n = plate.n_layers
+    uz_bot = np.empty(s_total, dtype=complex)
+    uz_top = np.empty(s_total, dtype=complex)
+    slip = np.empty((n - 1, s_total), dtype=complex)
+    work = Workspace(n, min(chunk, s_total))
+    for start in range(0, s_total, chunk):
+        sl = slice(start, min(start + chunk, s_total))
+        sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+        a = recursion_amplitudes(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work)
+        uz_bot[sl] = _dot4(sub.bot[0][1], a[:, 0])
+        uz_top[sl] = _dot4(sub.top[n - 1][1], a[:, n - 1])
+        for j in range(n - 1):
+            slip[j, sl] = _dot4(sub.bot[j + 1][0], a[:, j + 1]) - _dot4(sub.top[j][0], a[:, j])
+    return uz_bot, uz_top, slip.T
+
+
 def determinant(plate: Plate, omega: np.ndarray, k: np.ndarray, c: np.ndarray | None = None):
     """det of the row-equilibrated node matrix (zeros = free modes of the plate)."""
     omega = np.asarray(omega)
