@@ -8,7 +8,9 @@ With that ordering the rows of node n and the departing amplitudes of node n occ
 same index range, so M_d (departing part) is block diagonal (2x2 faces, 4x4 interfaces)
 and M_a P U (arriving part) holds the phase factors. The direct solve uses the full
 (un-inverted) matrix, which is regular at the free-surface Rayleigh pole where the local
-scattering matrix -M_d^-1 M_a is singular.
+scattering matrix -M_d^-1 M_a is singular: by default with the O(N) layer recursion (band
+LU with partial pivoting, ``recursion_amplitudes``), or as the reference with a batched
+dense LU (``solver="dense"``); docs/plate-numerics.md.
 
 Potentials: u = grad(phi) + curl(psi e_y), so u_x = d_x phi - d_z psi, u_z = d_z phi + d_x psi.
 State vector w = (u_x, u_z, sigma_zz, sigma_xz).
