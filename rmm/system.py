@@ -8,7 +8,9 @@ With that ordering the rows of node n and the departing amplitudes of node n occ
 same index range, so M_d (departing part) is block diagonal (2x2 faces, 4x4 interfaces)
 and M_a P U (arriving part) holds the phase factors. The direct solve uses the full
 (un-inverted) matrix, which is regular at the free-surface Rayleigh pole where the local
-scattering matrix -M_d^-1 M_a is singular.
+scattering matrix -M_d^-1 M_a is singular: by default with the O(N) layer recursion (band
+LU with partial pivoting, ``recursion_amplitudes``), or as the reference with a batched
+dense LU (``solver="dense"``); docs/plate-numerics.md.
 
 Potentials: u = grad(phi) + curl(psi e_y), so u_x = d_x phi - d_z psi, u_z = d_z phi + d_x psi.
 State vector w = (u_x, u_z, sigma_zz, sigma_xz).
@@ -31,6 +33,46 @@ def _sqrt_up(z: np.ndarray) -> np.ndarray:
     return np.where(s.imag < 0, -s, s)
 
 
+def _wave_parts(layer: Layer, omega: np.ndarray, k: np.ndarray):
+    """Vertical wavenumbers and the entries of the partial-wave state vectors (see
+    ``layer_waves``), broadcast to the batch shape."""
+    omega = np.asarray(omega)
+    k = np.asarray(k, dtype=complex)
+    mu = layer.mu_c
+    w2 = layer.density_kg_m3 * omega.astype(complex) ** 2
+    ks2 = w2 / mu
+    k2 = k * k
+    alpha = _sqrt_up(w2 / (layer.lambda_c + 2 * mu) - k2)
+    beta = _sqrt_up(ks2 - k2)
+    shape = np.broadcast_shapes(omega.shape, k.shape)
+    h = layer.thickness_m
+    ph = (np.exp(1j * alpha * h), np.exp(1j * beta * h))
+    return shape, k, mu, k2, ks2, alpha, beta, ph
+
+
+def layer_waves_t(layer: Layer, omega: np.ndarray, k: np.ndarray):
+    """Batch-last partial-wave state vectors: E_up, E_dn (4, 2, S...), ph (2, S...)."""
+    shape, k, mu, k2, ks2, alpha, beta, ph = _wave_parts(layer, omega, k)
+    e_up = np.empty((4, 2) + shape, dtype=complex)
+    e_dn = np.empty((4, 2) + shape, dtype=complex)
+    ik = 1j * k
+    szz_p = mu * (2 * k2 - ks2)
+    sxz_s = mu * (ks2 - 2 * k2)
+    for s, e in ((1.0, e_up), (-1.0, e_dn)):
+        e[0, 0] = ik
+        e[1, 0] = 1j * s * alpha
+        e[2, 0] = szz_p
+        e[3, 0] = -2 * mu * k * s * alpha
+        e[0, 1] = -1j * s * beta
+        e[1, 1] = ik
+        e[2, 1] = -2 * mu * k * s * beta
+        e[3, 1] = sxz_s
+    phs = np.empty((2,) + shape, dtype=complex)
+    phs[0] = ph[0]
+    phs[1] = ph[1]
+    return e_up, e_dn, phs
+
+
 def layer_waves(
     layer: Layer, omega: np.ndarray, k: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -41,36 +83,12 @@ def layer_waves(
     For phi = exp(i k x + i s alpha z): w = (ik, i s alpha, mu(2k^2 - ks^2), -2 mu k s alpha);
     for psi = exp(i k x + i s beta z): w = (-i s beta, ik, -2 mu k s beta, mu(ks^2 - 2k^2)).
     """
-    omega = np.asarray(omega)
-    k = np.asarray(k, dtype=complex)
-    mu = layer.mu_c
-    lam = layer.lambda_c
-    rho = layer.density_kg_m3
-    w2 = rho * omega.astype(complex) ** 2
-    kp2 = w2 / (lam + 2 * mu)
-    ks2 = w2 / mu
-    k2 = k * k
-    alpha = _sqrt_up(kp2 - k2)
-    beta = _sqrt_up(ks2 - k2)
-    shape = np.broadcast_shapes(omega.shape, k.shape)
-    e_up = np.empty(shape + (4, 2), dtype=complex)
-    e_dn = np.empty(shape + (4, 2), dtype=complex)
-    ik = 1j * k
-    szz_p = mu * (2 * k2 - ks2)
-    sxz_s = mu * (ks2 - 2 * k2)
-    for s, e in ((1.0, e_up), (-1.0, e_dn)):
-        e[..., 0, 0] = ik
-        e[..., 1, 0] = 1j * s * alpha
-        e[..., 2, 0] = szz_p
-        e[..., 3, 0] = -2 * mu * k * s * alpha
-        e[..., 0, 1] = -1j * s * beta
-        e[..., 1, 1] = ik
-        e[..., 2, 1] = -2 * mu * k * s * beta
-        e[..., 3, 1] = sxz_s
-    h = layer.thickness_m
-    ph = np.stack([np.exp(1j * alpha * h), np.exp(1j * beta * h)], axis=-1)
-    ph = np.broadcast_to(ph, shape + (2,))
-    return e_up, e_dn, ph
+    e_up, e_dn, ph = layer_waves_t(layer, omega, k)
+    return (
+        np.moveaxis(e_up, (0, 1), (-2, -1)),
+        np.moveaxis(e_dn, (0, 1), (-2, -1)),
+        np.moveaxis(ph, 0, -1),
+    )
 
 
 def _all_layer_waves(plate: Plate, omega: np.ndarray, k: np.ndarray) -> list:
@@ -225,6 +243,233 @@ def fields_from_amplitudes(waves: list, amps: np.ndarray) -> tuple[np.ndarray, n
     return w_bot, w_top
 
 
+# ---- O(N) layer recursion (the default solver) --------------------------------------------
+#
+# The node system is banded: the 2 rows of the bottom face act on layer 1's amplitudes only,
+# the 4 rows of interface j on layers j and j+1, the 2 rows of the top face on layer N. The
+# recursion carries 2 row-equilibrated equations on layer j's 4 amplitudes (everything below
+# node j eliminated), stacks them on interface j's 4 rows (6 x 8 + right-hand side) and
+# eliminates layer j's amplitudes by Gaussian elimination with partial pivoting over the 6
+# rows; what remains are 2 equations on layer j+1. At the top face the carried rows and the
+# face rows form a 4x4 system; back-substitution through the stored pivot rows recovers
+# every layer. This is band LU with partial pivoting (LAPACK gbsv), the pivot search
+# restricted to the rows that can hold a non-zero; all operations run on batch-last arrays,
+# vectorised over the systems.
+
+
+class LayerMatrices:
+    """State vectors at the faces of every layer for unit amplitudes, batch-last.
+
+    ``bot[j]``, ``top[j]`` (4, 4, S): w = (u_x, u_z, sigma_zz, sigma_xz) at the bottom / top
+    of layer j from its amplitudes (up P, up SV, down P, down SV); up-going waves are
+    referenced at the bottom, down-going at the top (only |exp(i alpha h)| <= 1 appears).
+    Identical layers share their arrays. Independent of the interface C: built once per
+    contour and reused by every step of the STF iteration.
+    """
+
+    def __init__(self, plate: Plate, omega: np.ndarray, k: np.ndarray) -> None:
+        omega = np.asarray(omega)
+        k = np.atleast_1d(np.asarray(k, dtype=complex))
+        cache: dict = {}
+        self.bot: list[np.ndarray] = []
+        self.top: list[np.ndarray] = []
+        for layer in plate.layers:
+            key = layer.key()
+            if key not in cache:
+                e_up, e_dn, ph = layer_waves_t(layer, omega, k)
+                bot = np.concatenate([e_up, e_dn * ph[None]], axis=1)
+                top = np.concatenate([e_up * ph[None], e_dn], axis=1)
+                cache[key] = (bot, top)
+            self.bot.append(cache[key][0])
+            self.top.append(cache[key][1])
+        self.size = self.bot[0].shape[-1]
+
+    @staticmethod
+    def nbytes_per_system(plate: Plate) -> int:
+        """Bytes per (w, k) system held by the layer matrices (2 complex 4x4 per layer)."""
+        return 2 * 16 * 16 * len({lay.key() for lay in plate.layers})
+
+    def subset(self, idx: np.ndarray | slice) -> LayerMatrices:
+        """The matrices of the systems ``idx`` (index along the batch axis)."""
+        out = LayerMatrices.__new__(LayerMatrices)
+        memo: dict = {}
+        out.bot = [memo.setdefault(id(b), b[..., idx]) for b in self.bot]
+        out.top = [memo.setdefault(id(t), t[..., idx]) for t in self.top]
+        out.size = out.bot[0].shape[-1]
+        return out
+
+
+def _unit_rows(m: np.ndarray) -> np.ndarray:
+    """Scale rows (axis 0; columns axis 1, batch last) to unit 2-norm, in place."""
+    mv = m.view(np.float64)  # (rows, cols, 2S): real and imaginary parts interleaved
+    s2 = np.einsum("ijs,ijs->is", mv, mv)
+    s = np.sqrt(s2[:, 0::2] + s2[:, 1::2])
+    s[s == 0] = 1.0
+    np.reciprocal(s, out=s)
+    m *= s[:, None]
+    return m
+
+
+def _eliminate(m: np.ndarray, n_elim: int, buf: np.ndarray) -> None:
+    """In-place Gaussian elimination with partial pivoting of the first ``n_elim`` columns
+    of m (rows, cols, S), batch-last. Afterwards row p (p < n_elim) holds the pivot row of
+    step p in columns p.., and rows n_elim.. hold the reduced equations in columns n_elim..
+    The pivot is the entry of largest |Re| + |Im| (as LAPACK's izamax). ``buf`` (>= (rows
+    - 1, cols, S)) is scratch space: no temporaries of the batch size are allocated (fresh
+    large arrays cost page faults that dominate these small updates)."""
+    rows, cols, s_n = m.shape
+    mf = m.view()
+    mf.shape = (-1,)  # raises unless m is C-contiguous (the swaps write through mf)
+    batch = np.arange(s_n)
+    mag = np.empty((rows, s_n))
+    for p in range(n_elim):
+        r = rows - p
+        colv = m[p:, p].view(np.float64)  # (r, 2S)
+        np.abs(colv[:, 0::2], out=mag[:r])
+        mag[:r] += np.abs(colv[:, 1::2])
+        idx = np.argmax(mag[:r], axis=0) + p
+        # swap rows p and idx of every system in columns p.. (flat indices (cols - p, S))
+        flat = (idx * (cols * s_n) + batch)[None, :] + (np.arange(p, cols) * s_n)[:, None]
+        piv = mf[flat]
+        mf[flat] = m[p, p:]
+        m[p, p:] = piv
+        lmul = buf[: r - 1, 0]
+        inv = np.reciprocal(piv[0])
+        np.multiply(m[p + 1 :, p], inv, out=lmul)
+        prod = buf[: r - 1, 1 : cols - p]
+        np.multiply(lmul[:, None], m[p, p + 1 :][None], out=prod)
+        np.subtract(m[p + 1 :, p + 1 :], prod, out=m[p + 1 :, p + 1 :])
+
+
+def _back_substitute(m: np.ndarray, n: int, known: np.ndarray | None) -> np.ndarray:
+    """Unknowns x (n, S) from the pivot rows of ``_eliminate`` (rows 0..n-1 of m):
+    columns 0..n-1 are the unknowns, then those multiplying ``known`` (n_known, S), then
+    the right-hand side."""
+    x = np.empty((n,) + m.shape[2:], dtype=complex)
+    for p in range(n - 1, -1, -1):
+        acc = m[p, -1].copy()
+        for q in range(p + 1, n):
+            acc -= m[p, q] * x[q]
+        if known is not None:
+            acc -= np.einsum("j...,j...->...", m[p, n : n + known.shape[0]], known)
+        x[p] = acc / m[p, p]
+    return x
+
+
+def _interface_rows(
+    top_below: np.ndarray, bot_above: np.ndarray, a: np.ndarray, b: np.ndarray, out: np.ndarray
+) -> np.ndarray:
+    """The 4 rows (4, 8, S) of an interface, written to ``out``: continuity of u_z,
+    sigma_zz, sigma_xz and the slip law a sigma_xz(below) + b (u_x(above) - u_x(below)) = 0
+    (``_interface_weights``)."""
+    rows = out
+    rows[:3, :4] = top_below[1:]
+    np.negative(bot_above[1:], out=rows[:3, 4:])
+    rows[3, :4] = a * top_below[3] - b * top_below[0]
+    rows[3, 4:] = b * bot_above[0]
+    return rows
+
+
+class Workspace:
+    """Scratch arrays of the recursion for S systems, reused across chunks (allocating
+    fresh arrays of this size per chunk costs page faults comparable to the arithmetic).
+
+    stage j: rows 0-1 = the 2 equations carried on layer j (columns 0-3, rhs column 8),
+    rows 2-5 = interface j (columns 0-7: layers j and j+1); the top stage is 4 x 5.
+    """
+
+    def __init__(self, n_layers: int, size: int) -> None:
+        self.size = size
+        self.stages = np.empty((max(n_layers - 1, 0), 6, 9, size), dtype=complex)
+        self.top = np.empty((4, 5, size), dtype=complex)
+        self.buf = np.empty((5, 9, size), dtype=complex)
+        self.amps = np.empty((4, n_layers, size), dtype=complex)
+
+
+def recursion_amplitudes(
+    plate: Plate,
+    mats: LayerMatrices,
+    omega: np.ndarray,
+    c: np.ndarray,
+    pz: np.ndarray,
+    px: np.ndarray,
+    face: str,
+    work: Workspace | None = None,
+) -> np.ndarray:
+    """Amplitudes (4, N, S) of S systems by the O(N) layer recursion (batch-last).
+
+    omega, pz, px: (S,); c: (N-1, S). The rows and their equilibration are those of the
+    dense solve (``assemble`` + ``equilibrate``), so both agree to rounding. The result
+    lives in ``work`` (overwritten by the next call with it).
+    """
+    if face not in ("bottom", "top"):
+        raise ValueError(f"face must be 'bottom' or 'top', got {face!r}")
+    n = plate.n_layers
+    s_n = mats.size
+    zs = _stress_scale(plate)
+    if work is None or work.size != s_n:
+        work = Workspace(n, s_n)
+    stages, top, buf = work.stages, work.top, work.buf
+    stages[:, :2, 4:8] = 0.0  # carried rows do not involve layer j+1
+    stages[:, 2:, 8] = 0.0  # interface rows have no source
+    first = stages[0, :2] if n > 1 else top[:2]
+    first[:, :4] = mats.bot[0][2:4]
+    if face == "bottom":
+        first[0, -1] = -pz
+        first[1, -1] = -px
+    else:
+        first[:, -1] = 0.0
+    _unit_rows(first)
+    for j in range(n - 1):
+        m = stages[j]
+        a, b = _interface_weights(omega, c[j], zs)
+        _interface_rows(mats.top[j], mats.bot[j + 1], a, b, out=m[2:, :8])
+        _unit_rows(m[2:])
+        _eliminate(m, 4, buf)
+        nxt = stages[j + 1, :2] if j + 2 < n else top[:2]
+        nxt[:, :4] = m[4:6, 4:8]  # not rescaled: the dense LU's elimination does not either
+        nxt[:, -1] = m[4:6, 8]
+    top[2:, :4] = mats.top[n - 1][2:4]
+    if face == "top":
+        top[2, 4] = -pz
+        top[3, 4] = px
+    else:
+        top[2:, 4] = 0.0
+    _unit_rows(top[2:])
+    _eliminate(top, 4, buf)
+    amps = work.amps
+    amps[:, n - 1] = _back_substitute(top, 4, None)
+    for j in range(n - 2, -1, -1):
+        amps[:, j] = _back_substitute(stages[j], 4, amps[:, j + 1])
+    return amps
+
+
+def recursion_fields(
+    plate: Plate,
+    mats: LayerMatrices,
+    omega: np.ndarray,
+    c: np.ndarray,
+    pz: np.ndarray,
+    px: np.ndarray,
+    face: str,
+    work: Workspace | None = None,
+    out: tuple[np.ndarray, np.ndarray] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(w_bot, w_top) (4, N, S) of S systems by the O(N) recursion (batch-last), written to
+    ``out`` if given (any strides, e.g. transposed views of (S, N, 4) arrays)."""
+    amps = recursion_amplitudes(plate, mats, omega, c, pz, px, face, work)
+    if out is None:
+        out = (np.empty_like(amps), np.empty_like(amps))
+    w_bot, w_top = out
+    for j in range(plate.n_layers):
+        np.einsum("ij...,j...->i...", mats.bot[j], amps[:, j], out=w_bot[:, j])
+        np.einsum("ij...,j...->i...", mats.top[j], amps[:, j], out=w_top[:, j])
+    return w_bot, w_top
+
+
+SOLVERS = ("recursion", "dense")
+
+
 def solve_fields(
     plate: Plate,
     omega: np.ndarray,
@@ -234,11 +479,18 @@ def solve_fields(
     face: str = "bottom",
     px: np.ndarray | float = 0.0,
     chunk: int = DEFAULT_CHUNK,
+    solver: str = "recursion",
+    mats: LayerMatrices | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Direct batched solve for S = len(k) systems in chunks; returns (w_bot, w_top) (S, N, 4).
+    """Solve S = len(k) systems in chunks; returns (w_bot, w_top) (S, N, 4).
 
     omega, pz, px broadcast against k (1-D); c has shape (N-1, S) or (N-1,).
+    ``solver``: ``recursion`` (O(N) layer recursion, default) or ``dense`` (batched dense
+    LU of the row-equilibrated node matrix, the reference). ``mats``: layer matrices of
+    these S systems, prepared once (``LayerMatrices``) and reused (recursion only).
     """
+    if solver not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
     k = np.asarray(k, dtype=complex).ravel()
     s_total = k.size
     omega = np.broadcast_to(np.asarray(omega), k.shape)
@@ -250,8 +502,14 @@ def solve_fields(
     n = plate.n_layers
     w_bot = np.empty((s_total, n, 4), dtype=complex)
     w_top = np.empty((s_total, n, 4), dtype=complex)
+    work = Workspace(n, min(chunk, s_total)) if solver == "recursion" else None
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
+        if solver == "recursion":
+            sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+            out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
+            recursion_fields(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work, out)
+            continue
         waves = _all_layer_waves(plate, omega[sl], k[sl])
         m = assemble(plate, omega[sl], k[sl], c[:, sl], waves=waves)
         f = load_vector(n, pz[sl], px[sl], face)
@@ -259,6 +517,55 @@ def solve_fields(
         amps = np.linalg.solve(m, f[..., None])[..., 0]
         w_bot[sl], w_top[sl] = fields_from_amplitudes(waves, amps)
     return w_bot, w_top
+
+
+def _dot4(m_row: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """sum_j m_row[j] a[j] over the 4 amplitudes (batch-last)."""
+    return np.einsum("j...,j...->...", m_row, a)
+
+
+def solve_displacements(
+    plate: Plate,
+    omega: np.ndarray,
+    k: np.ndarray,
+    c: np.ndarray,
+    pz: np.ndarray,
+    face: str = "bottom",
+    chunk: int = DEFAULT_CHUNK,
+    solver: str = "recursion",
+    mats: LayerMatrices | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What the harmonic response needs of S systems: u_z at the bottom face (S,), u_z at
+    the top face (S,) and the slip Delta u_x = u_x(above) - u_x(below) at each interface
+    (S, N-1). Arguments as ``solve_fields``; the recursion evaluates only these components
+    (a quarter of the work of all fields)."""
+    if solver == "dense":
+        w_bot, w_top = solve_fields(plate, omega, k, c, pz, face, 0.0, chunk, solver)
+        return w_bot[:, 0, 1], w_top[:, -1, 1], w_bot[:, 1:, 0] - w_top[:, :-1, 0]
+    if solver not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    k = np.asarray(k, dtype=complex).ravel()
+    s_total = k.size
+    omega = np.broadcast_to(np.asarray(omega), k.shape)
+    pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
+    px = np.zeros(k.shape, dtype=complex)
+    c = np.asarray(c, dtype=float)
+    if c.ndim == 1:
+        c = np.broadcast_to(c[:, None], (c.size, s_total))
+    n = plate.n_layers
+    uz_bot = np.empty(s_total, dtype=complex)
+    uz_top = np.empty(s_total, dtype=complex)
+    slip = np.empty((n - 1, s_total), dtype=complex)
+    work = Workspace(n, min(chunk, s_total))
+    for start in range(0, s_total, chunk):
+        sl = slice(start, min(start + chunk, s_total))
+        sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+        a = recursion_amplitudes(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work)
+        uz_bot[sl] = _dot4(sub.bot[0][1], a[:, 0])
+        uz_top[sl] = _dot4(sub.top[n - 1][1], a[:, n - 1])
+        for j in range(n - 1):
+            slip[j, sl] = _dot4(sub.bot[j + 1][0], a[:, j + 1]) - _dot4(sub.top[j][0], a[:, j])
+    return uz_bot, uz_top, slip.T
 
 
 def determinant(plate: Plate, omega: np.ndarray, k: np.ndarray, c: np.ndarray | None = None):

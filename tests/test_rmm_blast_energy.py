@@ -52,7 +52,7 @@ def strong() -> object:
     )
 
 
-def test_table_energy_columns_end_at_the_json_totals(tmp_path):
+def test_table_energy_columns_at_energy_time_are_the_json_totals(tmp_path):
     cfg = {
         "interfaces": [{"type": "viscous", "c_eq_pa_s_per_m": 2.0e6}],
         "observation_half_width_m": 0.2,
@@ -75,8 +75,10 @@ def test_table_energy_columns_end_at_the_json_totals(tmp_path):
         "absorbed_energy_j_per_m",
         *per_if,
     ]
-    last = df.iloc[-1]
-    # the CSV keeps 10 significant digits: final rows equal the JSON totals to 1e-9
+    # the totals are the row at energy_time_s = energy_window_fraction x window_s (4 ms)
+    assert s["energy_time_s"] == pytest.approx(0.004, rel=1e-12)
+    last = df.iloc[int(np.flatnonzero(np.isclose(df["time_s"], s["energy_time_s"]))[0])]
+    # the CSV keeps 10 significant digits: that row equals the JSON totals to 1e-9
     assert last["input_energy_j_per_m"] == pytest.approx(s["input_energy_j_per_m"], rel=1e-9)
     assert last["absorbed_energy_j_per_m"] == pytest.approx(
         s["absorbed_energy_total_j_per_m"], rel=1e-9
@@ -96,7 +98,8 @@ def test_bonded_plate_absorbs_nothing():
     r = blast_response(Plate.uniform(STEEL, 5), SPEC, NUM)
     cols = r.table()
     assert np.all(r.absorbed_energy_t == 0.0) and np.all(cols["absorbed_energy_j_per_m"] == 0.0)
-    assert r.input_energy > 0 and cols["input_energy_j_per_m"][-1] == r.input_energy
+    i_e = SPEC.energy_index()
+    assert r.input_energy > 0 and cols["input_energy_j_per_m"][i_e] == r.input_energy
 
 
 def test_lossless_plate_absorbs_at_most_the_input_work_at_every_instant(strong):
@@ -104,7 +107,8 @@ def test_lossless_plate_absorbs_at_most_the_input_work_at_every_instant(strong):
     assert np.all(np.diff(strong.absorbed_energy_t, axis=1) >= 0)  # per interface
     assert 0.2 < e_abs[-1] / e_in[-1] < 1.0  # a regime where a wrong factor 2 would show
     assert np.all(e_abs <= e_in + 1e-9 * e_in[-1])
-    assert strong.absorbed_fraction == pytest.approx(e_abs[-1] / e_in[-1], rel=1e-12)
+    i_e = SPEC.energy_index()
+    assert strong.absorbed_fraction == pytest.approx(e_abs[i_e] / e_in[i_e], rel=1e-12)
 
 
 def test_energies_are_the_exact_time_integrals_of_the_synthesised_fields(strong):
@@ -131,3 +135,26 @@ def test_energies_are_the_exact_time_integrals_of_the_synthesised_fields(strong)
         )
     assert max(errors[32]) < 1e-4
     assert errors[1][0] > 0.01
+
+
+def test_absorbed_energy_is_insensitive_to_window_and_shift(strong):
+    """Totals at t_e = T/2 (energy_window_fraction): the same within 0.3 % for T = 12 and
+    18 ms and shift factors 3 and 4.5 (absorbed 3.166-3.170 J/m, input within 0.5 %: the
+    rebounding plate still works against the pulse's tail after 6 ms). The end-of-window
+    values, which the totals used to be, carry the ringing amplified by exp(2 eps t) and
+    spread by a factor ~3 (3.7-12.4 J/m)."""
+    import dataclasses
+
+    plate = Plate.uniform(STEEL, 5, Interface("viscous", c_eq_pa_s_per_m=C_STRONG))
+    runs = [strong]
+    for window, samples, shift in ((0.018, 96, 3.0), (0.012, 64, 4.5)):
+        spec = dataclasses.replace(SPEC, window_s=window, time_samples=samples, shift_factor=shift)
+        runs.append(blast_response(plate, spec, NUM))
+    absorbed = np.array([r.absorbed_energy.sum() for r in runs])
+    e_in = np.array([r.input_energy for r in runs])
+    at_end = np.array([r.absorbed_energy_t.sum(axis=0)[-1] for r in runs])
+    assert np.ptp(absorbed) / absorbed.mean() < 3e-3
+    assert np.ptp(e_in) / e_in.mean() < 1e-2
+    assert np.ptp(at_end) / at_end.mean() > 0.5
+    assert np.all(at_end > 1.1 * absorbed)
+    assert [r.energy_time_s for r in runs] == pytest.approx([0.006, 0.009, 0.006], rel=1e-12)
