@@ -37,7 +37,7 @@ def _walls_only(cell: cp.ConePlateCell, path: Path) -> tuple[np.ndarray, np.ndar
     return plate, cone
 
 
-def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path):
+def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so):
     """No suspension; a known tangential force F on every cone sphere plus a rotational drag
     gamma on its spin: the cone's torque about the axis must be F sum(r_i) - N gamma Omega
     (forces and per-atom torques), the plate's zero, and the cone must turn rigidly."""
@@ -61,7 +61,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path):
         "v_ff_ux v_ff_uy\n"
     )
     variables.update({"use_extra": 1, "extra": str(extra)})
-    run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables)
+    run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables, plugin=plugin_so)  # drag/stf
     series = np.loadtxt(tmp_path / "series.txt", comments="#", ndmin=2)
     assert len(series) >= 5
     omega = variables["omega"]

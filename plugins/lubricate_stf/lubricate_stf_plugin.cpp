@@ -1,11 +1,12 @@
 /* ----------------------------------------------------------------------
-   Registration of pair style lubricate/stf as a LAMMPS plugin.
+   Registration of pair style lubricate/stf and fix drag/stf as a LAMMPS plugin.
 
    SPDX-License-Identifier: GPL-2.0-or-later
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin_abi.h"
 
+#include "fix_drag_stf.h"
 #include "lammps.h"
 #include "pair_lubricate_stf.h"
 
@@ -14,6 +15,11 @@ using namespace LAMMPS_NS;
 static Pair *lubricate_stf_creator(LAMMPS *lmp)
 {
   return new PairLubricateSTF(lmp);
+}
+
+static Fix *drag_stf_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixDragSTF(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -30,5 +36,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.author = "stf-workflow plugin owner";
   plugin.creator.v1 = (lammpsplugin_factory1 *)&lubricate_stf_creator;
   plugin.handle = handle;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "drag/stf";
+  plugin.info = "Stokes drag and rotlet of each sphere relative to an imposed flow and spin";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&drag_stf_creator;
   (*register_plugin)(&plugin, lmp);
 }

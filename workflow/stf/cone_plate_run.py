@@ -418,8 +418,9 @@ def run_cone_plate(
     """
     spec = copy.deepcopy(dict(params))
     inter = spec["interactions"]
-    if inter["lubrication"] and plugin is None:
-        raise ValueError("lubrication is on but no plugin .so was given")
+    needs_plugin = bool(inter["lubrication"] or inter["drag"])
+    if needs_plugin and plugin is None:
+        raise ValueError("lubrication or drag is on but no plugin .so was given")
     with open(cell_json) as fh:
         cell_info = json.load(fh)
     cell = cell_from_config(spec["cell"])
@@ -438,7 +439,7 @@ def run_cone_plate(
             variables,
             nprocs=nprocs,
             launcher=launcher,
-            plugin=plugin if inter["lubrication"] else None,
+            plugin=plugin if needs_plugin else None,
         )
         wall = time.perf_counter() - t0
         series, row = analyse_run(spec, scratch, cell, cell_info, nm, n_steps, wall)

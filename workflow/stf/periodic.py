@@ -419,8 +419,9 @@ def run_periodic_shear(
     """
     spec = copy.deepcopy(dict(params))
     inter, num, run = spec["interactions"], spec["numerics"], spec["run"]
-    if inter["lubrication"] and plugin is None:
-        raise ValueError("lubrication is on but no plugin .so was given")
+    needs_plugin = bool(inter["lubrication"] or inter["drag"])
+    if needs_plugin and plugin is None:
+        raise ValueError("lubrication or drag is on but no plugin .so was given")
     if run["strain"] < run["transient_strain"] + run["min_steady_strain"]:
         raise ValueError(
             f"steady window too short: strain {run['strain']:g} < transient "
@@ -476,7 +477,7 @@ def run_periodic_shear(
             variables,
             nprocs=nprocs,
             launcher=launcher,
-            plugin=plugin if inter["lubrication"] else None,
+            plugin=plugin if needs_plugin else None,
         )
         wall = time.perf_counter() - t0
         series, row = analyse_run(spec, scratch, pack, u, nm, n_steps, wall, nprocs)

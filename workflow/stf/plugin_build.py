@@ -20,6 +20,8 @@ from pathlib import Path
 PLUGIN_DIR = Path(__file__).resolve().parents[2] / "plugins" / "lubricate_stf"
 PLUGIN_SOURCES = (
     "CMakeLists.txt",
+    "fix_drag_stf.cpp",
+    "fix_drag_stf.h",
     "lammpsplugin_abi.h",
     "lubricate_stf_plugin.cpp",
     "pair_lubricate_stf.cpp",
