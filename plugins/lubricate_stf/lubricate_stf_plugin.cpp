@@ -1,11 +1,13 @@
 /* ----------------------------------------------------------------------
-   Registration of pair style lubricate/stf and fix drag/stf as a LAMMPS plugin.
+   Registration of pair style lubricate/stf, fix drag/stf and compute overlap/stf as a LAMMPS
+   plugin.
 
    SPDX-License-Identifier: GPL-2.0-or-later
 ------------------------------------------------------------------------- */
 
 #include "lammpsplugin_abi.h"
 
+#include "compute_overlap_stf.h"
 #include "fix_drag_stf.h"
 #include "lammps.h"
 #include "pair_lubricate_stf.h"
@@ -20,6 +22,11 @@ static Pair *lubricate_stf_creator(LAMMPS *lmp)
 static Fix *drag_stf_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixDragSTF(lmp, argc, argv);
+}
+
+static Compute *overlap_stf_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeOverlapSTF(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -42,5 +49,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "drag/stf";
   plugin.info = "Stokes drag and rotlet of each sphere relative to an imposed flow and spin";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&drag_stf_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "overlap/stf";
+  plugin.info = "Largest overlap of any two spheres (every step it is invoked)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&overlap_stf_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -18,6 +18,7 @@ import copy
 import json
 import math
 import os
+import re
 import shutil
 import tempfile
 import time
@@ -29,7 +30,7 @@ import numpy as np
 import pandas as pd
 
 from stf import analysis, units
-from stf.lammps_run import run_lammps
+from stf.lammps_run import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "lammps_inputs" / "periodic_shear.in"
@@ -120,6 +121,12 @@ ROW_COLUMNS = CORE_COLUMNS + [
     "timestep",
     "n_steps",
     "tau_int_samples",
+    "shear_stress_xy_pa",
+    "shear_stress_xy_err_pa",
+    "shear_stress_yx_pa",
+    "shear_stress_yx_err_pa",
+    "spin_ratio",
+    "spin_ratio_err",
 ]
 # Timings (wall_time_s, atom_steps_per_s) stay in each run's summary.json, not in the
 # table, so that the same config gives the same table.
@@ -129,6 +136,8 @@ SERIES_COLUMNS = [
     "strain",
     "shear_stress_reduced",
     "pair_shear_stress_reduced",
+    "pair_shear_stress_xy_reduced",
+    "pair_shear_stress_yx_reduced",
     "pxx",
     "pyy",
     "pzz",
@@ -142,6 +151,7 @@ SERIES_COLUMNS = [
     "kinetic_energy_fluct",
     "kinetic_energy_total",
     "rotational_energy",
+    "spin_ratio",
     "shear_stress_pa",
 ]
 
@@ -395,6 +405,30 @@ def flow_row(
     }
 
 
+OVERLAP_HALT = re.compile(r"fix-id ff_overlap_halt met on step (\d+) with value (\S+)")
+MAX_OVERLAP_LINE = re.compile(r"^MAX_OVERLAP = (\S+)$", re.MULTILINE)
+
+
+def overlap_error(message: str, bound: float) -> ValueError | None:
+    """The one-line ValueError for a run stopped by forcefield.in's per-step overlap bound."""
+    hit = OVERLAP_HALT.search(message)
+    if hit is None:
+        return None
+    return ValueError(
+        f"max overlap {float(hit.group(2)):.4g} a exceeds the bound {bound:.4g} a "
+        f"(step {hit.group(1)}, numerics.max_overlap_bound, checked every step); stiffen the "
+        "contact (numerics.contact_force_per_rate / target_max_overlap)"
+    )
+
+
+def logged_max_overlap(log: str) -> float:
+    """The largest overlap of every step (``MAX_OVERLAP = ...`` printed by the template)."""
+    hit = MAX_OVERLAP_LINE.search(log)
+    if hit is None:
+        raise ValueError("LAMMPS log has no MAX_OVERLAP line")
+    return float(hit.group(1))
+
+
 def run_periodic_shear(
     params: Mapping[str, Any],
     packing_data: str | os.PathLike[str],
@@ -418,10 +452,9 @@ def run_periodic_shear(
     ``numerics.max_overlap_bound``, steady window shorter than ``min_steady_strain``).
     """
     spec = copy.deepcopy(dict(params))
-    inter, num, run = spec["interactions"], spec["numerics"], spec["run"]
-    needs_plugin = bool(inter["lubrication"] or inter["drag"])
-    if needs_plugin and plugin is None:
-        raise ValueError("lubrication or drag is on but no plugin .so was given")
+    num, run = spec["numerics"], spec["run"]
+    if plugin is None:
+        raise ValueError("no plugin .so was given (drag/stf, overlap/stf, lubricate/stf)")
     if run["strain"] < run["transient_strain"] + run["min_steady_strain"]:
         raise ValueError(
             f"steady window too short: strain {run['strain']:g} < transient "
@@ -467,20 +500,28 @@ def run_periodic_shear(
             "final_particles": str(scratch / "final_particles.dump"),
             "final_local": str(scratch / "final_pairs.dump"),
             "skin": num["neighbor_skin_a"],
-            "overlap_bound": num["max_overlap_bound"],
+            "ff_overlap_bound": num["max_overlap_bound"],
         }
         variables.update(forcefield_variables(spec, nm))
         t0 = time.perf_counter()
-        run_lammps(
-            scratch / "periodic_shear.in",
-            log_path,
-            variables,
-            nprocs=nprocs,
-            launcher=launcher,
-            plugin=plugin if needs_plugin else None,
-        )
+        try:
+            log = run_lammps(
+                scratch / "periodic_shear.in",
+                log_path,
+                variables,
+                nprocs=nprocs,
+                launcher=launcher,
+                plugin=plugin,
+            )
+        except LammpsError as exc:
+            overlap = overlap_error(str(exc), num["max_overlap_bound"])
+            if overlap is None:
+                raise
+            raise overlap from exc
         wall = time.perf_counter() - t0
-        series, row = analyse_run(spec, scratch, pack, u, nm, n_steps, wall, nprocs)
+        series, row = analyse_run(
+            spec, scratch, pack, u, nm, n_steps, wall, nprocs, logged_max_overlap(log)
+        )
         series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
         with open(scratch / "summary.json", "w") as fh:
             json.dump({**row, "spec": spec}, fh, indent=2, sort_keys=True)
@@ -505,12 +546,30 @@ def analyse_run(
     n_steps: int,
     wall_time_s: float,
     nprocs: int,
+    max_overlap: float,
 ) -> tuple[pd.DataFrame, dict[str, Any]]:
-    """Time series and the result row of a finished run in ``folder``."""
-    inter, num, run = spec["interactions"], spec["numerics"], spec["run"]
+    """Time series and the result row of a finished run in ``folder``.
+
+    ``max_overlap``: the largest overlap of every step (from the log); the ``max_overlap``
+    series column holds that of the sampled pair dumps only.
+    """
+    inter, run = spec["interactions"], spec["run"]
     raw = read_ave_time(
         folder / "series.txt",
-        ["step", "strain", "pxy", "pxx", "pyy", "pzz", "z", "keflu", "ketot", "erot"],
+        [
+            "step",
+            "strain",
+            "pxy",
+            "pyx",
+            "pxx",
+            "pyy",
+            "pzz",
+            "z",
+            "keflu",
+            "ketot",
+            "erot",
+            "spin",
+        ],
     )
     if not np.all(np.isfinite(raw.to_numpy())):
         raise ValueError("time series contains NaN or inf")
@@ -528,7 +587,11 @@ def analyse_run(
         for step, rows in read_dump_local_frames(folder / "pairs.txt")
     }
     contacts = pd.DataFrame([frames.get(int(s), {}) for s in raw["step"]])
-    pair_sigma = -raw["pxy"].to_numpy()
+    # the two off-diagonal pair stresses -sum dx F_y / V and -sum dy F_x / V; the stated shear
+    # stress is their mean, the symmetric part (docs/micro-drag-and-stress.md)
+    pair_xy = -raw["pxy"].to_numpy()
+    pair_yx = -raw["pyx"].to_numpy()
+    pair_sigma = 0.5 * (pair_xy + pair_yx)
     total = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair_sigma])
     series = pd.DataFrame(
         {
@@ -536,6 +599,8 @@ def analyse_run(
             "strain": raw["strain"],
             "shear_stress_reduced": total,
             "pair_shear_stress_reduced": pair_sigma,
+            "pair_shear_stress_xy_reduced": pair_xy,
+            "pair_shear_stress_yx_reduced": pair_yx,
             "pxx": raw["pxx"],
             "pyy": raw["pyy"],
             "pzz": raw["pzz"],
@@ -549,17 +614,11 @@ def analyse_run(
             "kinetic_energy_fluct": raw["keflu"] / n,
             "kinetic_energy_total": raw["ketot"] / n,
             "rotational_energy": raw["erot"] / n,
+            # mean spin over that of the fluid, W_inf = -gd/2 e_z
+            "spin_ratio": raw["spin"] / (-0.5 * gd),
         }
     )
     series["shear_stress_pa"] = [u.stress_to_pa(s) for s in series["shear_stress_reduced"]]
-    max_overlap = float(max((f["max_overlap"] for f in frames.values()), default=0.0))
-    if max_overlap > num["max_overlap_bound"]:
-        worst = max(frames, key=lambda s: frames[s]["max_overlap"])
-        raise ValueError(
-            f"max overlap {max_overlap:.4g} a exceeds the bound "
-            f"{num['max_overlap_bound']:.4g} a (step {worst}); stiffen the contact "
-            "(numerics.contact_force_per_rate / target_max_overlap)"
-        )
     strain = series["strain"].to_numpy()
     stats = analysis.steady_state(
         strain,
@@ -586,6 +645,14 @@ def analyse_run(
     ppart, _ = window_mean("particle_pressure_reduced")
     ke, _ = window_mean("kinetic_energy_fluct")
     pair_mean = float(pair_sigma[sl].mean())
+    spin, spin_err = window_mean("spin_ratio")
+    component = {}
+    for name, pair in (("xy", pair_xy), ("yx", pair_yx)):
+        vals = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair])[sl]
+        component[f"shear_stress_{name}_pa"] = u.stress_to_pa(float(vals.mean()))
+        component[f"shear_stress_{name}_err_pa"] = u.stress_to_pa(
+            float(analysis.block_standard_error(vals)[0])
+        )
     row |= {
         "max_overlap": max_overlap,
         "contact_number": z,
@@ -613,6 +680,9 @@ def analyse_run(
         "timestep": nm.timestep,
         "n_steps": int(n_steps),
         "tau_int_samples": stats.tau_int,
+        **component,
+        "spin_ratio": spin,
+        "spin_ratio_err": spin_err,
         "wall_time_s": wall_time_s,
         "atom_steps_per_s": n * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
     }

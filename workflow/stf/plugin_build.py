@@ -20,6 +20,8 @@ from pathlib import Path
 PLUGIN_DIR = Path(__file__).resolve().parents[2] / "plugins" / "lubricate_stf"
 PLUGIN_SOURCES = (
     "CMakeLists.txt",
+    "compute_overlap_stf.cpp",
+    "compute_overlap_stf.h",
     "fix_drag_stf.cpp",
     "fix_drag_stf.h",
     "lammpsplugin_abi.h",
