@@ -38,9 +38,9 @@ interactions:
   lubrication: true              # pair lubricate/stf (the plugin): 6 pi eta R*^2 v_n / max(h, h_min)
   tangential_lubrication: true   # add the log(1/h) shear/rotation lubrication terms (raise the low-rate viscosity)
   lubrication_form: standard     # standard (correct R*) | study (the study's 6 pi eta R^2/H, cut below H = 0.01 r)
-  lubrication_min_gap_a: 0.01    # h_min / a: regularisation (roughness) of the 1/h divergence
-  lubrication_max_gap_a: 0.25    # h_max / a: lubrication range
-  drag: true                     # one-body Stokes drag relative to the imposed flow (stands in for the CFD coupling)
+  lubrication_min_gap_a: 0.01    # h_min / a_m: regularisation (roughness) of the 1/h divergence (a_m = (a_i + a_j)/2, the pair's mean radius)
+  lubrication_max_gap_a: 0.25    # h_max / a_m: lubrication range (fraction of the pair's mean radius)
+  drag: true                     # one-body Stokes drag and rotlet relative to the imposed flow and its spin (fix drag/stf; stands in for the CFD coupling)
 
 # ---- Numerical scaling of the micro runs (results must not depend on these) ---------------
 numerics:
@@ -50,7 +50,7 @@ numerics:
   contact_force_floor: 1.0       # reference force at low rates, in units of F0
   contact_force_per_rate: 3000.0 # reference force grows as this x gd* (F0 units) with the stress (thickened branch)
   timestep_fraction_contact: 0.07       # dt <= this x contact time pi sqrt(m_eff/k)
-  timestep_fraction_lubrication: 0.2    # dt <= this x lubrication time m h_min/(6 pi eta R*^2)
+  timestep_fraction_lubrication: 0.2    # dt <= this x lubrication time m h_min a_m/(6 pi eta R*^2) of the fastest pair
   timestep_fraction_drag: 0.1           # dt <= this x drag time m/(6 pi eta a)
   neighbor_skin_a: 0.3           # neighbour-list skin (fraction of a)
 

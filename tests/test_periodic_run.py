@@ -169,11 +169,13 @@ def test_states_override_and_reject_unknown_keys(tiny_config) -> None:
 
 
 def test_contact_statistics_of_known_pairs() -> None:
-    # (dist, type_i, type_j): a small-small overlap 0.02, a mixed gap 0.1, a large pair gap 0.3
-    rows = np.array([[1.98, 1, 1], [2.5, 1, 2], [3.1, 2, 2]])
+    # (dist, type_i, type_j): a small-small overlap 0.02; in lubrication range h < h_max a_m:
+    # a mixed gap 0.1, a large-pair gap 0.3 (< 0.25 x 1.4) and a mixed gap 0.29 (< 0.25 x 1.2);
+    # out of range: a mixed gap 0.31. A range h < h_max a would count only the first two.
+    rows = np.array([[1.98, 1, 1], [2.5, 1, 2], [3.1, 2, 2], [2.69, 1, 2], [2.71, 1, 2]])
     stats = periodic.contact_statistics(rows, 1.4, h_max=0.25, n_particles=10, mu=1.0)
     assert stats["max_overlap"] == pytest.approx(0.02)
     assert stats["contact_number"] == pytest.approx(0.2)
-    assert stats["touching_fraction"] == pytest.approx(0.5)
-    assert stats["frictional_fraction"] == pytest.approx(0.5)
+    assert stats["touching_fraction"] == pytest.approx(0.25)
+    assert stats["frictional_fraction"] == pytest.approx(0.25)
     assert periodic.contact_statistics(rows, 1.4, 0.25, 10, mu=0.0)["frictional_fraction"] == 0.0

@@ -98,9 +98,22 @@ def test_run_numerics_time_step_limits() -> None:
     )
     m = 4 / 3 * math.pi * nm.density
     assert nm.reference_force == 10.0
-    assert nm.lubrication_time == pytest.approx(
-        m * 0.01 / (6 * math.pi * units.ETA_F_REDUCED * 0.25)
+    # h_min is a fraction of a_m: the small-large pair (a_m = 1.2, R* = 1.4/2.4, lighter mass
+    # m) has the shortest film time, 12 % below the small-small pair's m 0.01 / (6 pi eta 0.25)
+    t_ss = m * 0.01 / (6 * math.pi * units.ETA_F_REDUCED * 0.25)
+    t_sl = m * 0.01 * 1.2 / (6 * math.pi * units.ETA_F_REDUCED * (1.4 / 2.4) ** 2)
+    assert nm.lubrication_time == pytest.approx(t_sl, rel=1e-12)
+    assert nm.lubrication_time / t_ss == pytest.approx(0.882, abs=1e-3)
+    same = units.run_numerics(
+        0.1,
+        stokes_number=0.02,
+        target_overlap=0.01,
+        force_floor=10.0,
+        force_per_rate=50.0,
+        h_min=0.01,
+        radius_ratio=1.0,
     )
+    assert same.lubrication_time == pytest.approx(t_ss, rel=1e-12)  # monodisperse: a_m = a
     assert nm.drag_time == pytest.approx(m / (6 * math.pi * units.ETA_F_REDUCED))
     assert nm.contact_time == pytest.approx(math.pi * math.sqrt(0.5 * m / nm.contact_stiffness))
     assert nm.timestep == pytest.approx(

@@ -166,19 +166,19 @@ properties:
         enum: [standard, study]
         default: standard
       lubrication_min_gap_a:
-        description: lubrication regularisation gap h_min as a fraction of a
+        description: lubrication regularisation gap h_min as a fraction of the pair mean radius a_m = (a_i + a_j)/2 (as lubricate/stf applies it)
         type: number
         exclusiveMinimum: 0
         maximum: 0.1
         default: 0.01
       lubrication_max_gap_a:
-        description: lubrication cut-off gap h_max as a fraction of a (must exceed h_min)
+        description: lubrication cut-off gap h_max as a fraction of the pair mean radius a_m (must exceed h_min)
         type: number
         exclusiveMinimum: 0
         maximum: 2.0
         default: 0.25
       drag:
-        description: one-body Stokes drag relative to the imposed flow on/off
+        description: one-body Stokes drag and rotlet relative to the imposed flow and its spin (fix drag/stf) on/off
         type: boolean
         default: true
   numerics:
@@ -224,7 +224,7 @@ properties:
         maximum: 0.5
         default: 0.07
       timestep_fraction_lubrication:
-        description: time step as a fraction of the lubrication time m h_min / (6 pi eta R*^2)
+        description: time step as a fraction of the lubrication time m h_min a_m / (6 pi eta R*^2) of the fastest pair (m the lighter sphere's mass)
         type: number
         exclusiveMinimum: 0
         maximum: 2.0

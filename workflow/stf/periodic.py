@@ -317,7 +317,8 @@ def contact_statistics(
     """Contacts of one frame from (dist, type_i, type_j) rows of the neighbour pairs.
 
     contact_number Z = 2 N_touch / N; touching_fraction = N_touch / N_near with N_near the
-    pairs in lubrication range (h < h_max), i.e. the fraction of frictional contacts f of
+    pairs in lubrication range (h < h_max a_m, h_max a fraction of the pair mean radius
+    a_m = (a_i + a_j)/2 as in lubricate/stf), i.e. the fraction of frictional contacts f of
     Mari et al. (2014) when mu > 0 (frictional_fraction = 0 when mu = 0); max_overlap =
     max(-h, 0) in units of a.
     """
@@ -331,7 +332,7 @@ def contact_statistics(
     rad = np.where(rows[:, 1:3] > 1.5, radius_large, 1.0)
     h = rows[:, 0] - rad.sum(axis=1)
     n_touch = int(np.count_nonzero(h < 0.0))
-    n_near = int(np.count_nonzero(h < h_max))
+    n_near = int(np.count_nonzero(h < h_max * 0.5 * rad.sum(axis=1)))
     touching = n_touch / n_near if n_near else 0.0
     return {
         "contact_number": 2.0 * n_touch / n_particles,

@@ -227,8 +227,29 @@ def contact_time(effective_mass: float, stiffness: float) -> float:
 
 
 def lubrication_time(mass: float, h_min: float, r_eff: float, eta: float = ETA_F_REDUCED) -> float:
-    """Relaxation time of the regularised squeeze film, m h_min / (6 pi eta R*^2)."""
+    """Relaxation time of the regularised squeeze film, m h_min / (6 pi eta R*^2).
+
+    ``h_min`` is the regularisation gap itself (a length), not a fraction.
+    """
     return mass * h_min / (6.0 * math.pi * eta * r_eff**2)
+
+
+def pair_lubrication_time(
+    h_min: float, radius_ratio: float, density: float, eta: float = ETA_F_REDUCED
+) -> float:
+    """Shortest squeeze-film time of the small-small, small-large and large-large pairs.
+
+    ``h_min`` is a fraction of the pair's mean radius a_m = (a_i + a_j)/2, as in
+    lubricate/stf: the film of a pair saturates at the gap h_min a_m. Each pair's time is
+    m h_min a_m / (6 pi eta R*^2) with m the mass of its lighter sphere (a = 1 and
+    ``radius_ratio`` for the two species).
+    """
+    times = []
+    for ai, aj in ((1.0, 1.0), (1.0, radius_ratio), (radius_ratio, radius_ratio)):
+        mass = sphere_mass(min(ai, aj), density)
+        gap = h_min * 0.5 * (ai + aj)
+        times.append(lubrication_time(mass, gap, effective_radius(ai, aj), eta))
+    return min(times)
 
 
 def drag_time(mass: float, radius: float, eta: float = ETA_F_REDUCED) -> float:
@@ -280,9 +301,10 @@ def run_numerics(
     * the reference force F_ref = max(force_floor, force_per_rate * gd*) (the largest
       contact force grows with the stress, sigma* ~ eta_r gd* / (6 pi)); the stiffness
       gives ``target_overlap`` at F_ref for the small-small pair (smallest R*);
-    * dt = min of fractions of the contact time pi sqrt(m_eff/k), the lubrication time
-      m h_min / (6 pi eta R*^2) and the drag time m / (6 pi eta a), all for the small
-      species (smallest mass, smallest R*).
+    * dt = min of fractions of the contact time pi sqrt(m_eff/k) and the drag time
+      m / (6 pi eta a), both for the small species (smallest mass, smallest R*), and of the
+      lubrication time m h_min a_m / (6 pi eta R*^2) of the fastest pair
+      (:func:`pair_lubrication_time`; ``h_min`` is a fraction of the pair mean radius a_m).
     """
     if reduced_rate <= 0:
         raise ValueError(f"reduced rate must be positive, got {reduced_rate}")
@@ -300,7 +322,7 @@ def run_numerics(
     else:
         raise ValueError(f"unknown contact model {contact_model!r}")
     t_c = contact_time(0.5 * m_small, k)
-    t_l = lubrication_time(m_small, h_min, r_eff) if lubrication else math.inf
+    t_l = pair_lubrication_time(h_min, radius_ratio, density) if lubrication else math.inf
     t_d = drag_time(m_small, 1.0) if drag else math.inf
     dt = min(
         timestep_fraction_contact * t_c,
