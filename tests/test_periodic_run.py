@@ -99,6 +99,36 @@ def test_tiny_friction_thickens_at_high_rate(tiny_runs: pd.DataFrame) -> None:
 
 
 @pytest.mark.slow
+def test_tiny_spin_and_the_two_shear_components(tiny_runs: pd.DataFrame) -> None:
+    """With the rotational drag relative to the fluid spin W_inf = -gd/2 e_z the particles
+    spin with the fluid (frictionless: mean omega_z / (-gd/2) = 1 within 5 %), the pair
+    torques average out, so sum dx F_y and sum dy F_x agree within their errors; the stated
+    stress is their mean in every sample, and the per-step overlap maximum bounds the sampled
+    one."""
+    for (state, rate), row in tiny_runs.set_index(["state", "shear_rate_1_per_s"]).iterrows():
+        diff = row["shear_stress_xy_pa"] - row["shear_stress_yx_pa"]
+        err = math.hypot(row["shear_stress_xy_err_pa"], row["shear_stress_yx_err_pa"])
+        assert abs(diff) < 2.0 * err, (state, rate)
+        assert row["shear_stress_pa"] == pytest.approx(
+            0.5 * (row["shear_stress_xy_pa"] + row["shear_stress_yx_pa"]), rel=1e-9
+        )
+        assert row["spin_ratio_err"] > 0
+        if state == "frictionless":
+            assert abs(row["spin_ratio"] - 1.0) < 0.05, rate
+        series = pd.read_csv(tiny_runs.attrs["folder"] / state / f"gd{rate:g}" / "series.csv")
+        np.testing.assert_allclose(
+            series["pair_shear_stress_reduced"],
+            0.5 * (series["pair_shear_stress_xy_reduced"] + series["pair_shear_stress_yx_reduced"]),
+            rtol=1e-8,  # series.csv keeps 10 digits
+        )
+        # the two components differ sample by sample (non-central pair forces): not a copy
+        assert not np.allclose(
+            series["pair_shear_stress_xy_reduced"], series["pair_shear_stress_yx_reduced"]
+        )
+        assert row["max_overlap"] >= series["max_overlap"].max()
+
+
+@pytest.mark.slow
 def test_tiny_run_files(tiny_runs: pd.DataFrame) -> None:
     run_dir = tiny_runs.attrs["folder"] / "frictional" / "gd1000"
     series = pd.read_csv(run_dir / "series.csv")
@@ -125,6 +155,23 @@ def test_overlap_above_the_bound_fails_cleanly(tmp_path, tiny_config, tiny_packi
         periodic.run_periodic_shear(spec, tiny_packing, out, plugin_so)
     assert not out.exists()
     assert (tmp_path / "run.log").exists()  # the LAMMPS log is kept
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp_")]
+
+
+def test_overlap_between_samples_is_caught(tmp_path, tiny_config, tiny_packing, plugin_so):
+    """A bound between the largest sampled overlap (pair dumps every 1/60 strain) and the
+    largest overlap of any step: the old sampled check would pass, the per-step one fails."""
+    spec = periodic.run_spec(tiny_config, "frictional", 1000.0)
+    spec["run"].update(strain=0.3, transient_strain=0.1, min_steady_strain=0.15)
+    row = periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "free", plugin_so)
+    sampled = pd.read_csv(tmp_path / "free" / "series.csv")["max_overlap"].max()
+    assert row["max_overlap"] > 1.001 * sampled  # peaks fall between the samples
+    spec["numerics"]["max_overlap_bound"] = float(0.5 * (sampled + row["max_overlap"]))
+    out = tmp_path / "run"
+    with pytest.raises(ValueError, match="max overlap .* exceeds the bound .* checked every step"):
+        periodic.run_periodic_shear(spec, tiny_packing, out, plugin_so)
+    assert not out.exists()
+    assert (tmp_path / "run.log").exists()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp_")]
 
 

@@ -501,7 +501,7 @@ def run_periodic_shear(
             "final_particles": str(scratch / "final_particles.dump"),
             "final_local": str(scratch / "final_pairs.dump"),
             "skin": num["neighbor_skin_a"],
-            "ff_overlap_bound": num["max_overlap_bound"],
+            "ff_overlap_bound": float(num["max_overlap_bound"]),
         }
         variables.update(forcefield_variables(spec, nm))
         t0 = time.perf_counter()
