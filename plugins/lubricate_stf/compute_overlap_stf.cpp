@@ -1,10 +1,11 @@
 /* ----------------------------------------------------------------------
    Compute overlap/stf: global scalar max(0, max over pairs of a_i + a_j - r)
-   (distance units) over the pairs of a perpetual half neighbour list whose
-   atoms are both in the group; global vector (current value, largest value of
-   all invocations so far: with a `fix halt 1` on the scalar, the largest
-   overlap of every step of the run). Overlapping spheres are always within the
-   list's reach (pair cutoff >= a_i + a_j), so no overlap can be missed.
+   (distance units) over the pairs of a perpetual size-based half neighbour
+   list (r < a_i + a_j + skin) whose atoms are both in the group; global vector
+   (current value, largest value of all invocations so far: with a `fix halt 1`
+   on the scalar, the largest overlap of every step of the run). Overlapping
+   spheres are always in the list (no sphere moves more than skin/2 between
+   rebuilds), so no overlap is missed.
 
    SPDX-License-Identifier: GPL-2.0-or-later
 ------------------------------------------------------------------------- */
@@ -61,7 +62,8 @@ void ComputeOverlapSTF::init()
 {
   if (force->pair == nullptr)
     error->all(FLERR, "Compute overlap/stf requires a pair style (its cutoff sets the list)");
-  neighbor->add_request(this);
+  // size-based list: the pairs within a_i + a_j + skin (a copy of pair granular's list)
+  neighbor->add_request(this, NeighConst::REQ_SIZE);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -104,14 +106,15 @@ double ComputeOverlapSTF::overlap_now()
   int **firstneigh = list->firstneigh;
 
   // largest a_i + a_j - r, compared without a square root while negative
+  const bool all = (igroup == 0);
   double worst = 0.0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    if (!(mask[i] & groupbit)) continue;
+    if (!all && !(mask[i] & groupbit)) continue;
     const int *const jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit)) continue;
+      if (!all && !(mask[j] & groupbit)) continue;
       const double delx = x[i][0] - x[j][0];
       const double dely = x[i][1] - x[j][1];
       const double delz = x[i][2] - x[j][2];
@@ -120,8 +123,8 @@ double ComputeOverlapSTF::overlap_now()
       if (reach > 0.0 && rsq < reach * reach) worst = radius[i] + radius[j] - sqrt(rsq);
     }
   }
-  double all = 0.0;
-  MPI_Allreduce(&worst, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (all > running_max) running_max = all;
-  return all;
+  double largest = 0.0;
+  MPI_Allreduce(&worst, &largest, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (largest > running_max) running_max = largest;
+  return largest;
 }

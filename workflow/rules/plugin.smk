@@ -1,4 +1,5 @@
-# Rules of the plugin stage: the lubricate/stf LAMMPS pair-style plugin.
+# Rules of the plugin stage: the lubricate/stf LAMMPS plugin (pair lubricate/stf, fix drag/stf,
+# compute overlap/stf).
 # Every LAMMPS rule that uses the plugin declares PLUGIN_SO (common.smk) as an input.
 
 
@@ -8,6 +9,10 @@ rule build_plugin:
             str(ROOT / "plugins" / "lubricate_stf" / name)
             for name in (
                 "CMakeLists.txt",
+                "compute_overlap_stf.cpp",
+                "compute_overlap_stf.h",
+                "fix_drag_stf.cpp",
+                "fix_drag_stf.h",
                 "lammpsplugin_abi.h",
                 "lubricate_stf_plugin.cpp",
                 "pair_lubricate_stf.cpp",
