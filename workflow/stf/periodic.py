@@ -538,6 +538,17 @@ def run_periodic_shear(
         raise
 
 
+def component_stress_pa(
+    pair_stress: np.ndarray, gd: float, phi: float, u: units.ReducedUnits
+) -> tuple[float, float]:
+    """Mean total shear stress (Pa) and its blocking error for one off-diagonal component
+    of the reduced pair stress over the steady window (solvent and Einstein terms added)."""
+    total = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair_stress])
+    return u.stress_to_pa(float(total.mean())), u.stress_to_pa(
+        float(analysis.block_standard_error(total)[0])
+    )
+
+
 def analyse_run(
     spec: Mapping[str, Any],
     folder: Path,
@@ -649,11 +660,8 @@ def analyse_run(
     spin, spin_err = window_mean("spin_ratio")
     component = {}
     for name, pair in (("xy", pair_xy), ("yx", pair_yx)):
-        vals = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair])[sl]
-        component[f"shear_stress_{name}_pa"] = u.stress_to_pa(float(vals.mean()))
-        component[f"shear_stress_{name}_err_pa"] = u.stress_to_pa(
-            float(analysis.block_standard_error(vals)[0])
-        )
+        mean, err = component_stress_pa(pair[sl], gd, phi, u)
+        component |= {f"shear_stress_{name}_pa": mean, f"shear_stress_{name}_err_pa": err}
     row |= {
         "max_overlap": max_overlap,
         "contact_number": z,
