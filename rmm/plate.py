@@ -90,38 +90,54 @@ class Layer:
 class Interface:
     """An interface between two layers.
 
-    kind: ``bonded`` (C = inf), ``slip`` (C = 0), ``viscous`` (fixed C = c_eq_pa_s_per_m)
-    or ``stf`` (C = law(gd_eff) / film_thickness_m, found by the equivalent-linear iteration).
+    kind: ``bonded`` (C = inf), ``slip`` (C = 0), ``viscous`` (fixed C = c_eq_pa_s_per_m,
+    real or complex) or ``stf`` (C = eta_eq / film_thickness_m, eta_eq found by the
+    equivalent-linear iteration). An stf film with ``film_density_kg_m3`` has the inertial
+    (oscillating Couette) impedance C = eta q coth(q h_f) instead (rmm.film).
     """
 
     kind: str = "bonded"
-    c_eq_pa_s_per_m: float | None = None
+    c_eq_pa_s_per_m: complex | None = None
     film_thickness_m: float | None = None
     law: ViscosityLaw | None = field(default=None, compare=False)
     law_name: str = ""
+    film_density_kg_m3: float | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in INTERFACE_TYPES:
             raise ValueError(f"interface type must be one of {INTERFACE_TYPES}, got {self.kind!r}")
         if self.kind == "viscous" and not (
-            self.c_eq_pa_s_per_m is not None and self.c_eq_pa_s_per_m >= 0
+            self.c_eq_pa_s_per_m is not None and np.real(self.c_eq_pa_s_per_m) >= 0
         ):
-            raise ValueError("a viscous interface needs c_eq_pa_s_per_m >= 0")
+            raise ValueError("a viscous interface needs c_eq_pa_s_per_m with Re >= 0")
+        if self.film_density_kg_m3 is not None and not self.film_density_kg_m3 > 0:
+            raise ValueError("film_density_kg_m3 must be > 0 or None")
         if self.kind == "stf":
             if not (self.film_thickness_m is not None and self.film_thickness_m > 0):
                 raise ValueError("an stf interface needs film_thickness_m > 0")
             if self.law is None or not callable(self.law):
                 raise ValueError("an stf interface needs a callable law eta(gd)")
 
-    def fixed_c(self) -> float:
+    def fixed_c(self) -> complex:
         """C of a non-STF interface (inf bonded, 0 slip)."""
         if self.kind == "bonded":
             return np.inf
         if self.kind == "slip":
             return 0.0
         if self.kind == "viscous":
-            return float(self.c_eq_pa_s_per_m)
+            c = complex(self.c_eq_pa_s_per_m)
+            return c.real if c.imag == 0 else c
         raise ValueError("an stf interface has no fixed C")
+
+    def c_from_viscosity(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """STF: C = eta / h_f, or the Couette impedance eta q coth(q h_f) with film inertia."""
+        assert self.film_thickness_m is not None
+        eta = np.asarray(eta, dtype=float)
+        if self.film_density_kg_m3 is None:
+            return eta / self.film_thickness_m
+        from rmm.film import couette_impedance
+
+        return couette_impedance(omega, self.film_thickness_m, self.film_density_kg_m3, eta)
 
     def c_from_rate(self, rate: np.ndarray) -> np.ndarray:
         """STF: C = eta(gd) / h_f (Pa s / m)."""
@@ -187,7 +203,7 @@ class Plate:
         return float(sum(lay.bending_stiffness for lay in self.layers))
 
     def interface_c(self) -> np.ndarray:
-        """C of every interface for fixed (non-STF) interfaces; NaN where STF."""
-        return np.array(
-            [np.nan if i.kind == "stf" else i.fixed_c() for i in self.interfaces], dtype=float
-        )
+        """C of every interface for fixed (non-STF) interfaces; NaN where STF (complex
+        only if a viscous interface has a complex C)."""
+        c = np.array([np.nan if i.kind == "stf" else i.fixed_c() for i in self.interfaces])
+        return c if np.any(np.imag(c) != 0) else np.real(c).astype(float)

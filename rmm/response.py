@@ -25,11 +25,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rmm.complex_interface import solve_fields_complex
 from rmm.contour import ContourSpec, contour
+from rmm.film import energy_equivalent_viscosity
 from rmm.plate import Plate
 from rmm.system import DEFAULT_CHUNK, solve_fields
 
-EFFECTIVE_RATES = ("dissipation_weighted", "max", "rms")
+EFFECTIVE_RATES = ("energy_equivalent", "dissipation_weighted", "max", "rms")
 
 
 @dataclass(frozen=True)
@@ -72,16 +74,24 @@ class Load:
 
 @dataclass(frozen=True)
 class StfOptions:
-    """Equivalent-linear iteration: C_{n+1} = exp((1-r) log C_n + r log(eta(gd_eff)/h_f)).
+    """Equivalent-linear iteration on the film viscosity:
+    eta_{n+1} = exp((1-r) log eta_n + r log eta_target), C = eta/h_f (or the inertial film
+    impedance, rmm.film.couette_impedance, when the film has a density).
 
-    Stops when |eta(gd_eff)/h_f / C - 1| < tolerance; r is halved when the residual grows.
+    eta_target: ``energy_equivalent`` (default) the dissipation-weighted mean of eta(gd) over
+    the cycle and the interface, <eta(gd) gd^2> / <gd^2> (rmm.film); otherwise eta at the
+    statistic ``effective_rate`` of the rate amplitude (the former model). Stops when
+    |eta_target / eta - 1| < tolerance; r is halved when the residual grows.
+    ``threshold_strain``: below this strain amplitude |Delta u_x| / h_f the film keeps its
+    low-rate viscosity (None: off).
     """
 
-    effective_rate: str = "dissipation_weighted"
+    effective_rate: str = "energy_equivalent"
     relaxation: float = 1.0
     tolerance: float = 1e-4
     max_iterations: int = 40
     initial_rate_1_per_s: float = 1e-3
+    threshold_strain: float | None = None
 
     def __post_init__(self) -> None:
         if self.effective_rate not in EFFECTIVE_RATES:
@@ -92,6 +102,8 @@ class StfOptions:
             raise ValueError("tolerance must be > 0")
         if self.max_iterations < 1:
             raise ValueError("max_iterations must be >= 1")
+        if self.threshold_strain is not None and not self.threshold_strain > 0:
+            raise ValueError("threshold_strain must be > 0 or None")
 
 
 @dataclass(frozen=True)
@@ -108,13 +120,14 @@ class Numerics:
 def effective_rate(x: np.ndarray, rate: np.ndarray, statistic: str) -> np.ndarray:
     """Effective shear rate of rate profiles rate(..., x) on 0 <= x <= X (even in x).
 
-    - ``dissipation_weighted``: int gd^3 dx / int gd^2 dx (the rate weighted by the local
-      dissipation density C gd^2 h_f^2, C uniform), the default;
+    - ``dissipation_weighted`` (also reported for ``energy_equivalent``): int gd^3 dx /
+      int gd^2 dx (the rate weighted by the local dissipation density C gd^2 h_f^2);
     - ``max``: max over x;
     - ``rms``: sqrt(int gd^2 dx / X).
     """
     if statistic == "max":
         return rate.max(axis=-1)
+    statistic = "dissipation_weighted" if statistic == "energy_equivalent" else statistic
     g2 = np.trapezoid(rate**2, x, axis=-1)
     if statistic == "rms":
         return np.sqrt(g2 / (x[-1] - x[0]))
@@ -132,7 +145,7 @@ class HarmonicResult:
     input_power: np.ndarray  # W/m
     slip: np.ndarray  # (F, N-1, X) complex Delta u_x(x), m
     x: np.ndarray
-    c_eq: np.ndarray  # (N-1, F)
+    c_eq: np.ndarray  # (N-1, F), complex for inertial films
     dissipated_power: np.ndarray  # (N-1, F) W/m inside |x| <= X
 
 
@@ -149,14 +162,17 @@ def harmonic_solve(
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     om = 2 * np.pi * f if omega is None else np.atleast_1d(np.asarray(omega))
     n_if = plate.n_layers - 1
-    c_eq = np.asarray(c_eq, dtype=float).reshape(n_if, f.size)
+    c_eq = np.asarray(c_eq).reshape(n_if, f.size)
+    complex_c = np.iscomplexobj(c_eq) and bool(np.any(c_eq.imag != 0))
+    c_eq = c_eq if complex_c else c_eq.real.astype(float)
     x = numerics.x_grid()
     k, wk = contour(plate, om, numerics.contour, x_max=x[-1])
     nf, nk = k.shape
     pk = load.spectrum(k)
     c_flat = np.repeat(c_eq, nk, axis=1)
     om_flat = np.repeat(om, nk)
-    w_bot, w_top = solve_fields(
+    solver = solve_fields_complex if complex_c else solve_fields  # inertial films: complex C
+    w_bot, w_top = solver(
         plate, om_flat, k.ravel(), c_flat, pk.ravel(), face=load.face, chunk=numerics.chunk
     )
     n = plate.n_layers
@@ -183,9 +199,10 @@ def harmonic_solve(
         slip[i] = (1j / np.pi) * np.einsum("kj,kx->jx", wk[i][:, None] * slip_k[i], sinkx)
     diss = np.zeros((n_if, nf))
     s2 = 2.0 * np.trapezoid(np.abs(slip) ** 2, x, axis=-1).T  # (N-1, F)
-    finite = np.isfinite(c_eq) & (c_eq > 0)
+    c_re = np.real(c_eq)  # the film power is (1/2) Re(C) |Delta v|^2
+    finite = np.isfinite(c_re) & (c_re > 0)
     aw2 = np.abs(om) ** 2
-    diss[finite] = (0.5 * c_eq * aw2[None, :] * s2)[finite]
+    diss[finite] = (0.5 * c_re * aw2[None, :] * s2)[finite]
     return HarmonicResult(
         frequency_hz=f,
         uz_top=uz_top,
@@ -198,9 +215,19 @@ def harmonic_solve(
     )
 
 
+def window_tag(half_width_m: float) -> str:
+    """Column-name tag of the observation window |x| <= X, e.g. ``x0p5m`` for X = 0.5 m."""
+    return "x" + f"{half_width_m:g}".replace(".", "p").replace("-", "m").replace("+", "") + "m"
+
+
 @dataclass
 class FrequencyResponse:
-    """Frequency sweep with (possibly iterated) interface C; see module docstring."""
+    """Frequency sweep with (possibly iterated) interface C; see module docstring.
+
+    c_eq is complex where a film has inertia (Re C dissipates); eta_eq the films' equivalent
+    viscosity; strain_eff / max_strain the strain amplitudes |Delta u_x| / h_f at the
+    effective and the peak rate. The dissipated power and fraction are those of the window
+    |x| <= observation_half_width_m (a property of the window, not of the plate)."""
 
     frequency_hz: np.ndarray
     uz_top: np.ndarray
@@ -212,6 +239,18 @@ class FrequencyResponse:
     iterations: np.ndarray  # (F,) int
     interface_kinds: tuple[str, ...]
     max_rate: np.ndarray  # (N-1, F) peak slip rate over x, 1/s
+    observation_half_width_m: float = float("nan")
+    eta_eq: np.ndarray | None = None  # (N-1, F) Pa s (STF films only, NaN otherwise)
+
+    @property
+    def strain_eff(self) -> np.ndarray:
+        """Strain amplitude at the effective rate, gd_eff / w (N-1, F)."""
+        return self.effective_rate / (2 * np.pi * self.frequency_hz)
+
+    @property
+    def max_strain(self) -> np.ndarray:
+        """Peak strain amplitude over the window, max_x |Delta u_x| / h_f (N-1, F)."""
+        return self.max_rate / (2 * np.pi * self.frequency_hz)
 
     @property
     def response_per_power(self) -> np.ndarray:
@@ -222,19 +261,29 @@ class FrequencyResponse:
         return self.dissipated_power.sum(axis=0) / self.input_power
 
     def table(self) -> dict[str, np.ndarray]:
-        """Columns of the response CSV (see rmm.cli)."""
+        """Columns of the response CSV (see rmm.cli); windowed columns carry window_tag(X).
+
+        c_eq_i_pa_s_per_m is Re C (c_eq_imag_i_pa_s_per_m follows where a film has inertia)."""
+        tag = window_tag(self.observation_half_width_m)
         cols: dict[str, np.ndarray] = {
             "frequency_hz": self.frequency_hz,
             "uz_top_abs_m": np.abs(self.uz_top),
             "input_power_w_per_m": self.input_power,
             "response_per_power_m_per_w": self.response_per_power,
-            "dissipated_fraction": self.dissipated_fraction,
+            f"dissipated_fraction_{tag}": self.dissipated_fraction,
         }
+        inertial = np.iscomplexobj(self.c_eq) and bool(np.any(np.imag(self.c_eq) != 0))
+        eta = self.eta_eq if self.eta_eq is not None else np.full(self.c_eq.shape, np.nan)
         for i in range(self.c_eq.shape[0]):
-            cols[f"c_eq_{i + 1}_pa_s_per_m"] = self.c_eq[i]
+            cols[f"c_eq_{i + 1}_pa_s_per_m"] = np.real(self.c_eq[i])
             cols[f"shear_rate_eff_{i + 1}_1_per_s"] = self.effective_rate[i]
+            if inertial:
+                cols[f"c_eq_imag_{i + 1}_pa_s_per_m"] = np.imag(self.c_eq[i])
+            cols[f"eta_eq_{i + 1}_pa_s"] = eta[i]
+            cols[f"strain_amp_eff_{i + 1}"] = self.strain_eff[i]
+            cols[f"strain_amp_max_{i + 1}"] = self.max_strain[i]
         for i in range(self.c_eq.shape[0]):
-            cols[f"dissipated_power_{i + 1}_w_per_m"] = self.dissipated_power[i]
+            cols[f"dissipated_power_{i + 1}_{tag}_w_per_m"] = self.dissipated_power[i]
         cols["converged"] = self.converged
         cols["iterations"] = self.iterations
         return cols
@@ -258,14 +307,15 @@ def frequency_response(
 ) -> FrequencyResponse:
     """Frequency sweep; STF interfaces by the equivalent-linear iteration (per frequency).
 
-    Start: C = eta(initial_rate)/h_f; each step solves the plate with the current C,
-    synthesises the slip rate, takes gd_eff (``stf.effective_rate``) and moves log C a
-    fraction r towards log(eta(gd_eff)/h_f) (r starts at ``relaxation`` and is halved
-    whenever the log-C residual of that frequency grows, i.e. when the map oscillates;
-    an STF film is far from the bonded limit, where gd_eff hardly depends on C, so r = 1
-    converges in a few steps); a frequency has converged when
-    |C_target/C - 1| < tolerance on every STF interface (then its last solve, made with C,
-    is kept). After max_iterations the last solve is kept and converged = False.
+    Start: eta = eta(initial_rate); each step solves the plate with the current C (eta/h_f,
+    or the inertial impedance of a film with a density), synthesises the slip rate, takes
+    the target viscosity (``StfOptions``) and moves log eta a fraction r towards it (r
+    starts at ``relaxation`` and is halved whenever the log residual of that frequency
+    grows, i.e. when the map oscillates; an STF film is far from the bonded limit, where
+    the slip hardly depends on C, so r = 1 converges in a few steps); a frequency has
+    converged when |eta_target/eta - 1| < tolerance on every STF interface (then its last
+    solve, made with that eta, is kept). After max_iterations the last solve is kept and
+    converged = False.
     """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.min() < 20.0:
@@ -284,10 +334,13 @@ def frequency_response(
         )
     n_if = plate.n_layers - 1
     stf_idx = [i for i, itf in enumerate(plate.interfaces) if itf.kind == "stf"]
-    c = np.empty((n_if, f.size))
+    om_all = 2 * np.pi * f
+    eta = np.full((n_if, f.size), np.nan)
+    c = np.empty((n_if, f.size), dtype=complex)
     for i, itf in enumerate(plate.interfaces):
         if itf.kind == "stf":
-            c[i] = itf.c_from_rate(np.full(f.size, stf.initial_rate_1_per_s))
+            eta[i] = itf.law(np.full(f.size, stf.initial_rate_1_per_s))
+            c[i] = itf.c_from_viscosity(eta[i], om_all)
         else:
             c[i] = itf.fixed_c()
     uz = np.empty(f.size, dtype=complex)
@@ -296,6 +349,7 @@ def frequency_response(
     eff = np.full((n_if, f.size), np.nan)
     peak = np.full((n_if, f.size), np.nan)
     c_out = c.copy()
+    eta_out = eta.copy()
     converged = np.zeros(f.size, dtype=bool)
     iterations = np.zeros(f.size, dtype=int)
     active = np.arange(f.size)
@@ -311,26 +365,27 @@ def frequency_response(
         eff[:, active] = e
         peak[:, active] = pk
         c_out[:, active] = c[:, active]
+        eta_out[:, active] = eta[:, active]
         iterations[active] = it
         if not stf_idx:
             converged[:] = True
             break
         done = np.ones(active.size, dtype=bool)
         resid = np.zeros(active.size)
-        targets = {}
+        targets = {i: _target_viscosity(plate, i, res, e[i], stf) for i in stf_idx}
         for i in stf_idx:
-            targets[i] = plate.interfaces[i].c_from_rate(e[i])
-            step = np.log(targets[i] / c[i, active])
-            done &= np.abs(targets[i] / c[i, active] - 1.0) < stf.tolerance
+            step = np.log(targets[i] / eta[i, active])
+            done &= np.abs(targets[i] / eta[i, active] - 1.0) < stf.tolerance
             resid = np.maximum(resid, np.abs(step))
-        # adaptive relaxation: halve r where the log-C residual grew (oscillation)
+        # adaptive relaxation: halve r where the log-eta residual grew (oscillation)
         r = relax[active]
         r = np.where(resid > prev_resid[active], 0.5 * r, r)
         relax[active] = r
         prev_resid[active] = resid
         for i in stf_idx:
-            cur = c[i, active]
-            c[i, active] = np.exp((1 - r) * np.log(cur) + r * np.log(targets[i]))
+            cur = eta[i, active]
+            eta[i, active] = np.exp((1 - r) * np.log(cur) + r * np.log(targets[i]))
+            c[i, active] = plate.interfaces[i].c_from_viscosity(eta[i, active], om_all[active])
         converged[active[done]] = True
         active = active[~done]
         if active.size == 0:
@@ -339,6 +394,8 @@ def frequency_response(
         if itf.kind != "stf":  # a rate needs a film thickness
             eff[i] = np.nan
             peak[i] = np.nan
+    if not np.any(c_out.imag != 0):
+        c_out = c_out.real
     return FrequencyResponse(
         frequency_hz=f,
         uz_top=uz,
@@ -350,4 +407,26 @@ def frequency_response(
         iterations=iterations,
         interface_kinds=tuple(itf.kind for itf in plate.interfaces),
         max_rate=peak,
+        observation_half_width_m=float(numerics.observation_half_width_m),
+        eta_eq=eta_out,
     )
+
+
+def _target_viscosity(
+    plate: Plate, i: int, res: HarmonicResult, rate_eff: np.ndarray, stf: StfOptions
+) -> np.ndarray:
+    """Film viscosity the current slip field asks for (per frequency of ``res``).
+
+    ``energy_equivalent``: <eta(gd) gd^2> / <gd^2> over the cycle and 0 <= x <= X
+    (rmm.film.energy_equivalent_viscosity); otherwise eta(gd_eff). Below the threshold
+    strain (local, resp. at gd_eff) the low-rate viscosity eta(initial_rate) is used."""
+    itf = plate.interfaces[i]
+    om = 2 * np.pi * res.frequency_hz
+    eta_low = float(np.asarray(itf.law(np.array([stf.initial_rate_1_per_s])))[0])
+    if stf.effective_rate == "energy_equivalent":
+        rate = om[:, None] * np.abs(res.slip[:, i, :]) / itf.film_thickness_m  # (F, X)
+        return energy_equivalent_viscosity(itf.law, res.x, rate, om, eta_low, stf.threshold_strain)
+    eta = np.asarray(itf.law(rate_eff), dtype=float)
+    if stf.threshold_strain is not None:
+        eta = np.where(rate_eff / om < stf.threshold_strain, eta_low, eta)
+    return eta

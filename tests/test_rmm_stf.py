@@ -37,9 +37,8 @@ def test_stf_iteration_finds_the_known_fixed_point():
     assert 1.0 < g_star < 1e5
     for n_exp in (0.5, 1.5):  # shear-thickening power laws through (g*, h C*)
         law = lambda g, n=n_exp: HF * c_star * (np.abs(g) / g_star) ** n  # noqa: E731
-        out = frequency_response(
-            _one_film(law), f0, load, FAST, StfOptions(tolerance=1e-7, max_iterations=60)
-        )
+        opts = StfOptions("dissipation_weighted", tolerance=1e-7, max_iterations=60)
+        out = frequency_response(_one_film(law), f0, load, FAST, opts)
         assert out.converged[0]
         assert out.c_eq[1, 0] == pytest.approx(c_star, rel=1e-5)
         assert out.effective_rate[1, 0] == pytest.approx(g_star, rel=1e-5)
@@ -70,7 +69,8 @@ def test_thickening_raises_c_and_cap_reports_nonconvergence():
     unit = frequency_response(plate, f, Load(), FAST)
     assert np.all(unit.effective_rate < 1e-2)  # 1 N/m: slip rates ~1e-4 1/s
     assert unit.c_eq[0, 0] == pytest.approx(law(1e-3) / HF, rel=1e-6)
-    thick = frequency_response(plate, f, Load(amplitude_n_per_m=1.0e6), FAST)
+    old = StfOptions("dissipation_weighted")
+    thick = frequency_response(plate, f, Load(amplitude_n_per_m=1.0e6), FAST, old)
     assert thick.converged[0]
     assert np.all(thick.effective_rate > 100.0)
     assert np.all(thick.c_eq > 1.3 * unit.c_eq)  # the film thickened
