@@ -53,6 +53,8 @@ def node_matrix(plate: Plate, omega: np.ndarray, k: np.ndarray, c: np.ndarray) -
     c = np.asarray(c, dtype=complex)
     if c.ndim == 1:
         c = c[:, None] * np.ones(shape)
+    if not np.any(c.imag != 0):
+        return assemble(plate, omega, k, c.real)
     bonded = np.isinf(c.real)
     c_abs = np.where(bonded, 0.0, np.abs(c))
     # reference real C where the row weights are O(1) (g = |w| C / (mu/h) ~ 1)
