@@ -39,8 +39,8 @@ def test_couette_impedance_limits_and_finite_difference():
     assert z[0] == pytest.approx(series, rel=1e-9)
     # q h >> 1: sqrt(-i w rho eta) = (1 - i) sqrt(w rho eta / 2), a Stokes layer
     assert z[2] == pytest.approx((1 - 1j) * np.sqrt(om[2] * RHO * ETA / 2), rel=1e-9)
-    # 20 kHz: delta = 0.23 mm < h: |Z| ~ 1.9e4 Pa s/m, ten times eta/h
-    assert penetration_depth(om[1], RHO, ETA) == pytest.approx(2.3e-4, rel=0.01)
+    # 20 kHz: delta = 0.15 mm < h: |Z| ~ 1.9e4 Pa s/m, ten times eta/h
+    assert penetration_depth(om[1], RHO, ETA) == pytest.approx(1.457e-4, rel=1e-3)
     assert abs(z[1]) == pytest.approx(1.94e4, rel=0.01)
     for w in (2 * np.pi * 300.0, 2 * np.pi * 20.0e3):
         assert couette_impedance(np.array([w]), H, RHO, ETA)[0] == pytest.approx(
