@@ -11,14 +11,18 @@ found by comparing assemblies (no layout is assumed).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from rmm.plate import Plate
 from rmm.system import assemble, equilibrate, fields_from_amplitudes, layer_waves, load_vector
 
 
-def _slip_rows(plate: Plate) -> list[int]:
-    """Row index of the slip law of each interface (probe assemblies at one (w, k))."""
+@functools.lru_cache(maxsize=64)
+def _slip_rows(plate: Plate) -> tuple[int, ...]:
+    """Row index of the slip law of each interface (probe assemblies at one (w, k)); the
+    layout depends on the layer count only, cached per plate (laws do not enter the hash)."""
     n_if = plate.n_layers - 1
     om = np.array([2 * np.pi * 1000.0])
     k = np.array([3.0 + 0.1j])
@@ -31,7 +35,7 @@ def _slip_rows(plate: Plate) -> list[int]:
         if diff.size != 1:
             raise RuntimeError(f"interface {i}: {diff.size} rows depend on C (expected 1)")
         rows.append(int(diff[0]))
-    return rows
+    return tuple(rows)
 
 
 def _waves(plate: Plate, omega: np.ndarray, k: np.ndarray) -> list:

@@ -64,11 +64,12 @@ DEFAULTS: dict[str, Any] = {
         "chunk_systems": 4096,
     },
     "stf_iteration": {
-        "effective_rate": "dissipation_weighted",
+        "effective_rate": "energy_equivalent",
         "relaxation": 1.0,
         "tolerance": 1.0e-4,
         "max_iterations": 40,
         "initial_rate_1_per_s": 1.0e-3,
+        "threshold_strain": None,
     },
     "blast": {
         "peak_pressure_pa": 1.0e7,
@@ -84,8 +85,21 @@ DEFAULTS: dict[str, Any] = {
         "thickening_rate_factor": 3.0,
         "comparison_law": STUDY_QUADRATIC_LAW,
         "dispersion": {"frequencies_hz": {"start": 200.0, "stop": 20000.0, "count": 25}},
+        "design_map": {
+            "materials": ["steel", "polyurea"],
+            "film_thickness_m": [1.0e-6, 3.0e-5, 1.0e-3],
+            "frequencies_hz": [1000.0],
+            "load_amplitude_n_per_m": 1.0e6,
+            "c_sweep_count": 9,
+            "blast_time_samples": 32,
+            "blast_window_s": 0.01,
+            "contour_nodes": 128,
+            "max_iterations": 12,
+        },
+        "uncertainty": {"samples": 2, "seed": 20261217, "cases": ["stf_thick"]},
     },
 }
+DESIGN_MAP_MATERIALS = ("steel", "aluminium", "pmma", "polyurea")
 
 _LAYER_KEYS = {
     "thickness_m": ("pos",),
@@ -104,7 +118,7 @@ _NUMERICS = {
     "chunk_systems": ("int", 1, 10000000),
 }
 _STF = {
-    "effective_rate": ("enum", "dissipation_weighted", "max", "rms"),
+    "effective_rate": ("enum", "energy_equivalent", "dissipation_weighted", "max", "rms"),
     "relaxation": ("lclosed", 0.0, 1.0),
     "tolerance": ("open", 0.0, 1.0),
     "max_iterations": ("int", 1, 10000),
@@ -204,7 +218,7 @@ def _interface(path: str, d: Any) -> dict:
         "bonded": {"type"},
         "slip": {"type"},
         "viscous": {"type", "c_eq_pa_s_per_m"},
-        "stf": {"type", "film_thickness_m", "law"},
+        "stf": {"type", "film_thickness_m", "law", "film_density_kg_m3"},
     }
     if kind not in allowed:
         _fail(f"{path}.type", kind, "must be one of 'bonded', 'slip', 'viscous', 'stf'")
@@ -229,7 +243,26 @@ def _interface(path: str, d: Any) -> dict:
             f"{path}.film_thickness_m", d["film_thickness_m"], ("pos",)
         )
         out["law"] = _law(f"{path}.law", d["law"])
+        rho = d.get("film_density_kg_m3")
+        if rho is not None and rho != "suspension":
+            rho = _number(f"{path}.film_density_kg_m3", rho, ("pos",))
+        out["film_density_kg_m3"] = rho
     return out
+
+
+def _film_density(path: str, rho: Any, suspension: Mapping[str, Any] | None) -> float | None:
+    """``suspension``: phi rho_p + (1 - phi) rho_f of the config's suspension section."""
+    if rho != "suspension":
+        return rho
+    if suspension is None:
+        _fail(path, rho, "'suspension' needs the config's suspension section; give a number")
+    from rmm.film import suspension_density
+
+    return suspension_density(
+        float(suspension["solid_fraction"]),
+        float(suspension["particle_density_kg_m3"]),
+        float(suspension["fluid_density_kg_m3"]),
+    )
 
 
 def _frequencies(path: str, v: Any) -> list[float]:
@@ -268,11 +301,17 @@ TOP_KEYS = (
 )
 
 
-def validate_plate_config(section: Mapping[str, Any] | None, prefix: str = "rmm") -> dict:
+def validate_plate_config(
+    section: Mapping[str, Any] | None,
+    prefix: str = "rmm",
+    suspension: Mapping[str, Any] | None = None,
+) -> dict:
     """Check and normalise a plate section; raises ValueError naming the offending field.
 
     The result has ``layers`` expanded to N entries, ``interfaces`` to N-1 entries,
     ``frequencies_hz`` as a list, and every default filled. No file is opened.
+    ``suspension`` (the config's suspension section) resolves a film density given as
+    ``suspension``.
     """
     section = {} if section is None else section
     if not isinstance(section, Mapping):
@@ -309,6 +348,11 @@ def validate_plate_config(section: Mapping[str, Any] | None, prefix: str = "rmm"
     if not isinstance(ifs, (list, tuple)) or (n > 1 and not ifs):
         _fail(f"{prefix}.interfaces", ifs, "must be a list with one entry or one per interface")
     ifs_checked = [_interface(f"{prefix}.interfaces[{i}]", d) for i, d in enumerate(ifs)]
+    for i, d in enumerate(ifs_checked):
+        if d["type"] == "stf":
+            d["film_density_kg_m3"] = _film_density(
+                f"{prefix}.interfaces[{i}].film_density_kg_m3", d["film_density_kg_m3"], suspension
+            )
     if n == 1:
         ifs_checked = []
     elif len(ifs_checked) == 1:
@@ -346,8 +390,11 @@ def validate_plate_config(section: Mapping[str, Any] | None, prefix: str = "rmm"
         section.get("observation_half_width_m", DEFAULTS["observation_half_width_m"]),
         ("pos",),
     )
-    for key, rules in (("numerics", _NUMERICS), ("stf_iteration", _STF), ("blast", _BLAST)):
+    for key, rules in (("numerics", _NUMERICS), ("blast", _BLAST)):
         out[key] = _mapping(f"{prefix}.{key}", section.get(key, {}), rules, DEFAULTS[key])
+    out["stf_iteration"] = _stf_iteration(
+        f"{prefix}.stf_iteration", section.get("stf_iteration", {})
+    )
     wf = section.get("workflow", {})
     if not isinstance(wf, Mapping):
         _fail(f"{prefix}.workflow", wf, "must be a mapping")
@@ -356,6 +403,8 @@ def validate_plate_config(section: Mapping[str, Any] | None, prefix: str = "rmm"
         "thickening_rate_factor",
         "comparison_law",
         "dispersion",
+        "design_map",
+        "uncertainty",
     )
     unknown = sorted(set(wf) - set(wkeys))
     if unknown:
@@ -392,7 +441,99 @@ def validate_plate_config(section: Mapping[str, Any] | None, prefix: str = "rmm"
             disp.get("frequencies_hz", wd["dispersion"]["frequencies_hz"]),
         )
     }
+    out["workflow"]["design_map"] = _design_map(
+        f"{prefix}.workflow.design_map", wf.get("design_map", {})
+    )
+    out["workflow"]["uncertainty"] = _uncertainty(
+        f"{prefix}.workflow.uncertainty", wf.get("uncertainty", {})
+    )
     return out
+
+
+def _stf_iteration(path: str, d: Any) -> dict:
+    """The stf_iteration mapping; threshold_strain may be null (off)."""
+    if not isinstance(d, Mapping):
+        _fail(path, d, "must be a mapping")
+    rest = {k: v for k, v in d.items() if k != "threshold_strain"}
+    out = _mapping(path, rest, _STF, DEFAULTS["stf_iteration"])
+    thr = d.get("threshold_strain")
+    out["threshold_strain"] = (
+        None if thr is None else _number(f"{path}.threshold_strain", thr, ("pos",))
+    )
+    return out
+
+
+def _positive_list(path: str, v: Any) -> list[float]:
+    if not isinstance(v, (list, tuple)) or not v:
+        _fail(path, v, "must be a non-empty list of numbers > 0")
+    return [float(_number(f"{path}[{i}]", x, ("pos",))) for i, x in enumerate(v)]
+
+
+def _design_map(path: str, d: Any) -> dict:
+    """Grid of the design-map stage (materials from DESIGN_MAP_MATERIALS)."""
+    dd = DEFAULTS["workflow"]["design_map"]
+    if not isinstance(d, Mapping):
+        _fail(path, d, "must be a mapping")
+    unknown = sorted(set(d) - set(dd))
+    if unknown:
+        raise ValueError(
+            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; allowed: {', '.join(dd)}"
+        )
+    mats = d.get("materials", dd["materials"])
+    if not isinstance(mats, (list, tuple)) or not mats:
+        _fail(f"{path}.materials", mats, "must be a non-empty list")
+    for i, m in enumerate(mats):
+        if m not in DESIGN_MAP_MATERIALS:
+            _fail(f"{path}.materials[{i}]", m, "must be one of " + ", ".join(DESIGN_MAP_MATERIALS))
+    out: dict[str, Any] = {"materials": list(mats)}
+    for key in ("film_thickness_m", "frequencies_hz"):
+        out[key] = _positive_list(f"{path}.{key}", d.get(key, dd[key]))
+    out["load_amplitude_n_per_m"] = float(
+        _number(
+            f"{path}.load_amplitude_n_per_m",
+            d.get("load_amplitude_n_per_m", dd["load_amplitude_n_per_m"]),
+            ("pos",),
+        )
+    )
+    out["c_sweep_count"] = _number(
+        f"{path}.c_sweep_count", d.get("c_sweep_count", dd["c_sweep_count"]), ("int", 3, 1000)
+    )
+    out["blast_time_samples"] = _number(
+        f"{path}.blast_time_samples",
+        d.get("blast_time_samples", dd["blast_time_samples"]),
+        ("even", 16, 1 << 16),
+    )
+    out["blast_window_s"] = float(
+        _number(f"{path}.blast_window_s", d.get("blast_window_s", dd["blast_window_s"]), ("pos",))
+    )
+    out["contour_nodes"] = _number(
+        f"{path}.contour_nodes", d.get("contour_nodes", dd["contour_nodes"]), ("int", 8, 100000)
+    )
+    out["max_iterations"] = _number(
+        f"{path}.max_iterations", d.get("max_iterations", dd["max_iterations"]), ("int", 1, 10000)
+    )
+    return out
+
+
+def _uncertainty(path: str, d: Any) -> dict:
+    """Sampling of the law's parameter covariance (samples 0 = off)."""
+    du = DEFAULTS["workflow"]["uncertainty"]
+    if not isinstance(d, Mapping):
+        _fail(path, d, "must be a mapping")
+    unknown = sorted(set(d) - set(du))
+    if unknown:
+        raise ValueError(
+            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; allowed: {', '.join(du)}"
+        )
+    cases = d.get("cases", du["cases"])
+    allowed = ("stf_unit", "stf_thick")
+    if not isinstance(cases, (list, tuple)) or any(c not in allowed for c in cases):
+        _fail(f"{path}.cases", cases, "must be a list of " + ", ".join(allowed))
+    return {
+        "samples": _number(f"{path}.samples", d.get("samples", du["samples"]), ("int", 0, 10000)),
+        "seed": _number(f"{path}.seed", d.get("seed", du["seed"]), ("int", 0, 2**63 - 1)),
+        "cases": list(cases),
+    }
 
 
 def law_files(cfg: Mapping[str, Any]) -> list[str]:
@@ -451,8 +592,20 @@ def build_model(cfg: Mapping[str, Any], base_dir: str | Path = ".", laws: Mappin
                     cache[key] = load_law(d["law"], f"rmm.interfaces[{i}].law", base_dir)
                 law = cache[key]
                 name = d["law"] if isinstance(d["law"], str) else d["law"]["model"]
+            rho = d.get("film_density_kg_m3")
+            if rho == "suspension":
+                raise ValueError(
+                    f"rmm.interfaces[{i}].film_density_kg_m3 = 'suspension' needs the config's "
+                    "suspension section; give a number in kg/m^3"
+                )
             interfaces.append(
-                Interface("stf", film_thickness_m=d["film_thickness_m"], law=law, law_name=name)
+                Interface(
+                    "stf",
+                    film_thickness_m=d["film_thickness_m"],
+                    law=law,
+                    law_name=name,
+                    film_density_kg_m3=rho,
+                )
             )
         elif kind == "viscous":
             interfaces.append(Interface("viscous", c_eq_pa_s_per_m=d["c_eq_pa_s_per_m"]))

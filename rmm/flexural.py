@@ -28,8 +28,9 @@ from rmm.system import smallest_singular_value
 
 #: relative frequency step of the group-velocity difference
 _DW = 1.0e-4
-#: C ratio per continuation step, and the largest relative distance from the predicted root
-_STEP = 1.25
+#: C ratio per continuation step (coarse pass, then finer for lost entries), and the
+#: largest relative distance from the predicted root
+_STEPS = (1.6, 1.2)
 _JUMP = 0.1
 
 
@@ -164,20 +165,32 @@ def _track(
     plate: Plate, omega: np.ndarray, c: np.ndarray, c_ref: np.ndarray, kind: str
 ) -> tuple[np.ndarray, np.ndarray]:
     """Roots at C (N-1, F) continued from the ``kind`` limit: C -> s C with s from
-    1e-3 C_opt / c_ref (slip) or 1e3 C_opt / c_ref (bonded) to 1, factor <= _STEP per step,
-    linear predictor in log s; a branch that jumps (Muller fails or lands further than
-    _JUMP |k| from the prediction) is marked lost."""
+    1e-3 C_opt / c_ref (slip) or 1e3 C_opt / c_ref (bonded) to 1, linear predictor in log s;
+    a coarse pass (factor _STEPS[0] per step) and, for the entries it lost, finer ones."""
     s0 = (1e-3 if kind == "slip" else 1e3) * impedance_optimum(plate) / c_ref
     s0 = np.minimum(s0, 1.0) if kind == "slip" else np.maximum(s0, 1.0)
-    k = limit_roots(plate, omega, kind).astype(complex)
-    n = max(2, int(np.ceil(np.max(np.abs(np.log(s0))) / np.log(_STEP))) + 1)
+    k_start = limit_roots(plate, omega, kind).astype(complex)
+    k = k_start.copy()
+    ok = np.zeros(omega.size, dtype=bool)
+    for step in _STEPS:
+        todo = np.nonzero(~ok)[0]
+        if todo.size == 0:
+            break
+        kk, oo = _march(plate, omega[todo], c[:, todo], s0[todo], k_start[todo], step)
+        k[todo], ok[todo] = kk, oo
+    return k, ok
+
+
+def _march(plate, omega, c, s0, k, step: float) -> tuple[np.ndarray, np.ndarray]:
+    """One continuation pass; a root that fails or lands further than _JUMP |k| from its
+    prediction has jumped to another branch and is marked lost."""
+    n = max(2, int(np.ceil(np.max(np.abs(np.log(s0))) / np.log(step))) + 1)
     k_prev = None
     ok = np.ones(omega.size, dtype=bool)
     for u in np.linspace(0.0, 1.0, n):
         s = s0 ** (1.0 - u)
         guess = k if k_prev is None else 2 * k - k_prev
         k_new, conv = muller_root(_det_batch(plate, omega, _scaled_c(c, s), guess), guess)
-        # a root that lands far from the prediction has jumped to another branch: drop it
         ok &= conv & (np.abs(k_new - guess) < _JUMP * np.abs(guess))
         k_prev, k = k, np.where(ok, k_new, k)
     return k, ok

@@ -120,14 +120,95 @@ def thickening_amplitude(cfg: Mapping[str, Any]) -> dict[str, Any]:
     }
 
 
-def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
+def flexural_columns(plate, frequency_hz: np.ndarray, c_eq: np.ndarray) -> dict[str, np.ndarray]:
+    """Intrinsic columns from the complex flexural root at the sweep's C (rmm.flexural):
+    wavenumber, loss factor, amplitude decay length 1/Im k, and the distance ln2/(2 Im k)
+    and time ln2/(eta w) over which half of a flexural wave's energy is absorbed."""
+    from rmm.flexural import flexural_wave, limit_roots
+
+    f = np.asarray(frequency_hz, dtype=float)
+    om = 2 * np.pi * f
+    finite = np.isfinite(np.real(c_eq))
+    if not np.any(finite):  # bonded stack: a real root, no loss
+        k = limit_roots(plate, om, "bonded").astype(complex)
+        eta = np.zeros(f.size)
+        ok = np.ones(f.size, dtype=bool)
+    else:
+        fw = flexural_wave(plate, f, c_eq)
+        k, eta, ok = fw.wavenumber, fw.loss_factor, fw.converged
+    with np.errstate(divide="ignore"):
+        return {
+            "flexural_wavenumber_re_rad_per_m": k.real,
+            "flexural_wavenumber_im_rad_per_m": k.imag,
+            "flexural_loss_factor": eta,
+            "flexural_decay_length_m": 1.0 / k.imag,
+            "half_absorption_distance_m": np.log(2.0) / (2.0 * k.imag),
+            "half_absorption_time_s": np.log(2.0) / (eta * om),
+            "flexural_converged": ok,
+        }
+
+
+def _response_columns(m: dict) -> dict[str, np.ndarray]:
     from rmm.response import frequency_response
 
-    m = case_model(cfg, case)
     res = frequency_response(m["plate"], m["frequencies"], m["load"], m["numerics"], m["stf"])
     cols = res.table()
-    cols["load_amplitude_n_per_m"] = np.full(res.frequency_hz.size, m["load"].amplitude_n_per_m)
+    cols.update(flexural_columns(m["plate"], res.frequency_hz, res.c_eq))
     return cols
+
+
+def _sampled_models(cfg: Mapping[str, Any], case: str, m: dict) -> list[dict]:
+    """Models of ``case`` with every STF law replaced by draws from its covariance."""
+    from rmm.uncertainty import sample_laws
+
+    unc = cfg["workflow"]["uncertainty"]
+    stf = [i for i, itf in enumerate(m["plate"].interfaces) if itf.kind == "stf"]
+    draws = {
+        i: sample_laws(
+            m["plate"].interfaces[i].law, unc["samples"], unc["seed"], f"rmm.interfaces[{i}].law"
+        )
+        for i in stf
+    }
+    out = []
+    for s in range(unc["samples"]):
+        laws = {i: draws[i][s] for i in stf}
+        out.append({**m, "plate": _with_laws(m["plate"], laws)})
+    return out
+
+
+def _with_laws(plate, laws: Mapping[int, Any]):
+    from dataclasses import replace
+
+    from rmm.plate import Plate
+
+    itfs = [
+        replace(itf, law=laws[i]) if i in laws else itf for i, itf in enumerate(plate.interfaces)
+    ]
+    return Plate.from_lists(plate.layers, itfs)
+
+
+BAND_COLUMNS = ("response_per_power_m_per_w", "flexural_loss_factor")
+
+
+def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
+    """Response table of a case; STF cases listed in workflow.uncertainty.cases get the
+    5-95 % band over laws sampled from the fitted covariance (BAND_COLUMNS _lo/_hi)."""
+    from rmm.uncertainty import bands
+
+    m = case_model(cfg, case)
+    cols = _response_columns(m)
+    unc = cfg["workflow"]["uncertainty"]
+    if case in unc["cases"] and unc["samples"] > 0:
+        runs = [_response_columns(ms) for ms in _sampled_models(cfg, case, m)]
+        cols.update(bands(runs, BAND_COLUMNS))
+    cols["load_amplitude_n_per_m"] = np.full(len(cols["frequency_hz"]), m["load"].amplitude_n_per_m)
+    return cols
+
+
+def pulse_peak_frequency(spec) -> float:
+    """Frequency (Hz) where |P(w)| of the blast pulse peaks (scan 1 Hz - 100 kHz)."""
+    f = np.geomspace(1.0, 1.0e5, 4001)
+    return float(f[np.argmax(np.abs(spec.pressure_spectrum(2 * np.pi * f)))])
 
 
 def run_blast_case(cfg: Mapping[str, Any], case: str):
@@ -135,6 +216,44 @@ def run_blast_case(cfg: Mapping[str, Any], case: str):
 
     m = case_model(cfg, case, blast=True)
     return blast_response(m["plate"], m["blast"], m["numerics"], m["stf"])
+
+
+def blast_summary(cfg: Mapping[str, Any], case: str, res) -> dict[str, Any]:
+    """The blast's JSON summary with its window named, plus the intrinsic half-absorption
+    distance and time of the flexural wave at the pulse's peak frequency (the blast's C)."""
+    from rmm.response import window_tag
+
+    m = case_model(cfg, case, blast=True)
+    spec = m["blast"]
+    x = m["numerics"].observation_half_width_m
+    tag = f"{window_tag(x)}_t{f'{spec.window_s:g}'.replace('.', 'p')}s"
+    out = {"case": case, **res.summary()}
+    out["window_half_width_m"] = x
+    out["window_s"] = spec.window_s
+    out[f"absorbed_fraction_{tag}"] = out.pop("absorbed_fraction")
+    f_peak = pulse_peak_frequency(spec)
+    fl = flexural_columns(m["plate"], np.array([f_peak]), np.asarray(res.c_eq)[:, None])
+    out["pulse_peak_frequency_hz"] = f_peak
+    for key in ("flexural_loss_factor", "half_absorption_distance_m", "half_absorption_time_s"):
+        out[f"{key}_at_peak"] = float(fl[key][0])
+    return out
+
+
+def run_design_map(cfg: Mapping[str, Any]) -> tuple[dict[str, list], dict[str, list]]:
+    """design_map.csv and design_map_c_sweep.csv rows (rmm.design) for the configured STF law;
+    its covariance samples (workflow.uncertainty.samples) band the STF rows."""
+    from rmm.design import design_map
+    from rmm.uncertainty import sample_laws
+
+    stf_i = next(i for i, d in enumerate(cfg["interfaces"]) if d["type"] == "stf")
+    law = case_model(cfg, "stf_unit")["plate"].interfaces[stf_i].law
+    unc = cfg["workflow"]["uncertainty"]
+    samples = (
+        sample_laws(law, unc["samples"], unc["seed"], f"rmm.interfaces[{stf_i}].law")
+        if unc["samples"] > 0
+        else None
+    )
+    return design_map(cfg, law, samples)
 
 
 def dispersion_table(cfg: Mapping[str, Any]) -> dict[str, list]:

@@ -4,6 +4,8 @@
 #   rmm_blast:      results/rmm/blast_{case}.csv + blast_{case}.json  (bonded, stf, newtonian)
 #   rmm_dispersion: results/rmm/dispersion.csv   (determinant zeros vs Rayleigh-Lamb roots)
 #   rmm_summary:    results/rmm/summary.json     (numbers quoted in the README)
+#   rmm_design_map: results/rmm/design_map.csv + design_map_c_sweep.csv (loss factor and
+#                   blast absorption vs film thickness, layer material and fluid)
 # The STF films read the fitted law (results/fit/law.json, rule fit_viscosity) or whatever
 # law files config["rmm"]["interfaces"] names; the study's quadratic is the inline
 # comparison law config["rmm"]["workflow"]["comparison_law"].
@@ -12,7 +14,7 @@ from rmm.config import validate_plate_config as _rmm_validate
 from rmm.workflow import BLAST_CASES as _RMM_BLAST_CASES
 from rmm.workflow import RESPONSE_CASES as _RMM_RESPONSE_CASES
 
-_RMM = _rmm_validate(config["rmm"])
+_RMM = _rmm_validate(config["rmm"], suspension=config["suspension"])
 _RMM_LAWS = _rmm_law_files(_RMM)
 _RMM_CODE = sorted(str(p) for p in (ROOT / "rmm").glob("*.py"))
 _RMM_DIR = "results/rmm"
@@ -79,6 +81,26 @@ rule rmm_dispersion:
         "../scripts/rmm_dispersion.py"
 
 
+rule rmm_design_map:
+    input:
+        laws=_RMM_LAWS,
+        code=_RMM_CODE,
+    output:
+        table=f"{_RMM_DIR}/design_map.csv",
+        sweep=f"{_RMM_DIR}/design_map_c_sweep.csv",
+    params:
+        cfg=_RMM,
+    threads: 1
+    resources:
+        tasks=1,
+    log:
+        "logs/rmm/design_map.log",
+    benchmark:
+        "benchmarks/rmm/design_map.tsv"
+    script:
+        "../scripts/rmm_design_map.py"
+
+
 rule rmm_summary:
     input:
         responses=expand(f"{_RMM_DIR}/response_{{case}}.csv", case=_RMM_RESPONSE_CASES),
@@ -104,4 +126,5 @@ FINAL_TARGETS.extend(
     expand(f"{_RMM_DIR}/response_{{case}}.csv", case=_RMM_RESPONSE_CASES)
     + expand(f"{_RMM_DIR}/blast_{{case}}.{{ext}}", case=_RMM_BLAST_CASES, ext=["csv", "json"])
     + [f"{_RMM_DIR}/dispersion.csv", f"{_RMM_DIR}/summary.json"]
+    + [f"{_RMM_DIR}/design_map.csv", f"{_RMM_DIR}/design_map_c_sweep.csv"]
 )

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from rmm.cli import write_table
 from rmm.summary import json_safe
-from rmm.workflow import run_blast_case
+from rmm.workflow import blast_summary, run_blast_case
 from stf.lammps_run import fail_cleanly
 
 snakemake = globals()["snakemake"]
@@ -18,7 +18,7 @@ with fail_cleanly(snakemake.log[0]):
     logging.captureWarnings(True)
     t0 = time.perf_counter()
     res = run_blast_case(snakemake.params.cfg, snakemake.params.case)
-    summary = {"case": snakemake.params.case, **res.summary()}
+    summary = blast_summary(snakemake.params.cfg, snakemake.params.case, res)
     write_table(res.table(), Path(snakemake.output.table))
     tmp = Path(snakemake.output.summary + ".tmp")
     tmp.write_text(json.dumps(json_safe(summary), indent=2, allow_nan=False) + "\n")

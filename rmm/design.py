@@ -1,0 +1,203 @@
+"""Design map: plate loss factor and blast absorption against film thickness and layer material.
+
+Numerics: the configured ones with ``contour_nodes`` Gauss nodes on each contour segment and
+at most ``max_iterations`` equivalent-linear steps (a map point near the damping optimum
+may have several fixed points; it is then reported with converged = false).
+
+For each layer material (the configured stack geometry: layer thickness and count), film
+thickness h_f and fluid (``stf``: the configured STF law; ``newtonian``: a film of that
+law's low-rate viscosity eta(initial_rate)), the equivalent-linear iteration at the map's
+load gives the films' C at each map frequency; the flexural root gives the plate's loss
+factor and decay length at that C (intrinsic), and the blast gives the fraction of the
+pulse's work absorbed within |x| <= X and t <= T (windowed, named so). A sweep of a plain
+viscous C (``c_sweep``) gives the loss-factor curve of each material, its optimum, and the
+impedance estimate C_opt = E'h sqrt(m / D) / 2 (rmm.flexural.impedance_optimum).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from rmm.blast import BlastSpec, blast_response
+from rmm.flexural import flexural_wave, impedance_optimum
+from rmm.plate import Interface, Layer, Plate
+from rmm.response import Load, Numerics, StfOptions, frequency_response, window_tag
+
+#: (Young's modulus Pa, Poisson ratio, density kg/m^3); loss_factor 0 so that the map shows
+#: the films' dissipation alone.
+MATERIALS: dict[str, tuple[float, float, float]] = {
+    # structural steel (the study's plate)
+    "steel": (200.0e9, 0.30, 7850.0),
+    # aluminium 6061-T6: ASM Handbook vol. 2 (1990), E = 68.9 GPa, nu = 0.33, 2700 kg/m^3
+    "aluminium": (68.9e9, 0.33, 2700.0),
+    # PMMA: dynamic modulus ~3.3 GPa at kHz, nu = 0.37, 1190 kg/m^3 (Ashby & Jones,
+    # Engineering Materials 1, 4th ed. 2012, table of polymer properties)
+    "pmma": (3.3e9, 0.37, 1190.0),
+    # polyurea elastomer: shear modulus ~0.1 GPa at 1-10 kHz, nearly incompressible
+    # (Amirkhizi et al., Phil. Mag. 86, 5847 (2006); Roland et al., Polymer 48, 574 (2007));
+    # E = 0.25 GPa, nu = 0.48, 1070 kg/m^3
+    "polyurea": (0.25e9, 0.48, 1070.0),
+}
+FLUIDS = ("stf", "newtonian")
+
+
+def material_plate(
+    material: str, layer_thickness: float, count: int, interface: Interface
+) -> Plate:
+    e, nu, rho = MATERIALS[material]
+    return Plate.uniform(Layer(layer_thickness, e, nu, rho), count, interface)
+
+
+def _film(h: float, law: Callable, density: float | None, name: str) -> Interface:
+    return Interface("stf", film_thickness_m=h, law=law, law_name=name, film_density_kg_m3=density)
+
+
+def point(
+    plate: Plate,
+    frequency_hz: np.ndarray,
+    load: Load,
+    numerics: Numerics,
+    stf: StfOptions,
+    blast: BlastSpec,
+) -> dict[str, np.ndarray]:
+    """C, loss factor, decay length, windowed dissipated fraction (per frequency) and the
+    blast's absorbed fraction of one plate."""
+    fr = frequency_response(plate, frequency_hz, load, numerics, stf)
+    fw = flexural_wave(plate, frequency_hz, fr.c_eq)
+    bl = blast_response(plate, blast, numerics, stf)
+    c_mean = np.exp(np.mean(np.log(np.abs(fr.c_eq)), axis=0))
+    return {
+        "c_eq_pa_s_per_m": c_mean,
+        "loss_factor": fw.loss_factor,
+        "decay_length_m": fw.decay_length,
+        "flexural_converged": fw.converged,
+        "dissipated_fraction": fr.dissipated_fraction,
+        "blast_absorbed_fraction": np.full(frequency_hz.size, bl.absorbed_fraction),
+        "converged": fr.converged & bl.converged,
+    }
+
+
+def design_map(
+    cfg: Mapping[str, Any],
+    stf_law,
+    stf_samples: list | None = None,
+) -> tuple[dict[str, list], dict[str, list]]:
+    """Rows of design_map.csv and of design_map_c_sweep.csv from a validated rmm section.
+
+    ``stf_samples``: laws drawn from the STF law's covariance; their 5-95 % band is added to
+    the STF rows (``*_lo``, ``*_hi``)."""
+    from rmm.config import build_model
+    from rmm.uncertainty import bands
+
+    dm = cfg["workflow"]["design_map"]
+    base = build_model({**cfg, "interfaces": [{"type": "bonded"}] * len(cfg["interfaces"])})
+    stf_itf = next(d for d in cfg["interfaces"] if d["type"] == "stf")
+    density = stf_itf.get("film_density_kg_m3")
+    nodes = dm["contour_nodes"]
+    numerics: Numerics = replace(
+        base["numerics"],
+        contour=replace(base["numerics"].contour, dip_nodes=nodes, tail_nodes=nodes),
+    )
+    stf: StfOptions = replace(base["stf"], max_iterations=dm["max_iterations"])
+    blast = replace(
+        base["blast"], time_samples=dm["blast_time_samples"], window_s=dm["blast_window_s"]
+    )
+    f = np.asarray(dm["frequencies_hz"], dtype=float)
+    load = Load("line", dm["load_amplitude_n_per_m"], "bottom")
+    eta_low = float(np.asarray(stf_law(np.array([stf.initial_rate_1_per_s])))[0])
+    laws = {"stf": stf_law, "newtonian": lambda g: np.full(np.shape(g), eta_low, dtype=float)}
+    h_layer = cfg["layers"][0]["thickness_m"]
+    count = cfg["layer_count"]
+    tag = window_tag(numerics.observation_half_width_m)
+    records: list[dict] = []
+    for mat in dm["materials"]:
+        for h in dm["film_thickness_m"]:
+            for fluid in FLUIDS:
+                plate = material_plate(mat, h_layer, count, _film(h, laws[fluid], density, fluid))
+                res = point(plate, f, load, numerics, stf, blast)
+                if fluid == "stf" and stf_samples:
+                    runs = [
+                        point(
+                            material_plate(mat, h_layer, count, _film(h, law, density, "sample")),
+                            f,
+                            load,
+                            numerics,
+                            stf,
+                            blast,
+                        )
+                        for law in stf_samples
+                    ]
+                    res.update(
+                        bands(runs, ("c_eq_pa_s_per_m", "loss_factor", "blast_absorbed_fraction"))
+                    )
+                records += _records(mat, h, fluid, f, res, tag, numerics, blast)
+    return _columns(records), c_sweep(cfg, f)
+
+
+def _records(mat, h, fluid, f, res, tag, numerics, blast) -> list[dict]:
+    """One row per map frequency."""
+    fixed = {
+        "layer_material": mat,
+        "film_thickness_m": h,
+        "fluid": fluid,
+        "blast_window_half_width_m": numerics.observation_half_width_m,
+        "blast_window_s": blast.window_s,
+    }
+    out = []
+    for j, fj in enumerate(f):
+        row = dict(fixed, frequency_hz=float(fj))
+        for key, val in res.items():
+            name = f"dissipated_fraction_{tag}" if key == "dissipated_fraction" else key
+            row[name] = np.asarray(val)[j].item()
+        out.append(row)
+    return out
+
+
+def _columns(records: list[dict]) -> dict[str, list]:
+    """Rows -> columns (union of keys, NaN where a row lacks one)."""
+    keys: list[str] = []
+    for r in records:
+        keys += [k for k in r if k not in keys]
+    return {k: [r.get(k, np.nan) for r in records] for k in keys}
+
+
+def c_sweep(cfg: Mapping[str, Any], f: np.ndarray) -> dict[str, list]:
+    """Loss factor of each material's stack with plain viscous films of C from 1e-3 to 1e3
+    times the impedance estimate; the numerical optimum per frequency is marked."""
+    dm = cfg["workflow"]["design_map"]
+    h_layer = cfg["layers"][0]["thickness_m"]
+    count = cfg["layer_count"]
+    out: dict[str, list] = {
+        k: []
+        for k in (
+            "layer_material",
+            "frequency_hz",
+            "c_pa_s_per_m",
+            "loss_factor",
+            "converged",
+            "c_impedance_estimate_pa_s_per_m",
+            "is_optimum",
+        )
+    }
+    for mat in dm["materials"]:
+        plate = material_plate(mat, h_layer, count, Interface("viscous", c_eq_pa_s_per_m=1.0))
+        c_imp = impedance_optimum(plate)
+        cs = c_imp * np.geomspace(1e-3, 1e3, dm["c_sweep_count"])
+        ff, cc = np.meshgrid(f, cs, indexing="ij")
+        fw = flexural_wave(plate, ff.ravel(), np.tile(cc.ravel(), (count - 1, 1)))
+        eta = np.where(fw.converged, fw.loss_factor, np.nan).reshape(ff.shape)
+        for j in range(f.size):
+            best = int(np.nanargmax(eta[j])) if np.any(np.isfinite(eta[j])) else -1
+            for i, c in enumerate(cs):
+                out["layer_material"].append(mat)
+                out["frequency_hz"].append(float(f[j]))
+                out["c_pa_s_per_m"].append(float(c))
+                out["loss_factor"].append(float(eta[j, i]))
+                out["converged"].append(bool(np.isfinite(eta[j, i])))
+                out["c_impedance_estimate_pa_s_per_m"].append(float(c_imp))
+                out["is_optimum"].append(i == best)
+    return out

@@ -1,0 +1,23 @@
+"""Rule rmm_design_map: plate loss factor and blast absorption against film thickness,
+layer material and fluid (rmm.design), and the viscous-C sweep with its optimum."""
+
+import logging
+import time
+from pathlib import Path
+
+import numpy as np
+
+from rmm.cli import write_table
+from rmm.workflow import run_design_map
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
+    logging.captureWarnings(True)
+    t0 = time.perf_counter()
+    rows, sweep = run_design_map(snakemake.params.cfg)
+    write_table({k: np.asarray(v) for k, v in rows.items()}, Path(snakemake.output.table))
+    write_table({k: np.asarray(v) for k, v in sweep.items()}, Path(snakemake.output.sweep))
+    logging.info("design map: %d rows, %.1f s", len(rows["fluid"]), time.perf_counter() - t0)
