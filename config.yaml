@@ -163,7 +163,11 @@ rmm:
     # type bonded | slip (frictionless) | viscous (c_eq_pa_s_per_m, Pa s/m) |
     # stf: C_eq = eta(gd_eff) / film_thickness_m; law = a law JSON path or an inline law.
     # Film 1 mm: the thickness of a thin STF-filled gap between plates (C_eq ~ 2e3 Pa s/m).
-    - {type: stf, film_thickness_m: 1.0e-3, law: results/fit/law.json}
+    # film_density_kg_m3 (stf only): the film's inertia, C = eta q coth(q h_f) with
+    # q = sqrt(-i w rho/eta) (oscillating Couette layer, docs/plate-physics.md); a number in
+    # kg/m^3, `suspension` = phi rho_p + (1-phi) rho_f of the suspension section (1738 kg/m^3),
+    # or null (no inertia, C = eta/h_f). A 1 mm film's penetration depth falls below h_f above ~420 Hz.
+    - {type: stf, film_thickness_m: 1.0e-3, law: results/fit/law.json, film_density_kg_m3: suspension}
   load:                           # normal load pushing into the plate on `face`
     type: line                    # line (F delta(x)) or strip (F/width_m over |x| < width_m/2)
     amplitude_n_per_m: 1.0        # total force per unit length F (N/m); the study's unit load
@@ -171,7 +175,9 @@ rmm:
   # 100 Hz - 20 kHz: above ~50 Hz the P/SV potentials are not degenerate for 0.1 m of steel,
   # and 20 kHz (first thickness resonances ~16 kHz) covers the study's Figure 9 range.
   frequencies_hz: {start: 100.0, stop: 20000.0, count: 40, spacing: log}
-  observation_half_width_m: 0.5   # dissipation and slip-rate statistics over |x| <= 0.5 m (5 H)
+  # window |x| <= X of the dissipated power/fraction (a property of X, not of the plate: the
+  # columns are named e.g. dissipated_fraction_x0p5m) and of the slip-rate statistics
+  observation_half_width_m: 0.5
   numerics:
     dip_nodes: 320                # Gauss nodes on the dipped contour k = t - i delta sin(pi t/K1)
     tail_nodes: 320               # real-axis nodes on [K1, K2] (more if needed to resolve x <= X)
@@ -181,11 +187,17 @@ rmm:
     x_points: 201                 # x samples on [0, X] for the slip synthesis
     chunk_systems: 4096           # (w, k) systems per batched solve (memory ~ 60 MB)
   stf_iteration:                  # equivalent-linear iteration of the STF films
-    effective_rate: dissipation_weighted   # gd_eff = int gd^3 dx / int gd^2 dx | max | rms
+    # energy_equivalent: eta_eq = <eta(gd) gd^2> / <gd^2> over the cycle (gd_a |cos wt|) and |x| <= X,
+    # the linear film dissipating the same mean power; or eta(gd_eff) with gd_eff of the rate
+    # amplitude: dissipation_weighted (int gd^3 dx / int gd^2 dx) | max | rms (the former model)
+    effective_rate: energy_equivalent
     relaxation: 1.0               # log C <- log C + r (log C_target - log C); r halves on oscillation
     tolerance: 1.0e-4             # converged when |C_target / C - 1| < tolerance
     max_iterations: 40            # cap; then converged = false in the tables
     initial_rate_1_per_s: 1.0e-3  # start from eta at this (low) rate; also the Newtonian film's rate
+    # strain amplitude |Delta u_x|/h_f below which the film stays on its low-rate branch
+    # eta(initial_rate) (a suspension needs strain to thicken); null = off
+    threshold_strain: null
   blast:                          # Friedlander pulse P_s (1 - t/t*) exp(-b t/t*) on |x| < width/2
     peak_pressure_pa: 1.0e+7      # P_s: a close-in blast (10 MPa; steel stays elastic) ...
     positive_duration_s: 1.0e-3   # t*
@@ -206,6 +218,20 @@ rmm:
       parameters: {c0: 1.992, c1: -0.0015, c2: 4.0e-5}
     dispersion:                   # frequencies of results/rmm/dispersion.csv
       frequencies_hz: {start: 200.0, stop: 20000.0, count: 25, spacing: log}
+    design_map:                   # results/rmm/design_map.csv (rmm.design); full grid: profiles/study/study.yaml
+      materials: [steel, polyurea]          # of steel, aluminium, pmma, polyurea (rmm/design.py)
+      film_thickness_m: [1.0e-6, 3.0e-5, 1.0e-3]
+      frequencies_hz: [1000.0]
+      load_amplitude_n_per_m: 1.0e+6        # line load of the map's STF iteration (N/m)
+      c_sweep_count: 9                      # viscous-C sweep, 1e-3..1e3 x the impedance estimate
+      blast_time_samples: 32                # the map's blast synthesis (coarser than blast:)
+      blast_window_s: 0.01
+      contour_nodes: 128                    # Gauss nodes per contour segment (map only)
+      max_iterations: 12                    # equivalent-linear steps per map point (map only)
+    uncertainty:                  # the law's parameter covariance propagated by sampling
+      samples: 2                  # laws drawn from N(parameters, covariance); 0 = off
+      seed: 20261217
+      cases: [stf_thick]          # response cases with *_lo/*_hi bands (5-95 %); the design map's STF rows too
 
 # ---- Figures and report (results/figures/, `snakemake --report results/report.html`) --------
 figures:

@@ -251,11 +251,10 @@ def _interface(path: str, d: Any) -> dict:
 
 
 def _film_density(path: str, rho: Any, suspension: Mapping[str, Any] | None) -> float | None:
-    """``suspension``: phi rho_p + (1 - phi) rho_f of the config's suspension section."""
-    if rho != "suspension":
-        return rho
-    if suspension is None:
-        _fail(path, rho, "'suspension' needs the config's suspension section; give a number")
+    """``suspension``: phi rho_p + (1 - phi) rho_f of the config's suspension section (left
+    as is without that section, e.g. in a PLATE.yaml for the CLI; build_model refuses it)."""
+    if rho != "suspension" or suspension is None:
+        return rho  # unresolved 'suspension' is refused by build_model
     from rmm.film import suspension_density
 
     return suspension_density(

@@ -50,7 +50,7 @@ def test_validate_normalises_without_touching_files():
     assert len(out["interfaces"]) == 4
     assert out["interfaces"][2]["law"] == "results/fit/law.json"
     assert out["frequencies_hz"] == [100.0, 1000.0, 5000.0, 20000.0]
-    assert out["stf_iteration"]["effective_rate"] == "dissipation_weighted"
+    assert out["stf_iteration"]["effective_rate"] == "energy_equivalent"
     d = validate_plate_config(
         _with("frequencies_hz", {"start": 100, "stop": 1000, "count": 3, "spacing": "log"})
     )
@@ -125,7 +125,7 @@ def test_cli_response_table(tmp_path, monkeypatch):
         "uz_top_abs_m",
         "input_power_w_per_m",
         "response_per_power_m_per_w",
-        "dissipated_fraction",
+        "dissipated_fraction_x0p2m",
         "c_eq_1_pa_s_per_m",
         "shear_rate_eff_1_1_per_s",
     ]

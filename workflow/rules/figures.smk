@@ -205,6 +205,28 @@ if _fig_has("rmm_blast"):
 
     FINAL_TARGETS.extend([f"{_FIG_DIR}/blast.png", f"{_FIG_DIR}/blast.svg"])
 
+if _fig_has("rmm_design_map"):
+
+    rule figure_design_map:
+        input:
+            table=rules.rmm_design_map.output.table,
+            sweep=rules.rmm_design_map.output.sweep,
+            code=_FIG_CODE,
+        output:
+            **_fig_outputs("design_map", "Plate model"),
+        params:
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
+        log:
+            "logs/figures/design_map.log",
+        threads: 1
+        resources:
+            tasks=1,
+        script:
+            "../scripts/figure_design_map.py"
+
+    FINAL_TARGETS.extend([f"{_FIG_DIR}/design_map.png", f"{_FIG_DIR}/design_map.svg"])
+
 if _fig_has("rmm_dispersion"):
 
     rule figure_dispersion:

@@ -747,6 +747,13 @@ properties:
             c_eq_pa_s_per_m: {description: "viscous interface coefficient C in sigma_xz = C d(Delta u_x)/dt (Pa s/m)", type: number, minimum: 0}
             film_thickness_m: {description: "STF film thickness h_f in m (C_eq = eta / h_f)", type: number, exclusiveMinimum: 0}
             law: {description: "viscosity law eta(gd): path of a law JSON (stf.law) or an inline {model, parameters, ...}", type: [string, object]}
+            film_density_kg_m3:
+              description: "stf film density in kg/m^3 for the inertial film impedance C = eta q coth(q h_f), q = sqrt(-i w rho/eta); 'suspension' = phi rho_p + (1-phi) rho_f of the suspension section; null = no inertia (C = eta/h_f)"
+              anyOf:
+                - {type: number, exclusiveMinimum: 0}
+                - {const: suspension}
+                - {type: "null"}
+              default: null
       load:
         description: normal load pushing into the plate
         type: object
@@ -796,11 +803,12 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          effective_rate: {description: "slip-rate statistic over |x| <= X: dissipation_weighted (int gd^3 / int gd^2), max, rms", enum: [dissipation_weighted, max, rms], default: dissipation_weighted}
+          effective_rate: {description: "film viscosity: energy_equivalent (<eta(gd) gd^2>/<gd^2> over the cycle and |x| <= X), or eta at a rate-amplitude statistic over |x| <= X: dissipation_weighted (int gd^3 / int gd^2), max, rms", enum: [energy_equivalent, dissipation_weighted, max, rms], default: energy_equivalent}
           relaxation: {description: "step r in log C (halved automatically when the residual grows)", type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
           tolerance: {description: "convergence when |C_target/C - 1| < tolerance", type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 1.0e-4}
           max_iterations: {description: "iteration cap (then converged = false)", type: integer, minimum: 1, default: 40}
           initial_rate_1_per_s: {description: "starting shear rate in 1/s (C_0 = eta(rate)/h_f); also the rate defining the Newtonian film's viscosity", type: number, exclusiveMinimum: 0, default: 1.0e-3}
+          threshold_strain: {description: "strain amplitude |Delta u_x|/h_f below which the film keeps its low-rate viscosity; null = off", type: [number, "null"], exclusiveMinimum: 0, default: null}
       blast:
         description: Friedlander pulse P_s (1 - t/t*) exp(-b t/t*) over a strip of the loaded face, by frequency synthesis
         type: object
@@ -837,6 +845,35 @@ properties:
               frequencies_hz:
                 description: list, or {start, stop, count, spacing}
                 default: {start: 200.0, stop: 20000.0, count: 25, spacing: log}
+          design_map:
+            description: grid of results/rmm/design_map.csv (loss factor and blast absorption vs layer material, film thickness and fluid)
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              materials:
+                description: layer materials of the stack (properties in rmm/design.py)
+                type: array
+                minItems: 1
+                items: {enum: [steel, aluminium, pmma, polyurea]}
+                default: [steel, polyurea]
+              film_thickness_m: {description: "film thicknesses in m", type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, default: [1.0e-6, 3.0e-5, 1.0e-3]}
+              frequencies_hz: {description: "frequencies of the loss factor in Hz", type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, default: [1000.0]}
+              load_amplitude_n_per_m: {description: "line load F of the map's STF iteration in N/m", type: number, exclusiveMinimum: 0, default: 1.0e+6}
+              c_sweep_count: {description: "viscous-C values of the loss-factor sweep (1e-3 to 1e3 times the impedance estimate)", type: integer, minimum: 3, maximum: 1000, default: 9}
+              blast_time_samples: {description: "samples of the map's blast synthesis (even)", type: integer, minimum: 16, multipleOf: 2, default: 32}
+              blast_window_s: {description: "window T of the map's blast in s", type: number, exclusiveMinimum: 0, default: 0.01}
+              contour_nodes: {description: "Gauss nodes per contour segment of the map's solves", type: integer, minimum: 8, default: 128}
+              max_iterations: {description: "equivalent-linear steps per map point", type: integer, minimum: 1, default: 12}
+          uncertainty:
+            description: propagation of the STF law's parameter covariance by sampling
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              samples: {description: "laws drawn from N(parameters, covariance); 0 = off", type: integer, minimum: 0, maximum: 10000, default: 2}
+              seed: {description: "seed of the draws", type: integer, minimum: 0, default: 20261217}
+              cases: {description: "response cases given *_lo/*_hi (5-95 %) bands", type: array, items: {enum: [stf_unit, stf_thick]}, default: [stf_thick]}
   figures:
     description: figures (results/figures/*.png and .svg) and the report; every figure is drawn from the stages' tables only
     type: object

@@ -383,7 +383,24 @@ def particles_figure(
 
 
 # ---- 3. plate response per input power --------------------------------------------------------
-RESPONSE_COLUMNS = ("frequency_hz", "response_per_power_m_per_w", "dissipated_fraction")
+RESPONSE_COLUMNS = ("frequency_hz", "response_per_power_m_per_w")
+
+
+def dissipated_fraction_column(table: pd.DataFrame) -> str:
+    """The windowed dissipated-fraction column (``dissipated_fraction_x<X>m``; older tables:
+    ``dissipated_fraction``)."""
+    cols = [c for c in table.columns if c.startswith("dissipated_fraction")]
+    if not cols:
+        raise ValueError("rmm table lacks a dissipated_fraction column")
+    return cols[0]
+
+
+def window_label(column: str) -> str:
+    """'|x| <= 0.5 m' from a column tagged ``..._x0p5m``; '' if untagged."""
+    tag = column.rsplit("_x", 1)[-1] if "_x" in column else ""
+    if not tag.endswith("m"):
+        return ""
+    return "|x| <= " + tag[:-1].replace("p", ".").replace("em", "e-") + " m"
 
 
 def scale_linear_response(table: pd.DataFrame, ratio: float) -> pd.DataFrame:
@@ -395,47 +412,141 @@ def scale_linear_response(table: pd.DataFrame, ratio: float) -> pd.DataFrame:
             out[col] = out[col] * ratio
         elif col == "input_power_w_per_m" or col.startswith("dissipated_power_"):
             out[col] = out[col] * ratio**2
-        elif col == "response_per_power_m_per_w":
+        elif col.startswith("response_per_power_m_per_w"):
             out[col] = out[col] / ratio
     return out
 
 
-def plate_response_figure(loads: Mapping[str, Mapping[str, pd.DataFrame]]) -> Figure:
-    """|u_z| / P_in vs frequency and the fraction of P_in dissipated in the interfaces.
+def _band(ax, df: pd.DataFrame, col: str, colour: str) -> None:
+    """Shade the ``{col}_lo`` .. ``{col}_hi`` band if the table has it."""
+    if f"{col}_lo" in df.columns and f"{col}_hi" in df.columns:
+        ax.fill_between(df["frequency_hz"], df[f"{col}_lo"], df[f"{col}_hi"], color=colour,
+                        alpha=0.25, lw=0)  # fmt: skip
 
-    ``loads``: load label (e.g. "unit load 1 N/m") -> {case label -> rmm response table with
-    ``frequency_hz``, ``response_per_power_m_per_w``, ``dissipated_fraction``}; one column of
-    panels per load (the original study's Figure 9: bonded vs STF vs Newtonian film).
-    A case label keeps its colour in every column.
+
+def plate_response_figure(loads: Mapping[str, Mapping[str, pd.DataFrame]]) -> Figure:
+    """|u_z| / P_in vs frequency, the plate's flexural loss factor (if the tables have
+    ``flexural_loss_factor``) and the fraction of P_in dissipated in the interfaces inside the
+    observation window (the column ``dissipated_fraction_x<X>m``, window in the axis label).
+
+    ``loads``: load label (e.g. "unit load 1 N/m") -> {case label -> rmm response table};
+    one column of panels per load (the original study's Figure 9: bonded vs STF vs Newtonian
+    film). A case label keeps its colour in every column. ``*_lo``/``*_hi`` columns (law
+    uncertainty) are drawn as shaded bands.
     """
     styles = ["-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (1, 1))]
     labels: list[str] = []
     for cases in loads.values():
         labels += [c for c in cases if c not in labels]
+    tables = [df for cases in loads.values() for df in cases.values()]
+    with_loss = any("flexural_loss_factor" in df.columns for df in tables)
+    rows = 3 if with_loss else 2
+    window = ""
     with style():
         ncol = max(len(loads), 1)
-        fig, axes = plt.subplots(2, ncol, figsize=(3.6 * ncol + 0.6, 5.8), sharex=True,
-                                 sharey="row", squeeze=False)  # fmt: skip
+        fig, axes = plt.subplots(rows, ncol, figsize=(3.6 * ncol + 0.6, 2.9 * rows),
+                                 sharex=True, sharey="row", squeeze=False)  # fmt: skip
         for j, (load, cases) in enumerate(loads.items()):
-            a1, a2 = axes[0, j], axes[1, j]
+            a1, a_frac = axes[0, j], axes[rows - 1, j]
             for label, df in cases.items():
                 _require(df, RESPONSE_COLUMNS, f"rmm table {label}")
                 df = df.sort_values("frequency_hz")
                 k = labels.index(label)
-                ls = styles[k % len(styles)]
+                ls, colour = styles[k % len(styles)], f"C{k % 7}"
                 a1.plot(df["frequency_hz"], df["response_per_power_m_per_w"], ls=ls,
-                        color=f"C{k % 7}", label=label)  # fmt: skip
-                frac = df["dissipated_fraction"].to_numpy(float)
-                a2.plot(df["frequency_hz"], np.where(frac > 0, frac, np.nan), ls=ls,
-                        color=f"C{k % 7}", label=label)  # fmt: skip
+                        color=colour, label=label)  # fmt: skip
+                _band(a1, df, "response_per_power_m_per_w", colour)
+                if with_loss and "flexural_loss_factor" in df.columns:
+                    eta = df["flexural_loss_factor"].to_numpy(float)
+                    axes[1, j].plot(df["frequency_hz"], np.where(eta > 0, eta, np.nan), ls=ls,
+                                    color=colour, label=label)  # fmt: skip
+                    _band(axes[1, j], df, "flexural_loss_factor", colour)
+                col = dissipated_fraction_column(df)
+                window = window or window_label(col)
+                frac = df[col].to_numpy(float)
+                a_frac.plot(df["frequency_hz"], np.where(frac > 0, frac, np.nan), ls=ls,
+                            color=colour, label=label)  # fmt: skip
             a1.set_xscale("log")
             a1.set_yscale("log")
             a1.set_title(load)
-            a2.set_yscale("log")
-            a2.set_xlabel("frequency (Hz)")
+            for r in range(1, rows):
+                axes[r, j].set_yscale("log")
+            a_frac.set_xlabel("frequency (Hz)")
             a1.legend(loc="best")
         axes[0, 0].set_ylabel("$|u_z|$ (top, x = 0) / input power\n(m per W/m)")
-        axes[1, 0].set_ylabel("fraction of input power\ndissipated in the interfaces")
+        if with_loss:
+            axes[1, 0].set_ylabel("flexural loss factor\n(plate property)")
+        where = f" within {window}" if window else ""
+        axes[rows - 1, 0].set_ylabel(f"fraction of input power\ndissipated{where}")
+        fig.tight_layout()
+    return fig
+
+
+DESIGN_COLUMNS = ("layer_material", "film_thickness_m", "fluid", "frequency_hz",
+                  "c_eq_pa_s_per_m", "loss_factor", "blast_absorbed_fraction")  # fmt: skip
+
+
+SWEEP_COLUMNS = ("layer_material", "frequency_hz", "c_pa_s_per_m", "loss_factor",
+                 "c_impedance_estimate_pa_s_per_m", "is_optimum")  # fmt: skip
+
+
+def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
+    """Design map: (left) flexural loss factor vs film C for each layer material - the
+    viscous-C sweep as lines, the map's STF (filled) and Newtonian (open) films as markers,
+    the sweep's optimum (triangle) and the impedance estimate (dashed vertical); (right) the
+    blast's absorbed fraction (window in the axis label) vs film thickness per material and
+    fluid, with the law-uncertainty band of the STF rows as error bars if present."""
+    _require(table, DESIGN_COLUMNS, "design map table")
+    _require(sweep, SWEEP_COLUMNS, "design map sweep")
+    mats = list(dict.fromkeys(table["layer_material"]))
+    freqs = sorted(set(table["frequency_hz"]))
+    f_show = freqs[len(freqs) // 2]
+    with style():
+        fig, (ax_c, ax_b) = plt.subplots(1, 2, figsize=(10.0, 4.4))
+        for k, mat in enumerate(mats):
+            colour = f"C{k % 7}"
+            sw = sweep[(sweep["layer_material"] == mat) & (sweep["frequency_hz"] == f_show)]
+            sw = sw.sort_values("c_pa_s_per_m")
+            ax_c.plot(sw["c_pa_s_per_m"], sw["loss_factor"], color=colour,
+                      label=f"{mat}: viscous film")  # fmt: skip
+            best = sw[sw["is_optimum"].astype(str).str.lower() == "true"]
+            ax_c.plot(best["c_pa_s_per_m"], best["loss_factor"], "^", color=colour, ms=8)
+            ax_c.axvline(float(sw["c_impedance_estimate_pa_s_per_m"].iloc[0]), color=colour,
+                         ls="--", lw=0.9)  # fmt: skip
+            tm = table[(table["layer_material"] == mat) & (table["frequency_hz"] == f_show)]
+            for fluid, marker, face in (("stf", "o", colour), ("newtonian", "s", "none")):
+                tf = tm[tm["fluid"] == fluid]
+                ax_c.plot(tf["c_eq_pa_s_per_m"], tf["loss_factor"], marker, ls="none",
+                          mec=colour, mfc=face, label=f"{mat}: {fluid} films")  # fmt: skip
+            bl = table[table["layer_material"] == mat].drop_duplicates(
+                ["film_thickness_m", "fluid"]
+            )
+            for fluid, ls, marker in (("stf", "-", "o"), ("newtonian", ":", "s")):
+                tf = bl[bl["fluid"] == fluid].sort_values("film_thickness_m")
+                y = tf["blast_absorbed_fraction"].to_numpy(float)
+                ax_b.plot(tf["film_thickness_m"], y, ls=ls, marker=marker, color=colour,
+                          mfc=colour if fluid == "stf" else "none",
+                          label=f"{mat}: {fluid}")  # fmt: skip
+                if "blast_absorbed_fraction_lo" in tf.columns and fluid == "stf":
+                    lo = tf["blast_absorbed_fraction_lo"].to_numpy(float)
+                    hi = tf["blast_absorbed_fraction_hi"].to_numpy(float)
+                    if np.all(np.isfinite(lo)):
+                        ax_b.errorbar(tf["film_thickness_m"], y, yerr=[y - lo, hi - y],
+                                      fmt="none", color=colour, capsize=3)  # fmt: skip
+        ax_c.set_xscale("log")
+        ax_c.set_yscale("log")
+        ax_c.set_xlabel("film C = Re(traction / slip velocity) (Pa s/m)")
+        ax_c.set_ylabel("flexural loss factor (plate property)")
+        ax_c.set_title(f"Loss factor at {f_show:g} Hz; dashed: C_opt estimate")
+        ax_c.legend(loc="lower center", fontsize="x-small", ncol=2)
+        x = float(table["blast_window_half_width_m"].iloc[0])
+        t = float(table["blast_window_s"].iloc[0])
+        ax_b.set_xscale("log")
+        ax_b.set_yscale("log")
+        ax_b.set_xlabel("film thickness (m)")
+        ax_b.set_ylabel(f"blast energy absorbed\nwithin |x| <= {x:g} m, t <= {t * 1e3:g} ms")
+        ax_b.set_title("Blast absorbed fraction")
+        ax_b.legend(loc="best", fontsize="x-small")
         fig.tight_layout()
     return fig
 
@@ -488,7 +599,8 @@ def blast_figure(
             ax_u.plot(t_ms, df[displacement_col].to_numpy(float) * 1e3, color=colour, label=label)
             absorbed = df[absorbed_col].to_numpy(float)
             work = df[input_col].to_numpy(float)
-            frac = summary.get("absorbed_fraction") if summary else None
+            keys = [k for k in (summary or {}) if k.startswith("absorbed_fraction")]
+            frac = summary[keys[0]] if keys else None
             if frac is None:
                 frac = absorbed[-1] / work[-1] if work[-1] > 0 else np.nan
             ax_e.plot(t_ms, np.where(absorbed > 0, absorbed, np.nan), color=colour,
