@@ -10,6 +10,8 @@ from typing import Any
 import numpy as np
 
 QUOTE_FREQUENCIES_HZ = (100.0, 1000.0, 5000.0, 20000.0)
+#: plate properties quoted beside the windowed dissipated fraction (rmm.workflow)
+INTRINSIC_COLUMNS = ("flexural_loss_factor", "flexural_decay_length_m", "half_absorption_time_s")
 
 
 def thickening_onset(law, eta_low: float, rel: float = 0.1) -> float:
@@ -36,12 +38,15 @@ def summarise(
         f = df["frequency_hz"].to_numpy()
         rows = []
         picked = sorted({int(np.argmin(np.abs(np.log(f / fq)))) for fq in QUOTE_FREQUENCIES_HZ})
+        frac_col = next(c for c in df.columns if c.startswith("dissipated_fraction"))
+        intrinsic = [c for c in INTRINSIC_COLUMNS if c in df.columns]
         for i in picked:
             rows.append(
                 {
                     "frequency_hz": float(f[i]),
                     "response_per_power_m_per_w": float(df["response_per_power_m_per_w"][i]),
-                    "dissipated_fraction": float(df["dissipated_fraction"][i]),
+                    frac_col: float(df[frac_col][i]),
+                    **{c: float(df[c][i]) for c in intrinsic},
                     "c_eq_mean_pa_s_per_m": float(
                         np.mean([df[f"c_eq_{j + 1}_pa_s_per_m"][i] for j in range(n_if)])
                     ),

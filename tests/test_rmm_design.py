@@ -1,0 +1,105 @@
+"""Design map, law-uncertainty bands and the new plate config keys."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rmm.config import build_model, validate_plate_config
+from rmm.flexural import flexural_wave, impedance_optimum
+
+POWER_LAW = {  # a shear-thickening power law eta = K gd^(n-1)
+    "model": "power_law",
+    "parameters": {"K": 0.5, "n": 1.6},
+    "shear_rate_range_1_per_s": [10.0, 1000.0],
+}
+SMALL = {
+    "layer_count": 3,
+    "observation_half_width_m": 0.2,
+    "frequencies_hz": [800.0, 4000.0],
+    "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
+    "stf_iteration": {"max_iterations": 8},
+}
+
+
+def _cfg(cov, **workflow) -> dict:
+    law = dict(POWER_LAW, covariance=cov, parameter_names=["K", "n"])
+    return validate_plate_config(
+        {
+            **SMALL,
+            "interfaces": [{"type": "stf", "film_thickness_m": 1e-4, "law": law}],
+            "workflow": workflow,
+        }
+    )
+
+
+def test_config_keys_are_checked_and_the_suspension_density_resolved():
+    susp = {"solid_fraction": 0.57, "particle_density_kg_m3": 2200.0, "fluid_density_kg_m3": 1125.0}
+    itf = {"type": "stf", "film_thickness_m": 1e-3, "law": POWER_LAW}
+    sec = {"interfaces": [dict(itf, film_density_kg_m3="suspension")]}
+    cfg = validate_plate_config(sec, suspension=susp)
+    assert cfg["interfaces"][0]["film_density_kg_m3"] == pytest.approx(1737.75)
+    assert build_model(cfg)["plate"].interfaces[0].film_density_kg_m3 == pytest.approx(1737.75)
+    with pytest.raises(ValueError, match=r"interfaces\[0\]\.film_density_kg_m3"):
+        build_model(validate_plate_config(sec))  # no suspension section to resolve it
+    with pytest.raises(ValueError, match=r"design_map\.materials\[0\]"):
+        validate_plate_config({"workflow": {"design_map": {"materials": ["wood"]}}})
+    with pytest.raises(ValueError, match=r"stf_iteration\.threshold_strain"):
+        validate_plate_config({"stf_iteration": {"threshold_strain": -1}})
+    with pytest.raises(ValueError, match=r"uncertainty: unknown key"):
+        validate_plate_config({"workflow": {"uncertainty": {"n": 3}}})
+
+
+def test_response_bands_collapse_without_covariance_and_open_with_it():
+    from rmm.workflow import run_response_case
+
+    unc = {"samples": 2, "seed": 1, "cases": ["stf_unit"]}
+    flat = run_response_case(_cfg([[0.0, 0.0], [0.0, 0.0]], uncertainty=unc), "stf_unit")
+    for col in ("response_per_power_m_per_w", "flexural_loss_factor"):
+        np.testing.assert_allclose(flat[f"{col}_lo"], flat[col], rtol=1e-10)
+        np.testing.assert_allclose(flat[f"{col}_hi"], flat[col], rtol=1e-10)
+    cov = [[0.01, 0.0], [0.0, 0.01]]
+    wide = run_response_case(_cfg(cov, uncertainty=unc), "stf_unit")
+    assert np.all(wide["flexural_loss_factor_hi"] > wide["flexural_loss_factor_lo"])
+    # the loss factor is the plate's: the flexural root at the table's C
+    plate = build_model(_cfg(cov))["plate"]
+    c = np.array([wide[f"c_eq_{i}_pa_s_per_m"] for i in (1, 2)])
+    fw = flexural_wave(plate, wide["frequency_hz"], c)
+    np.testing.assert_allclose(wide["flexural_loss_factor"], fw.loss_factor, rtol=1e-8)
+    np.testing.assert_allclose(wide["flexural_decay_length_m"], 1 / fw.wavenumber.imag, rtol=1e-8)
+
+
+def test_design_map_rows_and_c_sweep_optimum():
+    from rmm.workflow import run_design_map
+
+    dm = {
+        "materials": ["steel"],
+        "film_thickness_m": [1e-5, 1e-3],
+        "frequencies_hz": [1000.0],
+        "load_amplitude_n_per_m": 1e5,
+        "c_sweep_count": 7,
+        "blast_time_samples": 16,
+        "blast_window_s": 0.005,
+        "contour_nodes": 48,
+        "max_iterations": 6,
+    }
+    unc = {"samples": 2, "seed": 3, "cases": []}
+    cfg = _cfg([[1e-4, 0.0], [0.0, 1e-4]], design_map=dm, uncertainty=unc)
+    rows, sweep = run_design_map(cfg)
+    assert len(rows["fluid"]) == 4
+    for key in ("c_eq_pa_s_per_m", "loss_factor", "blast_absorbed_fraction"):
+        assert key in rows
+        lo, hi = np.array(rows[f"{key}_lo"], float), np.array(rows[f"{key}_hi"], float)
+        is_stf = np.array(rows["fluid"]) == "stf"
+        assert np.all(np.isfinite(lo[is_stf])) and np.all(np.isnan(hi[~is_stf]))
+    newt = [i for i, f in enumerate(rows["fluid"]) if f == "newtonian"]
+    eta_low = 0.5 * 10.0**0.6  # the law clamped at its lowest fitted rate
+    for i in newt:  # no film density here: C = eta_low / h_f
+        assert rows["c_eq_pa_s_per_m"][i] == pytest.approx(eta_low / rows["film_thickness_m"][i])
+    assert all(0 < b < 1 for b in rows["blast_absorbed_fraction"])
+    assert rows["dissipated_fraction_x0p2m"][0] > 0
+    best = [c for c, o in zip(sweep["c_pa_s_per_m"], sweep["is_optimum"], strict=True) if o]
+    assert len(best) == 1
+    c_imp = sweep["c_impedance_estimate_pa_s_per_m"][0]
+    assert c_imp == pytest.approx(impedance_optimum(build_model(cfg)["plate"]))
+    assert c_imp / 10 < best[0] < 10 * c_imp
