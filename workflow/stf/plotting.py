@@ -535,7 +535,7 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
                                       fmt="none", color=colour, capsize=3)  # fmt: skip
         ax_c.set_xscale("log")
         ax_c.set_yscale("log")
-        ax_c.set_xlabel("film C = Re(traction / slip velocity) (Pa s/m)")
+        ax_c.set_xlabel("film |C| = |traction / slip velocity| (Pa s/m)")
         ax_c.set_ylabel("flexural loss factor (plate property)")
         ax_c.set_title(f"Loss factor at {f_show:g} Hz; dashed: C_opt estimate")
         ax_c.legend(loc="lower center", fontsize="x-small", ncol=2)
