@@ -19,8 +19,13 @@ Keys (SI units; defaults are the original study's plate):
 - ``observation_half_width_m``: half-width X of the plate section over which dissipation
   and slip-rate statistics are taken.
 - ``numerics``: contour and batching parameters; ``stf_iteration``: equivalent-linear
-  iteration; ``blast``: Friedlander pulse and synthesis window; ``workflow``: case
-  parameters used only by the Snakemake rules (ignored by the CLI).
+  iteration (film viscosity statistic, optional threshold strain); ``blast``: Friedlander
+  pulse and synthesis window; ``workflow``: case parameters used only by the Snakemake rules
+  (ignored by the CLI), including ``design_map`` (rmm.design) and ``uncertainty`` (law
+  covariance sampling).
+- an stf interface may carry ``film_density_kg_m3`` (number, ``suspension`` resolved from
+  the config's suspension section by ``validate_plate_config(..., suspension=...)``, or
+  null): the film's inertia (rmm.film.couette_impedance).
 """
 
 from __future__ import annotations

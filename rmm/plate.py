@@ -7,7 +7,8 @@ complex Lame constants mu* = mu (1 - i eta_m), lambda* = lambda (1 - i eta_m).
 Interfaces carry a uniform viscous slip law sigma_xz = C d(Delta u_x)/dt with
 Delta = (layer above) - (layer below), i.e. sigma_xz = -i w C Delta u_x; C = inf is a
 bonded interface, C = 0 a frictionless slip interface, and an STF interface has
-C = eta(gd_eff) / h_f with gd_eff chosen by the equivalent-linear iteration.
+C = eta_eq / h_f with eta_eq found by the equivalent-linear iteration, or the complex
+Couette impedance eta q coth(q h_f) of a film with inertia (rmm.film).
 """
 
 from __future__ import annotations

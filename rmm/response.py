@@ -9,13 +9,14 @@ loaded face and pushing into the plate):
 - slip Delta u_x(x) = (i/pi) int_C Delta U_x(k) sin(k x) dk at each interface on
   0 <= x <= X (X = observation half-width), slip rate gd(x) = |w| |Delta u_x(x)| / h_f
   (amplitude of the harmonic rate);
-- dissipated power per interface inside |x| <= X: (1/2) C w^2 int_{-X}^{X} |Delta u_x|^2 dx,
+- dissipated power per interface inside |x| <= X: (1/2) Re C w^2 int_{-X}^{X} |Delta u_x|^2 dx,
   and their sum over P_in (dissipated_fraction). In an infinite plate all the power that
   is not carried away by undamped modes is eventually dissipated, so the fraction is
   reported over the plate section |x| <= X.
 
-STF interfaces: C = eta(gd_eff) / h_f, iterated (log-C relaxation) to a fixed point; see
-``effective_rate`` for the statistics.
+STF interfaces: C = eta_eq / h_f (or the inertial film impedance, rmm.film), eta_eq the
+energy-equivalent viscosity of the cycle and the window (or eta at a rate statistic, see
+``StfOptions`` and ``effective_rate``), iterated (log relaxation) to a fixed point.
 """
 
 from __future__ import annotations

@@ -104,5 +104,10 @@ rmm:                             # tiny: 3 frequencies, a coarse contour, a shor
   observation_half_width_m: 0.2
   numerics: {dip_nodes: 64, tail_nodes: 32, x_points: 41}
   blast: {time_samples: 32, window_s: 0.01}
-  workflow: {dispersion: {frequencies_hz: [1000.0, 10000.0]}}
+  workflow:
+    dispersion: {frequencies_hz: [1000.0, 10000.0]}
+    design_map: {materials: [steel], film_thickness_m: [3.0e-5, 1.0e-3], frequencies_hz: [1000.0],
+                 c_sweep_count: 5, blast_time_samples: 16, blast_window_s: 0.005, contour_nodes: 48,
+                 max_iterations: 6}
+    uncertainty: {samples: 2}
 figures: {}
