@@ -89,7 +89,7 @@ def design_map(
     """Rows of design_map.csv and of design_map_c_sweep.csv from a validated rmm section.
 
     ``stf_samples``: laws drawn from the STF law's covariance; their 5-95 % band is added to
-    the STF rows (``*_lo``, ``*_hi``)."""
+    the STF rows (``*_lo``, ``*_hi``); None: no band columns."""
     from rmm.config import build_model
     from rmm.uncertainty import bands
 

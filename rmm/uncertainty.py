@@ -8,6 +8,7 @@ few samples this is close to the min and max).
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
@@ -15,15 +16,27 @@ import numpy as np
 QUANTILES = (0.05, 0.95)
 
 
-def sample_laws(law, n: int, seed: int, field: str) -> list:
-    """n laws drawn from ``law``'s parameter covariance; ValueError naming ``field`` if the
-    law carries none."""
+def sample_laws(law, n: int, seed: int, field: str) -> list | None:
+    """n laws drawn from ``law``'s parameter covariance; None (with a RuntimeWarning naming
+    ``field``) if the law carries none, e.g. an inline law or a fit without covariance."""
     if not hasattr(law, "sample") or getattr(law, "covariance", None) is None:
-        raise ValueError(
-            f"{field}: the law has no parameter covariance to sample from; set "
-            "rmm.workflow.uncertainty.samples: 0"
+        warnings.warn(
+            f"{field}: the law has no parameter covariance; the uncertainty bands are NaN "
+            "(rmm.workflow.uncertainty.samples: 0 turns them off)",
+            RuntimeWarning,
+            stacklevel=2,
         )
+        return None
     return law.sample(n, seed=seed)
+
+
+def nan_bands(template: Mapping[str, np.ndarray], keys: Sequence[str]) -> dict:
+    """NaN ``{key}_lo``, ``{key}_hi`` columns shaped like ``template[key]``."""
+    out: dict[str, np.ndarray] = {}
+    for key in keys:
+        nan = np.full(np.shape(template[key]), np.nan)
+        out[f"{key}_lo"], out[f"{key}_hi"] = nan, nan.copy()
+    return out
 
 
 def bands(samples: Sequence[Mapping[str, np.ndarray]], keys: Sequence[str]) -> dict:

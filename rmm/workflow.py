@@ -169,6 +169,8 @@ def _sampled_models(cfg: Mapping[str, Any], case: str, m: dict) -> list[dict]:
         )
         for i in stf
     }
+    if any(d is None for d in draws.values()):
+        return []
     out = []
     for s in range(unc["samples"]):
         laws = {i: draws[i][s] for i in stf}
@@ -193,14 +195,14 @@ BAND_COLUMNS = ("response_per_power_m_per_w", "flexural_loss_factor")
 def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
     """Response table of a case; STF cases listed in workflow.uncertainty.cases get the
     5-95 % band over laws sampled from the fitted covariance (BAND_COLUMNS _lo/_hi)."""
-    from rmm.uncertainty import bands
+    from rmm.uncertainty import bands, nan_bands
 
     m = case_model(cfg, case)
     cols = _response_columns(m)
     unc = cfg["workflow"]["uncertainty"]
     if case in unc["cases"] and unc["samples"] > 0:
         runs = [_response_columns(ms) for ms in _sampled_models(cfg, case, m)]
-        cols.update(bands(runs, BAND_COLUMNS))
+        cols.update(bands(runs, BAND_COLUMNS) if runs else nan_bands(cols, BAND_COLUMNS))
     cols["load_amplitude_n_per_m"] = np.full(len(cols["frequency_hz"]), m["load"].amplitude_n_per_m)
     return cols
 

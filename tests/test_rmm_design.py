@@ -58,6 +58,9 @@ def test_response_bands_collapse_without_covariance_and_open_with_it():
     for col in ("response_per_power_m_per_w", "flexural_loss_factor"):
         np.testing.assert_allclose(flat[f"{col}_lo"], flat[col], rtol=1e-10)
         np.testing.assert_allclose(flat[f"{col}_hi"], flat[col], rtol=1e-10)
+    with pytest.warns(RuntimeWarning, match=r"interfaces\[0\]\.law: the law has no parameter"):
+        none = run_response_case(_cfg(None, uncertainty=unc), "stf_unit")
+    assert np.all(np.isnan(none["flexural_loss_factor_lo"]))
     cov = [[0.01, 0.0], [0.0, 0.01]]
     wide = run_response_case(_cfg(cov, uncertainty=unc), "stf_unit")
     assert np.all(wide["flexural_loss_factor_hi"] > wide["flexural_loss_factor_lo"])
