@@ -98,3 +98,21 @@ def test_inertial_stf_film_in_the_sweep():
     assert np.all(res.converged) and np.all(res.iterations == 1)
     cols = res.table()
     assert "dissipated_fraction_x0p2m" in cols and "c_eq_imag_1_pa_s_per_m" in cols
+
+
+def test_threshold_strain_keeps_the_film_on_its_low_rate_branch():
+    from rmm.contour import ContourSpec
+    from rmm.response import Numerics
+
+    num = Numerics(ContourSpec(dip_nodes=96, tail_nodes=64), 0.2, 41)
+    law = lambda g: 1.992 - 0.0015 * np.abs(g) + 4.0e-5 * np.abs(g) ** 2  # noqa: E731
+    plate = Plate.uniform(STEEL, 3, Interface("stf", film_thickness_m=H, law=law))
+    f, load = np.array([300.0]), Load(amplitude_n_per_m=2.0e6)
+    free = frequency_response(plate, f, load, num, StfOptions())
+    assert np.all(free.eta_eq > 1.3 * law(1e-3))  # thickened
+    gamma = free.strain_eff[0, 0]
+    assert gamma == pytest.approx(free.effective_rate[0, 0] / (2 * np.pi * 300.0))
+    held = frequency_response(plate, f, load, num, StfOptions(threshold_strain=10 * gamma))
+    np.testing.assert_allclose(held.c_eq, law(1e-3) / H, rtol=1e-12)
+    low = frequency_response(plate, f, load, num, StfOptions(threshold_strain=1e-9))
+    np.testing.assert_allclose(low.c_eq, free.c_eq, rtol=1e-12)
