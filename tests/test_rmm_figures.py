@@ -73,3 +73,5 @@ def test_design_map_figure_draws_sweep_optimum_and_estimate():
     assert "|x| <= 0.5 m, t <= 10 ms" in ax_b.get_ylabel()
     stf = ax_b.get_lines()[0]
     np.testing.assert_allclose(stf.get_ydata(), [0.5, 3e-4])
+    band = ax_b.collections[0].get_segments()  # the STF rows' lo-hi bars
+    np.testing.assert_allclose([seg[:, 1] for seg in band], [[0.4, 0.6], [2e-4, 4e-4]])

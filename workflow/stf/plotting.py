@@ -495,7 +495,7 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
     viscous-C sweep as lines, the map's STF (filled) and Newtonian (open) films as markers,
     the sweep's optimum (triangle) and the impedance estimate (dashed vertical); (right) the
     blast's absorbed fraction (window in the axis label) vs film thickness per material and
-    fluid, with the law-uncertainty band of the STF rows as error bars if present."""
+    fluid, with the law-uncertainty band of the STF rows as vertical bars if present."""
     _require(table, DESIGN_COLUMNS, "design map table")
     _require(sweep, SWEEP_COLUMNS, "design map sweep")
     mats = list(dict.fromkeys(table["layer_material"]))
@@ -530,9 +530,9 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
                 if "blast_absorbed_fraction_lo" in tf.columns and fluid == "stf":
                     lo = tf["blast_absorbed_fraction_lo"].to_numpy(float)
                     hi = tf["blast_absorbed_fraction_hi"].to_numpy(float)
-                    if np.all(np.isfinite(lo)):
-                        ax_b.errorbar(tf["film_thickness_m"], y, yerr=[y - lo, hi - y],
-                                      fmt="none", color=colour, capsize=3)  # fmt: skip
+                    ok = np.isfinite(lo) & np.isfinite(hi)  # the nominal need not lie inside
+                    ax_b.vlines(tf["film_thickness_m"].to_numpy(float)[ok], lo[ok], hi[ok],
+                                color=colour, lw=3, alpha=0.5)  # fmt: skip
         ax_c.set_xscale("log")
         ax_c.set_yscale("log")
         ax_c.set_xlabel("film |C| = |traction / slip velocity| (Pa s/m)")
