@@ -102,19 +102,27 @@ def _all_layer_waves(plate: Plate, omega: np.ndarray, k: np.ndarray) -> list:
     return out
 
 
+def _c_array(c) -> np.ndarray:
+    """Interface C as an array: real, or complex where a film has inertia (Im C != 0)."""
+    c = np.asarray(c)
+    if np.iscomplexobj(c) and np.any(c.imag != 0):
+        return c.astype(complex)
+    return np.real(c).astype(float)
+
+
 def _interface_weights(omega: np.ndarray, c: np.ndarray, zs: float):
     """Weights (a, b) of the slip-law row a sigma_xz(below) + b (u_x(above) - u_x(below)) = 0.
 
-    sigma_xz = -i w C Delta u_x gives a = 1/(1+g), b = i w C/(1+g) with g = |w| C / zs; the
+    sigma_xz = -i w C Delta u_x gives a = 1/(1+g), b = i w C/(1+g) with g = |w| |C| / zs; the
     row tends to the compliance form Delta u_x = 0 as C -> inf (bonded, a = 0) and to
     sigma_xz = 0 as C -> 0 (slip). The other three rows are continuity of u_z, sigma_zz,
     sigma_xz.
     """
     omega = np.asarray(omega)
-    c = np.broadcast_to(np.asarray(c, dtype=float), omega.shape)
+    c = np.broadcast_to(_c_array(c), omega.shape)
     inf = np.isinf(c)
     cf = np.where(inf, 0.0, c)
-    g = np.abs(omega) * cf / zs
+    g = np.abs(omega) * np.abs(cf) / zs
     a = np.where(inf, 0.0, 1.0 / (1.0 + g))
     phase = omega / np.where(omega == 0, 1.0, np.abs(omega))
     b = np.where(inf, 1j * phase * zs, 1j * omega * cf / (1.0 + g))
@@ -161,7 +169,7 @@ def assemble(
     waves = waves if waves is not None else _all_layer_waves(plate, omega, k)
     md = np.zeros(shape + (4 * n, 4 * n), dtype=complex)
     ma = np.zeros_like(md) if split else md  # the two parts occupy disjoint columns
-    c = np.asarray(c, dtype=float)
+    c = _c_array(c)
     if c.ndim == 1:
         c = c[:, None] * np.ones(shape)
     zs = _stress_scale(plate)
@@ -496,7 +504,7 @@ def solve_fields(
     omega = np.broadcast_to(np.asarray(omega), k.shape)
     pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
     px = np.broadcast_to(np.asarray(px, dtype=complex), k.shape)
-    c = np.asarray(c, dtype=float)
+    c = _c_array(c)
     if c.ndim == 1:
         c = np.broadcast_to(c[:, None], (c.size, s_total))
     n = plate.n_layers
@@ -549,7 +557,7 @@ def solve_displacements(
     omega = np.broadcast_to(np.asarray(omega), k.shape)
     pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
     px = np.zeros(k.shape, dtype=complex)
-    c = np.asarray(c, dtype=float)
+    c = _c_array(c)
     if c.ndim == 1:
         c = np.broadcast_to(c[:, None], (c.size, s_total))
     n = plate.n_layers
