@@ -27,8 +27,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rmm.contour import ContourSpec
-from rmm.plan import Group, SweepPlan, block_frequencies, check_memory, check_x_sampling
 from rmm.film import energy_equivalent_viscosity
+from rmm.plan import Group, SweepPlan, block_frequencies, check_memory, check_x_sampling
 from rmm.plate import Plate
 from rmm.system import DEFAULT_CHUNK, SOLVERS, solve_displacements
 
@@ -529,7 +529,9 @@ def _target_viscosity(
     eta_low = float(np.asarray(itf.viscosity(np.array([stf.initial_rate_1_per_s])))[0])
     if stf.effective_rate == "energy_equivalent":
         rate = om[:, None] * np.abs(res.slip[:, i, :]) / itf.film_thickness_m  # (F, X)
-        return energy_equivalent_viscosity(itf.viscosity, res.x, rate, om, eta_low, stf.threshold_strain)
+        return energy_equivalent_viscosity(
+            itf.viscosity, res.x, rate, om, eta_low, stf.threshold_strain
+        )
     eta = np.asarray(itf.viscosity(rate_eff), dtype=float)
     if stf.threshold_strain is not None:
         eta = np.where(rate_eff / om < stf.threshold_strain, eta_low, eta)
