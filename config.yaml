@@ -136,7 +136,7 @@ crosscheck:
   yade_threads: 1                # OpenMP threads per YADE run
   mpi_tasks: 1                   # MPI ranks per LAMMPS cross-check run
   agreement_tolerance: 0.15      # agree if within 15 % or two combined standard errors
-# ---- Viscosity law fit (issue 7; README section "Viscosity law fit") --------------------
+# ---- Viscosity law fit (docs/viscosity-fit.md) ------------------------------------------
 # Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
 # weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,
 # every model's parameters/errors/AIC/BIC in results/fit/models.csv).

@@ -27,7 +27,17 @@ def test_default_config_is_valid(default_config: dict) -> None:
 
 
 def test_tiny_config_is_valid() -> None:
-    check_config(yaml.safe_load((ROOT / "tests" / "config" / "tiny.yaml").read_text()), SCHEMA)
+    """The tiny test configuration validates, keeps its own values and gets the schema's
+    defaults for every key it leaves out."""
+    tiny = yaml.safe_load((ROOT / "tests" / "config" / "tiny.yaml").read_text())
+    checked = check_config(copy.deepcopy(tiny), SCHEMA)
+    assert checked["packing"]["n_particles"] == tiny["packing"]["n_particles"]
+    assert checked["periodic"]["shear_rates_1_per_s"] == tiny["periodic"]["shear_rates_1_per_s"]
+    defaults = check_config({}, SCHEMA)
+    for section, values in defaults.items():
+        for key, value in values.items() if isinstance(values, dict) else ():
+            if key not in tiny.get(section, {}):
+                assert checked[section][key] == value, f"{section}.{key}"
 
 
 def test_defaults_are_filled() -> None:

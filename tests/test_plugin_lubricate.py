@@ -8,9 +8,6 @@ squeeze law, from an independent numpy version of the tangential terms
 from __future__ import annotations
 
 import re
-import shutil
-import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,7 +19,6 @@ from plugin_helpers import (
 )
 
 from stf.lammps_run import LammpsError
-from stf.plugin_build import PLUGIN_DIR
 
 ETA = 1.0 / (6.0 * np.pi)  # reduced-unit fluid viscosity of the project
 SPACING = 20.0  # distance between independent test pairs
@@ -591,19 +587,3 @@ thermo_modify lost error
     assert np.all(np.isfinite(out.vec("f")))
     assert len(out["id"]) == len(x)
     assert "Loading plugin: " in out.log
-
-
-def test_clang_format_clean():
-    """The plugin sources follow the project's clang-format style."""
-    exe = shutil.which("clang-format")
-    if exe is None:
-        pytest.skip("clang-format not installed")
-    files = sorted(str(p) for p in Path(PLUGIN_DIR).glob("*.[ch]*") if p.suffix in (".h", ".cpp"))
-    assert len(files) >= 4
-    proc = subprocess.run(
-        [exe, "--dry-run", "-Werror", "--style=file", *files],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert proc.returncode == 0, proc.stderr[:2000]

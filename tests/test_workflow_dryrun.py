@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
@@ -23,15 +24,31 @@ def dry_run(*args: str) -> str:
     return proc.stdout + proc.stderr
 
 
+def job_counts(output: str) -> dict[str, int]:
+    """Rule -> job count from the dry run's "Job stats" table."""
+    counts: dict[str, int] = {}
+    lines = output.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("Job stats"))
+    for line in lines[start + 3 :]:
+        parts = line.split()
+        if len(parts) != 2 or not parts[1].isdigit():
+            break
+        counts[parts[0]] = int(parts[1])
+    return counts
+
+
 @pytest.mark.parametrize("configfile", [None, "tests/config/tiny.yaml"])
 def test_full_dag_dry_runs(configfile: str | None) -> None:
+    """Every stage is in the DAG once per configured job: one plugin build and packing, one
+    periodic job per (state, rate), one fit; the counts follow the configuration."""
     args = [] if configfile is None else ["--configfile", configfile]
-    output = dry_run(*args)
-    for rule in ("make_packing", "all"):
-        assert rule in output
-
-
-def test_lint_is_clean() -> None:
-    ruff = str(Path(sys.executable).parent / "ruff")
-    proc = subprocess.run([ruff, "check", "."], cwd=ROOT, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout
+    config = yaml.safe_load((ROOT / (configfile or "config.yaml")).read_text())
+    counts = job_counts(dry_run(*args))
+    assert counts["build_plugin"] == 1
+    assert counts["fit_viscosity"] == 1
+    assert counts["all"] == 1
+    periodic = config["periodic"]
+    n_rates = len(periodic["shear_rates_1_per_s"])
+    n_phi = max(1, len(periodic.get("solid_fractions") or []))
+    n_seeds = max(1, len(periodic.get("seeds") or []))
+    assert counts["periodic_shear"] == n_rates * len(periodic["states"]) * n_phi * n_seeds

@@ -1,4 +1,4 @@
-# Rules of the fit stage (issue 7): the micro table eta(gd) -> every model fitted with errors and
+# Rules of the fit stage: the micro table eta(gd) -> every model fitted with errors and
 # scores (results/fit/models.csv) -> the chosen law (results/fit/law.json, read by stf.law.load_law).
 #   fit_viscosity: results/micro/{geometry}/viscosity.csv -> law.json + models.csv
 #   fit_reference: the user's reference_data CSV (optional) -> reference_models.csv

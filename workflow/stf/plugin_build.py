@@ -3,7 +3,8 @@
 The wheel ships the public LAMMPS headers (``site-packages/lammps/include/lammps``) and the
 MPICH wheel ships ``mpi.h`` (``<venv>/include``). The plugin is compiled with CMake against
 exactly those folders, with no link libraries and no OpenMP flags (all symbols resolve from the
-``lmp`` process that loads it; see shared/design/toolchain.md).
+``lmp`` process that loads it; the wheel's own CMake config and pkg-config files point
+to the builder's prefix and are not used).
 """
 
 from __future__ import annotations
