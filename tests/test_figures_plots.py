@@ -351,7 +351,7 @@ def test_read_lammps_dump_custom_and_local(tmp_path: Path) -> None:
         "ITEM: ATOMS id type radius x y z\n1 1 1 0.5 0.5 0.5\n2 2 1.4 3 3 3\n"
         "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ENTRIES\n1\n"
         "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0\n0 10 0\n0 10 0\n"
-        "ITEM: ENTRIES c_pid[1] c_pid[2] c_pfn[1] c_pfn[2]\n1 2 2.3 0.7\n"
+        "ITEM: ENTRIES id1 id2 dist force\n1 2 2.3 0.7\n"
     )
     frames = plotting.read_lammps_dump(dump)
     assert [s for s, _ in frames] == [0, 100]

@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from stf import periodic
+from stf import periodic, plotting
 from stf.config import check_config
 from stf.lammps_run import LammpsError
 
@@ -144,6 +144,23 @@ def test_tiny_run_files(tiny_runs: pd.DataFrame) -> None:
     assert "id type radius x y z vx vy vz fx fy fz" in text[0]
     pairs = periodic.read_dump_local_frames(run_dir / "final_pairs.dump")
     assert pairs[-1][0] == summary["n_steps"] and pairs[-1][1].shape[1] == 4
+
+
+def test_dumps_have_named_columns(tiny_runs: pd.DataFrame) -> None:
+    """OVITO (and the figures) read every dump by its column names, no manual mapping: the
+    per-atom stress, the contact count and the pair list are named, and the pair list gives
+    a contact force to exactly the particles LAMMPS counts as touching."""
+    run_dir = tiny_runs.attrs["folder"] / "frictional" / "gd1000"
+    atoms = plotting.read_lammps_dump(run_dir / "final_particles.dump")
+    last = atoms[-1][1]
+    for name in ("contacts", "stress_vol_xx", "stress_vol_xy", "stress_vol_yz"):
+        assert name in last.columns, name
+    assert "contacts" in plotting.read_lammps_dump(run_dir / "particles.dump")[0][1].columns
+    pairs = dict(plotting.read_lammps_dump(run_dir / "final_pairs.dump"))
+    assert list(pairs[atoms[-1][0]].columns) == ["id1", "id2", "dist", "force"]
+    force = plotting.contact_force_per_particle(last, pairs[atoms[-1][0]])
+    touching = last["contacts"].to_numpy() > 0
+    assert np.all(force[~touching] == 0.0) and np.all(force[touching] > 0.0)
 
 
 def test_overlap_above_the_bound_fails_cleanly(tmp_path, tiny_config, tiny_packing, plugin_so):

@@ -15,9 +15,7 @@ with fail_cleanly(snakemake.log[0]):
     for (step, frame), title in ((atoms[0], "before shear"), (atoms[-1], "steady shear")):
         if step not in pairs:
             raise ValueError(f"{snakemake.input.pairs}: no pair frame at step {step}")
-        pair = pairs[step]
-        pair.columns = ["id1", "id2", "dist", "force"]
-        force = plotting.contact_force_per_particle(frame, pair)
+        force = plotting.contact_force_per_particle(frame, pairs[step])
         panels.append((f"{title} (step {step})", frame, force))
     fig = plotting.particles_figure(
         panels,
