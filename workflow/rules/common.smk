@@ -1,10 +1,8 @@
 # Shared by every rule file: config validation (before any job starts), paths, targets.
-import sys
+# The workflow's Python package `stf` is the installed project (pip install -e .), one import path.
 from pathlib import Path
 
-sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
-
-from stf.config import check_config  # noqa: E402
+from stf.config import check_config
 
 config = check_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 

@@ -13,7 +13,7 @@ import os
 import re
 import subprocess
 import sys
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -128,13 +128,3 @@ def fail_cleanly(log_file: str | os.PathLike[str] | None = None) -> Iterator[Non
             with Path(log_file).open("a") as fh:
                 fh.write("\n" + message + "\n")
         sys.exit(message)
-
-
-def run_summary_lines(text: str, keys: Sequence[str]) -> dict[str, str]:
-    """Values printed by the input as ``print "KEY = VALUE"`` lines."""
-    found: dict[str, str] = {}
-    for key in keys:
-        match = re.search(rf"^{re.escape(key)} = (.*)$", text, re.MULTILINE)
-        if match:
-            found[key] = match.group(1).strip()
-    return found

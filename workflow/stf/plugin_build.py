@@ -19,17 +19,6 @@ import tempfile
 from pathlib import Path
 
 PLUGIN_DIR = Path(__file__).resolve().parents[2] / "plugins" / "lubricate_stf"
-PLUGIN_SOURCES = (
-    "CMakeLists.txt",
-    "compute_overlap_stf.cpp",
-    "compute_overlap_stf.h",
-    "fix_drag_stf.cpp",
-    "fix_drag_stf.h",
-    "lammpsplugin_abi.h",
-    "lubricate_stf_plugin.cpp",
-    "pair_lubricate_stf.cpp",
-    "pair_lubricate_stf.h",
-)
 BUILT_NAME = "lubricate_stf_plugin.so"
 
 
@@ -55,11 +44,6 @@ def mpi_header_dir() -> Path:
         if (folder / "mpi.h").is_file():
             return folder
     raise FileNotFoundError(f"mpi.h of the mpich wheel not found in {candidates[0]}")
-
-
-def plugin_sources() -> list[Path]:
-    """All files the build reads (declare them as rule inputs)."""
-    return [PLUGIN_DIR / name for name in PLUGIN_SOURCES]
 
 
 def _run(cmd: list[str], log: list[str], step: str) -> None:
