@@ -27,11 +27,16 @@ surfaces (the plane through the tops of the plate's spheres and the cone's centr
 offset by one wall radius along its normal) inside the rim; ``core_solid_fraction`` gives the
 fraction in the core, away from the walls, for the comparison with the bulk.
 
-Torque-stress relation (derived in the README): with tau(r) the shear stress on the cone,
-T = 2 pi int_0^R r^2 tau(r) dr. On the annulus tau = tau_0 (uniform rate gd_0 = Omega/tan alpha);
-in the truncated centre the rate is gd_0 r / r_t, and for a locally power-law fluid
-(tau ~ gd^n) int_0^{r_t} r^2 tau dr = tau_0 r_t^3 / (3 + n). Hence
-T = (2 pi / 3) R^3 tau_0 [1 - (r_t/R)^3 n / (3 + n)], the ideal 3 T / (2 pi R^3) at r_t = 0.
+Torque-stress relation (exact Newtonian cone-plate flow, docs/micro-cone-plate.md): in
+spherical coordinates (theta from the axis) the azimuthal flow u_phi = r sin(theta) w(theta)
+between the cone (theta_1 = pi/2 - alpha, w = Omega) and the plate (theta = pi/2, w = 0) obeys
+d/dtheta (sin^3 theta dw/dtheta) = 0, so the stress on the plate is tau = eta Omega / I(alpha),
+I(alpha) = int_{pi/2-alpha}^{pi/2} csc^3 = (sec(alpha) tan(alpha) + ln(sec(alpha) + tan(alpha)))/2,
+and the torque is T = (2 pi / 3) R^3 tau. The nominal rate is therefore gd = Omega / I(alpha)
+(-> Omega / tan(alpha) -> Omega / alpha for small angles). The flat truncated centre
+(r < r_t) is a parallel-plate cell with plate rate Omega r / h_t; for a locally power-law fluid
+(tau ~ gd^n) it carries tau r_t^3 3 q^n / (3 + n) with q = I(alpha) / tan(alpha), so
+T = (2 pi / 3) R^3 tau f, f = 1 - (r_t/R)^3 (1 - 3 q^n / (3 + n)).
 """
 
 from __future__ import annotations
@@ -42,6 +47,8 @@ from pathlib import Path
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+from stf.analysis import block_standard_error
 
 # Atom types of the cone-plate data file.
 TYPE_SMALL = 1
@@ -109,57 +116,132 @@ class ConePlateCell:
 # ---------------------------------------------------------------- shear field and torque-stress
 
 
+def csc3_integral(cone_angle: float) -> float:
+    """I(alpha) = int_{pi/2-alpha}^{pi/2} csc^3(theta) dtheta = int_0^alpha sec^3.
+
+    Closed form (sec tan + ln(sec + tan)) / 2; I = alpha + alpha^3 / 2 + O(alpha^5).
+    """
+    sec, tan = 1.0 / math.cos(cone_angle), math.tan(cone_angle)
+    return 0.5 * (sec * tan + math.log(sec + tan))
+
+
+def finite_angle_ratio(cone_angle: float) -> float:
+    """q = I(alpha) / tan(alpha): the small-angle rate Omega / tan(alpha) over the exact one.
+
+    1.108 at 0.7 rad, 1.0033 at 0.1 rad; -> 1 + alpha^2 / 6 for small angles.
+    """
+    if cone_angle == 0.0:
+        return 1.0
+    return csc3_integral(cone_angle) / math.tan(cone_angle)
+
+
 def shear_rate_from_omega(omega: float, cone_angle: float) -> float:
-    """gd = Omega / tan(alpha) (-> Omega / alpha, the study's Eq. 8, for small alpha)."""
-    return omega / math.tan(cone_angle)
+    """Nominal rate gd = Omega / I(alpha): the exact Newtonian rate (and stress / eta) at the
+    plate (-> Omega / alpha, the study's Eq. 8, for small alpha)."""
+    return omega / csc3_integral(cone_angle)
 
 
 def omega_from_shear_rate(shear_rate: float, cone_angle: float) -> float:
-    """Omega = gd tan(alpha): the cone's angular velocity for a nominal rate gd."""
-    return shear_rate * math.tan(cone_angle)
+    """Omega = gd I(alpha): the cone's angular velocity for a nominal rate gd."""
+    return shear_rate * csc3_integral(cone_angle)
+
+
+def newtonian_fraction(theta: np.ndarray | float, cone_angle: float) -> np.ndarray | float:
+    """xi(theta) = w / Omega of the exact Newtonian flow: int_theta^{pi/2} csc^3 / I(alpha).
+
+    0 on the plate (theta = pi/2), 1 on the cone (theta = pi/2 - alpha), linear in the
+    no-slip Newtonian angular velocity, so a slipping profile w / Omega = a + k xi has core
+    rate k gd.
+    """
+    th = np.asarray(theta, dtype=float)
+    csc, cot = 1.0 / np.sin(th), np.cos(th) / np.sin(th)
+    # int csc^3 = -(csc cot)/2 + ln tan(theta/2)/2, zero at pi/2
+    j = 0.5 * csc * cot - 0.5 * np.log(np.tan(0.5 * th))
+    return j / csc3_integral(cone_angle)
+
+
+def gap_fraction(r: np.ndarray, z: np.ndarray, cell: ConePlateCell) -> np.ndarray:
+    """xi of a point (cylindrical r, height z): the Newtonian fraction on the conical annulus
+    (theta = atan2(r, z)), z / h_t (the parallel-plate profile) over the flat centre; clipped
+    to [0, 1]."""
+    r, z = np.asarray(r, dtype=float), np.asarray(z, dtype=float)
+    theta = np.arctan2(r, np.clip(z, 0.0, None))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cone = newtonian_fraction(np.clip(theta, 1e-12, 0.5 * math.pi), cell.cone_angle)
+    xi = np.where(r > cell.truncation_radius, cone, z / cell.truncation_gap)
+    return np.clip(xi, 0.0, 1.0)
 
 
 def truncation_factor(
-    truncation_radius: float, cone_radius: float, flow_index: float = 1.0
+    truncation_radius: float, cone_radius: float, flow_index: float = 1.0, cone_angle: float = 0.0
 ) -> float:
-    """f = 1 - (r_t/R)^3 n / (3 + n): T = (2 pi / 3) R^3 tau f for the truncated cone.
+    """f = 1 - (r_t/R)^3 (1 - 3 q^n / (3 + n)), q = I(alpha)/tan(alpha): T = (2 pi/3) R^3 tau f.
 
     ``flow_index`` n is the local power-law index of tau(gd) over the centre's rates
-    (1: Newtonian, the default; 0 gives f = 1, 2 gives 1 - 0.4 (r_t/R)^3).
+    (1: Newtonian, the default); ``cone_angle`` 0 is the small-angle limit q = 1, where
+    f = 1 - (r_t/R)^3 n / (3 + n).
     """
     if truncation_radius < 0 or truncation_radius > cone_radius:
         raise ValueError("truncation radius must lie in [0, cone radius]")
     if flow_index < 0:
         raise ValueError("flow index must be >= 0")
     x = truncation_radius / cone_radius
-    return 1.0 - x**3 * flow_index / (3.0 + flow_index)
+    q = finite_angle_ratio(cone_angle)
+    return 1.0 - x**3 * (1.0 - 3.0 * q**flow_index / (3.0 + flow_index))
 
 
 def stress_from_torque(
-    torque: float, cone_radius: float, truncation_radius: float = 0.0, flow_index: float = 1.0
+    torque: float,
+    cone_radius: float,
+    truncation_radius: float = 0.0,
+    flow_index: float = 1.0,
+    cone_angle: float = 0.0,
 ) -> float:
-    """tau = 3 T / (2 pi R^3 f) (ideal cone, the study's Eq. 9, when r_t = 0)."""
-    f = truncation_factor(truncation_radius, cone_radius, flow_index)
+    """tau = 3 T / (2 pi R^3 f) (the study's Eq. 9 when r_t = 0, at any angle)."""
+    f = truncation_factor(truncation_radius, cone_radius, flow_index, cone_angle)
     return 3.0 * torque / (2.0 * math.pi * cone_radius**3 * f)
 
 
 def torque_from_stress(
-    stress: float, cone_radius: float, truncation_radius: float = 0.0, flow_index: float = 1.0
+    stress: float,
+    cone_radius: float,
+    truncation_radius: float = 0.0,
+    flow_index: float = 1.0,
+    cone_angle: float = 0.0,
 ) -> float:
     """T = (2 pi / 3) R^3 tau f; with r_t = 0 the torque an ideal cone of radius R would read."""
-    f = truncation_factor(truncation_radius, cone_radius, flow_index)
+    f = truncation_factor(truncation_radius, cone_radius, flow_index, cone_angle)
     return 2.0 * math.pi * cone_radius**3 * stress * f / 3.0
+
+
+def cell_stress_from_torque(torque: float, cell: ConePlateCell, flow_index: float = 1.0) -> float:
+    """:func:`stress_from_torque` for the simulated cell (its radius, truncation, angle)."""
+    return stress_from_torque(
+        torque, cell.cone_radius, cell.truncation_radius, flow_index, cell.cone_angle
+    )
+
+
+def cell_torque_from_stress(stress: float, cell: ConePlateCell, flow_index: float = 1.0) -> float:
+    """:func:`torque_from_stress` for the simulated cell (its radius, truncation, angle)."""
+    return torque_from_stress(
+        stress, cell.cone_radius, cell.truncation_radius, flow_index, cell.cone_angle
+    )
+
+
+def plate_shear_rate(r: np.ndarray, omega: float, cell: ConePlateCell) -> np.ndarray:
+    """Exact Newtonian rate on the plate: Omega / I(alpha) on the annulus, Omega r / h_t inside."""
+    r = np.asarray(r, dtype=float)
+    annulus = omega / csc3_integral(cell.cone_angle)
+    return np.where(r > cell.truncation_radius, annulus, omega * r / cell.truncation_gap)
 
 
 def torque_profile_integral(
     stress_of_rate, omega: float, cell: ConePlateCell, n_points: int = 4001
 ) -> float:
-    """T = 2 pi int_0^R r^2 tau(gd(r)) dr for a given tau(gd), by quadrature (test reference).
-
-    gd(r) = Omega r / h(r): uniform Omega / tan(alpha) on the annulus, Omega r / h_t inside r_t.
-    """
+    """T = 2 pi int_0^R r^2 tau(gd(r)) dr on the plate for a given tau(gd), by quadrature
+    (test reference; gd(r) = :func:`plate_shear_rate`)."""
     r = np.linspace(0.0, cell.cone_radius, n_points)
-    rate = omega * r / cell.gap(r)
+    rate = plate_shear_rate(r, omega, cell)
     integrand = r**2 * np.asarray([stress_of_rate(g) for g in rate])
     return float(2.0 * math.pi * np.trapezoid(integrand, r))
 
@@ -170,6 +252,25 @@ def imposed_azimuthal_velocity(r: np.ndarray, z: np.ndarray, omega: float, cell:
     Omega z / tan(alpha) on the conical annulus, Omega r z / h_t over the truncated centre.
     """
     return omega * np.asarray(r) * np.asarray(z) / cell.gap(r)
+
+
+def imposed_fluid_spin(
+    x: np.ndarray, y: np.ndarray, z: np.ndarray, omega: float, cell: ConePlateCell
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """W = curl(u)/2 of u = Omega r z / h(r) e_theta (Cartesian components).
+
+    curl(u_theta e_theta) = -du_theta/dz e_r + (1/r) d(r u_theta)/dr e_z, hence
+    W_r = -Omega r / (2 h) and W_z = Omega z (2 - r h'/h) / (2 h): on the annulus (h = r tan,
+    r h'/h = 1) W = Omega/(2 tan(alpha)) (-x/r, -y/r, z/r); over the flat centre (h = h_t)
+    W = (-Omega x / (2 h_t), -Omega y / (2 h_t), Omega z / h_t), which at the apex (z = h_t)
+    is the cone's own spin Omega e_z.
+    """
+    x, y, z = (np.asarray(v, dtype=float) for v in (x, y, z))
+    r = np.hypot(x, y)
+    h = cell.gap(r)
+    centre = r * cell.tan_alpha <= cell.truncation_gap
+    wz = np.where(centre, omega * z / h, 0.5 * omega * z / h)
+    return -0.5 * omega * x / h, -0.5 * omega * y / h, wz
 
 
 # ------------------------------------------------------------------------------ wall particles
@@ -435,3 +536,101 @@ def max_wall_overlap(positions: np.ndarray, radii: np.ndarray, types: np.ndarray
     pairs = pairs[keep]
     d = np.linalg.norm(positions[pairs[:, 0]] - positions[pairs[:, 1]], axis=1)
     return float(max((radii[pairs[:, 0]] + radii[pairs[:, 1]] - d).max(), 0.0))
+
+
+# ------------------------------------------------------------------- velocity profile and slip
+
+
+@dataclass(frozen=True)
+class SlipProfile:
+    """Azimuthal velocity profile across the gap of the conical annulus, over several frames.
+
+    ``xi``: bin centres of the Newtonian gap fraction (0 plate, 1 cone); ``ratio``: mean
+    w / Omega of the spheres in each bin (w = u_theta / r) with its frame-to-frame standard
+    error ``ratio_err`` and the number of samples ``count``. The core line w / Omega = a + k xi
+    (least squares over ``core`` = (xi_lo, xi_hi), per frame, then averaged): ``core_slope`` k
+    (the core rate over the nominal rate; 1 for a no-slip Newtonian fluid), ``plate_slip`` a and
+    ``cone_slip`` 1 - a - k (the slip velocities over the local wall speed Omega r).
+    """
+
+    xi: np.ndarray
+    ratio: np.ndarray
+    ratio_err: np.ndarray
+    count: np.ndarray
+    core_slope: float
+    core_slope_err: float
+    plate_slip: float
+    plate_slip_err: float
+    cone_slip: float
+    cone_slip_err: float
+    n_frames: int
+
+
+def frame_gap_samples(
+    positions: np.ndarray, velocities: np.ndarray, omega: float, cell: ConePlateCell
+) -> tuple[np.ndarray, np.ndarray]:
+    """(xi, w / Omega) of the spheres on the conical annulus (r_t < r < R) in one frame."""
+    x, y, z = positions[:, 0], positions[:, 1], positions[:, 2]
+    r2 = x * x + y * y
+    keep = (r2 > cell.truncation_radius**2) & (r2 < cell.cone_radius**2)
+    w = (x * velocities[:, 1] - y * velocities[:, 0])[keep] / r2[keep]
+    return gap_fraction(np.sqrt(r2[keep]), z[keep], cell), w / omega
+
+
+def core_line(xi: np.ndarray, ratio: np.ndarray, core: tuple[float, float]) -> tuple[float, float]:
+    """(a, k) of the least-squares line ratio = a + k xi over the samples with xi in ``core``."""
+    sel = (xi >= core[0]) & (xi <= core[1])
+    if np.count_nonzero(sel) < 3:
+        raise ValueError(f"fewer than 3 spheres in the core {core} of the gap")
+    k, a = np.polyfit(xi[sel], ratio[sel], 1)
+    return float(a), float(k)
+
+
+def slip_profile(
+    frames: list[tuple[np.ndarray, np.ndarray]], n_bins: int, core: tuple[float, float]
+) -> SlipProfile:
+    """Binned profile and core line from per-frame (xi, w / Omega) samples (see SlipProfile)."""
+    if not frames:
+        raise ValueError("no profile frames in the steady window")
+    if not 0.0 <= core[0] < core[1] <= 1.0:
+        raise ValueError(f"core range {core} must satisfy 0 <= lo < hi <= 1")
+    edges = np.linspace(0.0, 1.0, n_bins + 1)
+    sums = np.zeros((len(frames), n_bins))
+    counts = np.zeros((len(frames), n_bins))
+    lines = np.array([core_line(xi, w, core) for xi, w in frames])
+    for i, (xi, w) in enumerate(frames):
+        idx = np.clip(np.digitize(xi, edges) - 1, 0, n_bins - 1)
+        sums[i] = np.bincount(idx, weights=w, minlength=n_bins)
+        counts[i] = np.bincount(idx, minlength=n_bins)
+    total = counts.sum(axis=0)
+    ratio = np.divide(sums.sum(axis=0), total, out=np.full(n_bins, np.nan), where=total > 0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        per_frame = sums / counts
+    err = np.array(
+        [
+            _frame_error(per_frame[:, j][np.isfinite(per_frame[:, j])])
+            for j in range(n_bins)
+        ]
+    )
+    a, k = lines[:, 0], lines[:, 1]
+    cone = 1.0 - a - k
+    return SlipProfile(
+        xi=0.5 * (edges[:-1] + edges[1:]),
+        ratio=ratio,
+        ratio_err=err,
+        count=total.astype(int),
+        core_slope=float(k.mean()),
+        core_slope_err=_frame_error(k),
+        plate_slip=float(a.mean()),
+        plate_slip_err=_frame_error(a),
+        cone_slip=float(cone.mean()),
+        cone_slip_err=_frame_error(cone),
+        n_frames=len(frames),
+    )
+
+
+def _frame_error(values: np.ndarray) -> float:
+    """Blocked standard error of a per-frame series (NaN with fewer than two frames)."""
+    if values.size < 2:
+        return float("nan")
+    return float(block_standard_error(values)[0])
