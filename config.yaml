@@ -75,7 +75,8 @@ periodic:
 # Lengths in units of the small radius a. The torque on the cone gives tau = 3T/(2 pi R^3 f)
 # (f: truncation factor), eta = tau / gd, and the torque the user's rheometer would read.
 cone_plate:
-  shear_rates_1_per_s: [10.0, 300.0]  # gd = Omega/tan(alpha), 1/s; one job each; both sides of the onset (~100 1/s)
+  shear_rates_1_per_s: [10.0, 30.0, 100.0, 300.0]  # nominal gd = Omega / I(alpha) (exact Newtonian rate), 1/s; one rate-controlled job each, across the onset (30-100 1/s)
+  shear_stresses_pa: [40.0, 2000.0]  # stress-controlled runs (free cone driven by the torque of this stress), Pa; one job each; [] = none
   state: frictional              # periodic.states entry whose force field / numerics the cone-plate uses
   solid_fraction: null           # target phi of the fill; null = suspension.solid_fraction
   solid_fraction_reference: core # core: phi met in the gap's core (as the bulk packing), gap: averaged over the whole gap
@@ -89,12 +90,17 @@ cone_plate:
   seed: 20261212                 # wall-ring phases and suspension insertion
   insertion_scale: 0.7           # fill: insert at 0.7 x radius, then grow to full size
   growth_stages: 10              # fill: growth stages (each an energy minimisation)
-  strain: 1.5                    # nominal strain of each run
-  transient_strain: 0.7          # strain always discarded before the stationarity test
-  min_steady_strain: 0.6         # fail if less steady strain than this remains
+  strain: 1.2                    # nominal strain of each run (cost ~ R^3 x strain: ~30 CPU-s per strain unit at R = 15 a)
+  transient_strain: 0.5          # strain always discarded before the stationarity test
+  min_steady_strain: 0.5         # fail if less steady strain than this remains
   samples_per_strain: 100        # time-series rows per strain unit
   dump_interval_strain: 0.0      # OVITO dumps every this much strain (0 = first and last frame only)
   truncation_flow_index: 1.0     # power-law index assumed over the truncated centre (1 = Newtonian)
+  profile_interval_strain: 0.02  # velocity-profile frames (suspension + cone) every this much strain; those in the steady window give the slip
+  profile_bins: 10               # bins of the gap fraction xi (0 plate, 1 cone) in profile.csv
+  profile_core_range: [0.25, 0.75]  # xi range of the core whose slope gives the core shear rate
+  stress_tolerance: 0.1          # a stress-controlled run fails if its steady-window stress is off the imposed one by more than this fraction
+  numerics: {timestep_fraction_contact: 0.1}  # overrides of the numerics section for the cone-plate runs: dt = 0.1 contact time (31 steps per contact) halves the cost of 0.07
   rim_stiffness_factor: 0.02     # compliant rim / contact stiffness: the sample may dilate at the rim like a meniscus (stiff backstop 1 a further out)
   mpi_tasks: 1                   # MPI ranks per run
   rheometer_cone_radius_m: 0.0125   # the user's rheometer: R_c (25 mm diameter cone) -> torque it would read

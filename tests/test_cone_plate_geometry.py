@@ -31,39 +31,168 @@ def test_truncation_factor_matches_the_integral_over_the_rate_profile():
     gd0 = cp.shear_rate_from_omega(omega, cell.cone_angle)
     for n in (1.0, 0.5, 2.0):
         # power-law fluid tau = k gd^n: the exact torque of the truncated cell by quadrature
+        # over the plate (annulus: the exact Newtonian rate Omega / I; centre: Omega r / h_t)
         exact = cp.torque_profile_integral(lambda g, n=n: 2.0 * g**n, omega, cell, 200001)
         tau0 = 2.0 * gd0**n
-        model = cp.torque_from_stress(tau0, cell.cone_radius, cell.truncation_radius, n)
+        model = cp.cell_torque_from_stress(tau0, cell, n)
         assert model == pytest.approx(exact, rel=2e-6)
-    # Newtonian: f = 1 - (r_t/R)^3 / 4; here r_t/R = 0.549 so the correction is 4.1 %
+        # the small-angle factor (q = 1) misses the finite-angle centre share
+        small = cp.torque_from_stress(tau0, cell.cone_radius, cell.truncation_radius, n)
+        assert abs(small / exact - 1.0) > 1e-3
+    # Newtonian: f = 1 - (r_t/R)^3 (1 - 3 q / 4), q = I / tan(alpha)
     x = cell.truncation_radius / cell.cone_radius
+    q = cp.finite_angle_ratio(cell.cone_angle)
+    f = cp.truncation_factor(cell.truncation_radius, cell.cone_radius, 1.0, cell.cone_angle)
+    assert f == pytest.approx(1.0 - x**3 * (1.0 - 0.75 * q))
     assert cp.truncation_factor(cell.truncation_radius, cell.cone_radius) == pytest.approx(
         1.0 - x**3 / 4.0
     )
-    assert 0.95 < 1.0 - x**3 / 4.0 < 0.97
-    # the ideal formula without the factor would overestimate nothing but underestimate tau
     t = 1000.0
     assert cp.stress_from_torque(t, 20.0, cell.truncation_radius) > cp.stress_from_torque(t, 20.0)
 
 
-def test_rate_and_imposed_flow_of_the_truncated_cone():
-    cell = cp.ConePlateCell(cone_radius=20.0, cone_angle=0.4, truncation_gap=5.0)
-    omega = 0.2
-    assert cp.shear_rate_from_omega(omega, 0.4) == pytest.approx(omega / math.tan(0.4))
-    assert cp.omega_from_shear_rate(cp.shear_rate_from_omega(omega, 0.4), 0.4) == pytest.approx(
-        omega
-    )
-    # small angles: gd -> Omega / alpha (the study's Eq. 8)
-    assert cp.shear_rate_from_omega(0.01, 0.01) == pytest.approx(1.0, rel=1e-4)
-    r = np.array([1.0, 5.0, 12.0, 15.0, 19.0])
+def test_csc3_integral_against_quadrature_and_its_small_angle_limit():
+    from scipy.integrate import quad
+
+    for alpha in (0.01, 0.1, 0.3, 0.7, 1.0):
+        num, _ = quad(lambda t: 1.0 / math.sin(t) ** 3, 0.5 * math.pi - alpha, 0.5 * math.pi)
+        assert cp.csc3_integral(alpha) == pytest.approx(num, rel=1e-12)
+    assert cp.csc3_integral(1e-3) == pytest.approx(1e-3 + 0.5e-9, rel=1e-9)
+    # the size of the finite-angle correction to gd = Omega / tan(alpha)
+    assert 1.0 / cp.finite_angle_ratio(0.7) - 1.0 == pytest.approx(-0.0975, abs=5e-4)
+    assert 1.0 / cp.finite_angle_ratio(0.1) - 1.0 == pytest.approx(-0.00167, abs=1e-5)
+    assert cp.finite_angle_ratio(0.05) == pytest.approx(1.0 + 0.05**2 / 6.0, rel=1e-5)
+
+
+def test_exact_relation_against_a_numerical_solution_of_the_flow_ode():
+    """d/dtheta (sin^3 theta dw/dtheta) = 0, w(pi/2 - alpha) = Omega, w(pi/2) = 0, solved as a
+    boundary-value problem: its plate stress eta |dw/dtheta| and torque give gd = Omega / I and
+    T = (2 pi / 3) R^3 eta gd, and w / Omega is the Newtonian fraction xi(theta)."""
+    from scipy.integrate import solve_bvp
+
+    alpha, omega, eta, big_r = 0.7, 0.37, 2.5, 15.0
+    th1 = 0.5 * math.pi - alpha
+
+    def rhs(t, y):  # y0 = w, y1 = sin^3 dw/dtheta
+        return np.vstack([y[1] / np.sin(t) ** 3, np.zeros_like(t)])
+
+    t = np.linspace(th1, 0.5 * math.pi, 201)
+    guess = np.vstack([omega * (0.5 * math.pi - t) / alpha, -omega / alpha * np.ones_like(t)])
+    sol = solve_bvp(rhs, lambda ya, yb: np.array([ya[0] - omega, yb[0]]), t, guess, tol=1e-10)
+    assert sol.success
+    plate_stress = eta * abs(sol.sol(0.5 * math.pi)[1])  # sin = 1 at the plate
+    gd = cp.shear_rate_from_omega(omega, alpha)
+    assert plate_stress == pytest.approx(eta * gd, rel=1e-7)
+    assert gd == pytest.approx(omega / math.tan(alpha) / cp.finite_angle_ratio(alpha))
+    # torque over the plate r < R (2 pi r^2 tau dr) = (2 pi / 3) R^3 eta gd
+    torque = 2.0 * math.pi * big_r**3 / 3.0 * plate_stress
+    assert cp.stress_from_torque(torque, big_r, cone_angle=alpha) == pytest.approx(eta * gd)
+    # the profile across the gap
+    tt = np.linspace(th1, 0.5 * math.pi, 9)
+    assert cp.newtonian_fraction(tt, alpha) == pytest.approx(sol.sol(tt)[0] / omega, abs=1e-7)
+
+
+def test_fluid_spin_is_half_the_curl_of_the_imposed_flow():
+    cell = cp.ConePlateCell(cone_radius=15.0, cone_angle=0.7, truncation_gap=8.0)
+    omega, eps = 0.4, 1e-5
+    rng = np.random.default_rng(2)
+
+    def u(p):
+        x, y, z = p
+        r = math.hypot(x, y)
+        ut = float(cp.imposed_azimuthal_velocity(r, z, omega, cell))
+        return np.array([-ut * y / r, ut * x / r, 0.0])
+
+    pts = []
+    for r in (2.0, 6.0, 9.0, 10.5, 14.0):  # centre (r_t = 9.5) and annulus
+        th = rng.uniform(0, 2 * math.pi)
+        pts.append([r * math.cos(th), r * math.sin(th), 0.4 * float(cell.gap(r))])
+    for p in pts:
+        grad = np.array(
+            [(u(np.add(p, eps * e)) - u(np.subtract(p, eps * e))) / (2 * eps) for e in np.eye(3)]
+        )  # grad[j, i] = d u_i / d x_j
+        curl = np.array([grad[1, 2] - grad[2, 1], grad[2, 0] - grad[0, 2], grad[0, 1] - grad[1, 0]])
+        w = np.array(cp.imposed_fluid_spin(*p, omega, cell), dtype=float)
+        assert w == pytest.approx(0.5 * curl, abs=1e-8)
+    # at the flat apex (z = h_t) the fluid turns rigidly with the cone: W = Omega e_z
+    wx, wy, wz = cp.imposed_fluid_spin(0.0, 0.0, cell.truncation_gap, omega, cell)
+    assert (float(wx), float(wy), float(wz)) == pytest.approx((0.0, 0.0, omega))
+
+
+def _synthetic_frames(cell, profile, n_frames=6, n=4000, noise=0.02, seed=4):
+    """Particles uniform in the cell moving at w / Omega = profile(xi) (+ noise); the centre's
+    particles carry a wrong velocity that the extraction must ignore."""
+    rng = np.random.default_rng(seed)
+    omega = 0.25
+    frames = []
+    for _ in range(n_frames):
+        r = cell.cone_radius * np.sqrt(rng.uniform(size=n))
+        th = rng.uniform(0, 2 * math.pi, n)
+        z = rng.uniform(size=n) * cell.gap(r)
+        pos = np.column_stack([r * np.cos(th), r * np.sin(th), z])
+        xi = cp.gap_fraction(r, z, cell)
+        w = omega * (profile(xi) + noise * rng.standard_normal(n))
+        w = np.where(r > cell.truncation_radius, w, 5.0 * omega)
+        vel = np.column_stack([-w * pos[:, 1], w * pos[:, 0]])
+        frames.append(cp.frame_gap_samples(pos, vel, omega, cell))
+    return frames
+
+
+def test_slip_profile_recovers_a_known_field():
+    cell = cp.ConePlateCell(cone_radius=15.0, cone_angle=0.7, truncation_gap=8.0)
+    # no-slip Newtonian flow: w / Omega = xi exactly
+    exact = cp.slip_profile(_synthetic_frames(cell, lambda xi: xi, noise=0.0), 10, (0.25, 0.75))
+    assert exact.core_slope == pytest.approx(1.0, abs=1e-9)
+    assert exact.plate_slip == pytest.approx(0.0, abs=1e-9)
+    assert exact.cone_slip == pytest.approx(0.0, abs=1e-9)
+    assert np.all(exact.ratio <= 1.0) and exact.ratio[0] < 0.1 and exact.ratio[-1] > 0.9
+
+    # slip at both walls: a core of slope 0.64 with 0.2 plate and 0.16 cone slip, and
+    # thin layers at the walls that deviate from the core line (not in the core range)
+    def slipping(xi):
+        core = 0.2 + 0.64 * xi
+        return np.where(xi < 0.1, 0.5 * core, np.where(xi > 0.9, 1.0 - 0.5 * (1.0 - core), core))
+
+    prof = cp.slip_profile(_synthetic_frames(cell, slipping), 10, (0.25, 0.75))
+    assert prof.core_slope == pytest.approx(0.64, abs=0.01)
+    assert prof.plate_slip == pytest.approx(0.2, abs=0.01)
+    assert prof.cone_slip == pytest.approx(0.16, abs=0.01)
+    assert 0 < prof.core_slope_err < 0.01
+    mid = (prof.xi > 0.25) & (prof.xi < 0.75)
+    assert prof.ratio[mid] == pytest.approx(0.2 + 0.64 * prof.xi[mid], abs=0.01)
+    assert prof.count.sum() == sum(len(f[0]) for f in _synthetic_frames(cell, slipping))
+    with pytest.raises(ValueError, match="core range"):
+        cp.slip_profile(_synthetic_frames(cell, slipping, n_frames=1), 10, (0.8, 0.2))
+
+
+def test_gap_fraction_on_walls_and_centre():
+    cell = cp.ConePlateCell(cone_radius=15.0, cone_angle=0.7, truncation_gap=8.0)
+    r = np.array([3.0, 9.0, 10.0, 12.0, 15.0])
     h = cell.gap(r)
-    # u = 0 on the plate, = Omega r on the cone surface, linear in z in between
-    assert np.allclose(cp.imposed_azimuthal_velocity(r, 0.0 * r, omega, cell), 0.0)
-    assert np.allclose(cp.imposed_azimuthal_velocity(r, h, omega, cell), omega * r)
-    du_dz = cp.imposed_azimuthal_velocity(r, h / 2, omega, cell) * 2 / h
-    annulus = r > cell.truncation_radius
-    assert np.allclose(du_dz[annulus], omega / math.tan(0.4))
-    assert np.allclose(du_dz[~annulus], omega * r[~annulus] / cell.truncation_gap)
+    assert cp.gap_fraction(r, 0.0 * r, cell) == pytest.approx(np.zeros(5), abs=1e-12)
+    assert cp.gap_fraction(r, h, cell) == pytest.approx(np.ones(5), abs=1e-12)
+    centre = r < cell.truncation_radius
+    assert cp.gap_fraction(r, 0.3 * h, cell)[centre] == pytest.approx(0.3)
+    # on the annulus the Newtonian fraction lies below the linear z / h (stress ~ 1/sin^2)
+    assert np.all(cp.gap_fraction(r, 0.5 * h, cell)[~centre] < 0.5)
+    assert np.all(cp.gap_fraction(r, 0.5 * h, cell)[~centre] > 0.45)
+
+
+def test_rate_estimate_of_a_stress_run_interpolates_log_log():
+    rows = pd.DataFrame(
+        {
+            "control": ["rate"] * 3 + ["stress"],
+            "shear_rate_1_per_s": [10.0, 100.0, 1000.0, 5.0],
+            "shear_stress_pa": [10.0 * 10.0**1.5, 10.0 * 100.0**1.5, 10.0 * 1000.0**1.5, 1.0],
+            "viscosity_pa_s": [1.0, 1.0, 1.0, 1.0],
+        }
+    )
+    for gd in (3.0, 30.0, 500.0, 4000.0):  # power law tau = 10 gd^1.5, inside and outside
+        assert cr.estimate_rate(10.0 * gd**1.5, rows.iloc[:3]) == pytest.approx(gd, rel=1e-9)
+    spec = cr.with_estimated_rate({"imposed_shear_stress_pa": 10.0 * 30.0**1.5}, rows)
+    assert spec["shear_rate_1_per_s"] == pytest.approx(30.0)
+    with pytest.raises(ValueError, match="rate-controlled"):
+        cr.with_estimated_rate({"imposed_shear_stress_pa": 1.0}, rows.iloc[3:])
 
 
 def test_physical_conversions_of_a_run():
@@ -215,3 +344,6 @@ def test_consistency_table_ratio_and_error():
     assert table["deviation_sigma"].iloc[0] == pytest.approx(1.0 / (2.0 * math.hypot(0.1, 0.1)))
     with pytest.raises(ValueError, match="no shear rate"):
         cr.consistency_table(cone.assign(shear_rate_1_per_s=[1.0, 2.0]), bulk)
+    # stress-controlled rows are left out (their rate is measured, not one of the table's)
+    mixed = cone.assign(control=["rate", "stress"])
+    assert list(cr.consistency_table(mixed, bulk)["shear_rate_1_per_s"]) == [10.0]

@@ -50,6 +50,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     spec["run"]["samples_per_strain"] = int(8 * nm_steps / 400.0) + 1
     force, gamma = 2.5, 0.7
     variables, nm, n_steps = cr.template_variables(spec, tmp_path / "walls.data", tmp_path)
+    variables["flow_group"] = "all"  # evaluate the imposed flow at the wall spheres too
     extra = tmp_path / "load.in"
     extra.write_text(
         "variable bk_r atom sqrt(x*x+y*y)+1.0e-300\n"
@@ -58,7 +59,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
         "fix bk_load cone addforce v_bk_fx v_bk_fy 0.0\n"
         f"fix bk_spin cone viscous/sphere {gamma}\n"
         f"dump bk_flow all custom {n_steps} {tmp_path / 'flow.dump'} id type x y z vx vy "
-        "v_ff_ux v_ff_uy\n"
+        "v_ff_ux v_ff_uy v_ff_wx v_ff_wy v_ff_wz v_cp_xi\n"
     )
     variables.update({"use_extra": 1, "extra": str(extra)})
     run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables, plugin=plugin_so)  # drag/stf
@@ -67,10 +68,11 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     omega = variables["omega"]
     r = np.hypot(cone[:, 0], cone[:, 1])
     expected = force * r[r > 1e-9].sum() - gamma * omega * len(cone)
-    # columns: step strain angle tcone tplate tdrag ke rmax
-    assert series[:, 3] == pytest.approx(np.full(len(series), expected), rel=1e-9)
-    assert np.all(series[:, 4] == 0.0)
-    assert np.all(series[:, 5] == 0.0)
+    # columns: step omega tcone tplate tdrag tdragw ke rmax
+    assert series[:, 1] == pytest.approx(np.full(len(series), omega), rel=1e-12)
+    assert series[:, 2] == pytest.approx(np.full(len(series), expected), rel=1e-9)
+    assert np.all(series[:, 3] == 0.0)
+    assert np.all(series[:, 4] == 0.0) and np.all(series[:, 5] == 0.0)
     # the torque term of the per-atom torques alone is sizeable: forces alone would miss it
     assert gamma * omega * len(cone) > 1e-3 * abs(expected)
 
@@ -93,6 +95,15 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     assert walls["v_ff_ux"].to_numpy() == pytest.approx(walls["vx"].to_numpy(), abs=1e-9)
     assert walls["v_ff_uy"].to_numpy() == pytest.approx(walls["vy"].to_numpy(), abs=1e-9)
     assert np.abs(walls[walls["type"] == cp.TYPE_CONE]["vx"]).max() > 0.1 * omega
+    # ... and the template's fluid spin and gap fraction are those of stf.cone_plate
+    xyz = [walls[c].to_numpy() for c in ("x", "y", "z")]
+    spin = cp.imposed_fluid_spin(*xyz, omega, cell)
+    for comp, ref in zip(("v_ff_wx", "v_ff_wy", "v_ff_wz"), spin, strict=True):
+        assert walls[comp].to_numpy() == pytest.approx(ref, abs=1e-9)
+    r_w = np.hypot(xyz[0], xyz[1])
+    assert walls["v_cp_xi"].to_numpy() == pytest.approx(
+        cp.gap_fraction(r_w, xyz[2], cell), abs=1e-9
+    )
     # the plate rests
     assert np.allclose(p[["vx", "vy", "vz"]].to_numpy(), 0.0)
     assert p[["x", "y", "z"]].to_numpy() == pytest.approx(plate, abs=1e-9)
@@ -156,6 +167,20 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
     assert row["torque_n_m"] > 0 and row["rheometer_torque_n_m"] > row["torque_n_m"]
     assert row["viscosity_pa_s"] > tiny_config["suspension"]["fluid_viscosity_pa_s"]
     assert row["geometry"] == "cone_plate" and row["shear_rate_1_per_s"] == rate
+    # torques of both walls in the row; the stress is taken from the gap-averaged pair torque,
+    # which lies between the cone's and the plate's
+    assert row["cone_torque_reduced"] == pytest.approx(row["torque_n_m"] / _unit(spec))
+    lo, hi = sorted([row["cone_torque_reduced"], row["plate_torque_reduced"]])
+    assert lo <= row["stress_torque_reduced"] <= hi
+    assert row["control"] == "rate" and math.isnan(row["imposed_shear_stress_pa"])
+    # slip: the measured core rate lies between 0 and the nominal rate; eta at that rate
+    assert 0.0 < row["core_shear_rate_1_per_s"] < rate
+    assert row["viscosity_core_pa_s"] == pytest.approx(
+        row["shear_stress_pa"] / row["core_shear_rate_1_per_s"]
+    )
+    profile = pd.read_csv(out / "profile.csv")
+    assert list(profile.columns) == cr.PROFILE_COLUMNS
+    assert profile["count"].sum() > 0 and profile["omega_ratio"].between(-0.2, 1.2).all()
     table = cr.combine_rows([out / "summary.json"])
     assert list(table.columns) == cr.ROW_COLUMNS and len(table) == 1
     assert np.isfinite(table.select_dtypes("number").to_numpy(dtype=float)).all()
@@ -175,6 +200,53 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
         )
         assert where is None, where
     assert (series["max_radius"] < cell.cone_radius + cr.RIM_ZONE).all()
+
+
+def _unit(spec) -> float:
+    return cr.units.ReducedUnits.from_config(spec).torque_unit_n_m
+
+
+def test_tiny_stress_controlled_run(tiny_cell, tiny_config, plugin_so, tmp_path):
+    """A free cone driven by the torque of an imposed stress: it turns the right way (Omega > 0
+    for a positive torque), its mean suspension torque balances the drive (the rotor holds
+    its torque), and the stress it measures is the imposed one within the tolerance."""
+    folder, _ = tiny_cell
+    spec = cr.stress_run_spec(tiny_config, 30.0)
+    spec["shear_rate_1_per_s"] = 100.0  # numerics and initial Omega (the rule estimates it)
+    out = tmp_path / "run"
+    row = cr.run_cone_plate(
+        spec, folder / "cell.data", folder / "cell.json", out, plugin_so, log_file=tmp_path / "log"
+    )
+    series = pd.read_csv(out / "series.csv")
+    steady = series[series["strain"] >= row["strain_start"]]
+    assert (steady["cone_omega_reduced"] > 0).all()
+    assert row["control"] == "stress" and row["imposed_shear_stress_pa"] == 30.0
+    assert abs(row["shear_stress_pa"] / 30.0 - 1.0) < spec["run"]["stress_tolerance"]
+    # rotor balance: I dOmega/dt = drive - solvent torque - suspension torque, on average
+    # (I from the cone spheres' masses: sum m (x^2 + y^2) + 2/5 m a_w^2)
+    from stf.packing import read_sphere_data
+
+    cell = cr.cell_from_config(spec["cell"])
+    nm = cr.periodic.numerics_for(spec)
+    data = read_sphere_data(folder / "cell.data")
+    cone = data.types == cp.TYPE_CONE
+    mass = nm.density * 4.0 / 3.0 * math.pi * data.radii[cone] ** 3
+    inertia = float(
+        np.sum(mass * (np.hypot(*data.positions[cone, :2].T) ** 2 + 0.4 * data.radii[cone] ** 2))
+    )
+    phi = cr.reference_solid_fraction(json.loads((folder / "cell.json").read_text()))
+    om = steady["cone_omega_reduced"].to_numpy()
+    applied = cr.imposed_torque(spec, cell) - cr.solvent_torque_coefficient(cell, phi) * om.mean()
+    t = steady["step"].to_numpy() * nm.timestep
+    spin_up = inertia * (om[-1] - om[0]) / (t[-1] - t[0])
+    residual = applied - steady["torque_reduced"].mean() - spin_up
+    assert abs(residual) < 0.02 * applied
+    # without the solvent torque the balance would be off by far more than that
+    assert cr.solvent_torque_coefficient(cell, phi) * om.mean() > 0.05 * applied
+    # the measured rate is the cone's: Omega / I(alpha), in 1/s
+    omega = row["omega_rad_per_s"]
+    assert row["shear_rate_1_per_s"] == pytest.approx(omega / cp.csc3_integral(cell.cone_angle))
+    assert row["shear_rate_1_per_s"] > 0
 
 
 def test_failed_run_leaves_no_output(tiny_cell, tiny_config, plugin_so, tmp_path):

@@ -1,14 +1,19 @@
 # Rules of the cone_plate stage: the scaled cone-plate cell (stf.cone_plate, stf.cone_plate_run).
-# One fill job, one LAMMPS job per shear rate, the table results/micro/cone_plate/viscosity.csv
-# (the periodic table's columns plus torque, Omega and geometry) and the comparison with the
-# periodic cell, results/micro/cone_plate/consistency.csv.
+# One fill job, one rate-controlled LAMMPS job per shear rate, one stress-controlled job per
+# imposed stress (after the rate-controlled ones, which set its numerics), the table
+# results/micro/cone_plate/viscosity.csv (the periodic table's columns plus torques, slip,
+# Omega and geometry) and the comparison with the periodic cell,
+# results/micro/cone_plate/consistency.csv.
 from stf.cone_plate_run import cell_spec as cone_cell_spec
 from stf.cone_plate_run import run_spec as cone_run_spec
+from stf.cone_plate_run import stress_run_spec as cone_stress_run_spec
 from stf.periodic import rate_label as cone_rate_label
 
 CONE = config["cone_plate"]
 CONE_RATES = [cone_rate_label(r) for r in CONE["shear_rates_1_per_s"]]
+CONE_STRESSES = [cone_rate_label(s) for s in CONE["shear_stresses_pa"]]
 CONE_RUN = "results/micro/cone_plate/runs/{state}/gd{rate}"
+CONE_STRESS_RUN = "results/micro/cone_plate/runs/{state}/tau{stress}"
 CONE_CODE = [
     str(ROOT / "workflow" / "stf" / f"{m}.py")
     for m in ("cone_plate", "cone_plate_run", "periodic", "units", "analysis")
@@ -46,6 +51,7 @@ rule cone_plate_shear:
     output:
         summary=CONE_RUN + "/summary.json",
         series=CONE_RUN + "/series.csv",
+        profile=CONE_RUN + "/profile.csv",
         particles=CONE_RUN + "/particles.dump",
         final_particles=CONE_RUN + "/final_particles.dump",
     wildcard_constraints:
@@ -64,9 +70,42 @@ rule cone_plate_shear:
         "../scripts/cone_plate_shear.py"
 
 
+rule cone_plate_stress:
+    # The cone a rigid body free to turn about its axis under the torque of one imposed stress.
+    input:
+        data=rules.cone_plate_build.output.data,
+        cell=rules.cone_plate_build.output.summary,
+        rate_runs=expand(CONE_RUN + "/summary.json", state=[CONE["state"]], rate=CONE_RATES),
+        plugin=PLUGIN_SO,
+        template=LMP_INPUTS / "cone_plate.in",
+        forcefield=LMP_INPUTS / "forcefield.in",
+        code=CONE_CODE,
+    output:
+        summary=CONE_STRESS_RUN + "/summary.json",
+        series=CONE_STRESS_RUN + "/series.csv",
+        profile=CONE_STRESS_RUN + "/profile.csv",
+        particles=CONE_STRESS_RUN + "/particles.dump",
+        final_particles=CONE_STRESS_RUN + "/final_particles.dump",
+    wildcard_constraints:
+        state=r"[A-Za-z][A-Za-z0-9_-]*",
+        stress=r"[0-9.e+-]+",
+    params:
+        spec=lambda w: cone_stress_run_spec(config, float(w.stress)),
+    resources:
+        tasks=CONE["mpi_tasks"],
+    threads: CONE["mpi_tasks"]
+    log:
+        "logs/cone_plate/{state}_tau{stress}.log",
+    benchmark:
+        "benchmarks/cone_plate/{state}_tau{stress}.tsv"
+    script:
+        "../scripts/cone_plate_stress.py"
+
+
 rule cone_plate_table:
     input:
-        summaries=expand(CONE_RUN + "/summary.json", state=[CONE["state"]], rate=CONE_RATES),
+        summaries=expand(CONE_RUN + "/summary.json", state=[CONE["state"]], rate=CONE_RATES)
+        + expand(CONE_STRESS_RUN + "/summary.json", state=[CONE["state"]], stress=CONE_STRESSES),
     output:
         table="results/micro/cone_plate/viscosity.csv",
     log:

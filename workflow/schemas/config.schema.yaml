@@ -342,11 +342,16 @@ properties:
     default: {}
     properties:
       shear_rates_1_per_s:
-        description: physical nominal shear rates gd = Omega / tan(alpha) in 1/s; one LAMMPS job each; the consistency table uses those the periodic table also holds
+        description: physical nominal shear rates gd = Omega / I(alpha) in 1/s (I = integral of csc^3 over the gap, the exact Newtonian cone-plate rate); one rate-controlled LAMMPS job each; the consistency table uses those the periodic table also holds
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
-        default: [10.0, 300.0]
+        default: [10.0, 30.0, 100.0, 300.0]
+      shear_stresses_pa:
+        description: imposed shear stresses in Pa of the stress-controlled runs (the cone a rigid body free to turn about its axis under the torque of this stress by the cell's torque-stress relation); one job each, run after the rate-controlled ones (they set each run's numerics); [] = none
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+        default: []
       state:
         description: name of the periodic.states entry whose interactions/numerics the cone-plate uses (same force field as its periodic reference)
         type: string
@@ -458,6 +463,42 @@ properties:
         minimum: 0
         maximum: 3
         default: 1.0
+      profile_interval_strain:
+        description: nominal strain between velocity-profile frames (suspension and cone); the frames in the steady window give the w / Omega profile across the gap, the core shear rate and the wall slip
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 0.02
+      profile_bins:
+        description: bins of the gap fraction xi (0 at the plate, 1 at the cone; the exact Newtonian w / Omega) in each run's profile.csv
+        type: integer
+        minimum: 2
+        maximum: 100
+        default: 10
+      profile_core_range:
+        description: "[lo, hi] range of xi (0 <= lo < hi <= 1) over which the straight line w / Omega = a + k xi is fitted: k gd is the core shear rate, a and 1 - a - k the plate and cone slip"
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: 0, maximum: 1}
+        default: [0.25, 0.75]
+      stress_tolerance:
+        description: a stress-controlled run fails if its steady-window mean stress is off the imposed stress by more than this fraction
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+      numerics:
+        description: overrides of the numerics section (same keys) for the cone-plate runs, on top of those of the state
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          stokes_number: {type: number, exclusiveMinimum: 0, maximum: 1, description: see numerics.stokes_number}
+          target_max_overlap: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: see numerics.target_max_overlap}
+          contact_force_floor: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, description: see numerics.contact_force_floor}
+          contact_force_per_rate: {type: number, minimum: 0, maximum: 1.0e+8, description: see numerics.contact_force_per_rate}
+          timestep_fraction_contact: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: see numerics.timestep_fraction_contact}
       rim_stiffness_factor:
         description: stiffness of the compliant smooth rim wall (acting once a sphere's surface crosses R) relative to the contact stiffness; it lets the sample dilate at the rim as a meniscus does; a stiff backstop (the contact stiffness) acts one radius further out
         type: number

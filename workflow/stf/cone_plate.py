@@ -607,10 +607,7 @@ def slip_profile(
     with np.errstate(invalid="ignore", divide="ignore"):
         per_frame = sums / counts
     err = np.array(
-        [
-            _frame_error(per_frame[:, j][np.isfinite(per_frame[:, j])])
-            for j in range(n_bins)
-        ]
+        [_frame_error(per_frame[:, j][np.isfinite(per_frame[:, j])]) for j in range(n_bins)]
     )
     a, k = lines[:, 0], lines[:, 1]
     cone = 1.0 - a - k

@@ -38,14 +38,38 @@ FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
 
 #: the periodic table's core columns first, then the cone-plate ones
 ROW_COLUMNS = periodic.CORE_COLUMNS + [
+    "control",
+    "imposed_shear_stress_pa",
+    "cone_torque_n_m",
+    "cone_torque_err_n_m",
     "plate_torque_n_m",
     "plate_torque_err_n_m",
     "drag_torque_n_m",
+    "stress_torque_n_m",
+    "stress_torque_err_n_m",
+    "cone_torque_reduced",
+    "cone_torque_reduced_err",
+    "plate_torque_reduced",
+    "plate_torque_reduced_err",
+    "drag_torque_reduced",
+    "stress_torque_reduced",
+    "stress_torque_reduced_err",
+    "core_shear_rate_1_per_s",
+    "core_shear_rate_err_1_per_s",
+    "viscosity_core_pa_s",
+    "viscosity_core_err_pa_s",
+    "plate_slip_fraction",
+    "plate_slip_fraction_err",
+    "cone_slip_fraction",
+    "cone_slip_fraction_err",
+    "plate_slip_velocity_m_per_s",
+    "cone_slip_velocity_m_per_s",
     "rheometer_torque_n_m",
     "rheometer_torque_err_n_m",
     "omega_rad_per_s",
     "rheometer_omega_rad_per_s",
     "cone_angle_rad",
+    "finite_angle_ratio",
     "cone_radius",
     "truncation",
     "truncation_radius",
@@ -66,9 +90,11 @@ SERIES_COLUMNS = [
     "step",
     "strain",
     "cone_angle_turned",
+    "cone_omega_reduced",
     "torque_reduced",
     "plate_torque_reduced",
     "drag_torque_reduced",
+    "stress_torque_reduced",
     "shear_stress_reduced",
     "contact_number",
     "touching_fraction",
@@ -77,6 +103,8 @@ SERIES_COLUMNS = [
     "kinetic_energy_total",
     "shear_stress_pa",
 ]
+
+PROFILE_COLUMNS = ["xi", "omega_ratio", "omega_ratio_err", "count", "newtonian_no_slip"]
 
 #: width of the compliant rim zone beyond R (the backstop acts from R + RIM_ZONE), in a
 RIM_ZONE = 1.0
@@ -87,6 +115,10 @@ RUN_KEYS = (
     "min_steady_strain",
     "samples_per_strain",
     "dump_interval_strain",
+    "profile_interval_strain",
+    "profile_bins",
+    "profile_core_range",
+    "stress_tolerance",
 )
 
 
@@ -129,15 +161,55 @@ def cell_spec(config: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def run_spec(config: Mapping[str, Any], shear_rate_1_per_s: float) -> dict[str, Any]:
-    """One cone-plate run: the periodic state's physics, the cone-plate's run settings."""
+    """One rate-controlled cone-plate run: the periodic state's physics, the cone-plate's run
+    settings (``control`` = rate)."""
     cone = config["cone_plate"]
     spec = periodic.run_spec(config, cone["state"], shear_rate_1_per_s, seed=int(cone["seed"]))
+    for key, value in (cone.get("numerics") or {}).items():
+        spec["numerics"][key] = value
     spec["run"] = {k: cone[k] for k in RUN_KEYS}
     spec["run"]["truncation_flow_index"] = float(cone["truncation_flow_index"])
     spec["run"]["rim_stiffness_factor"] = float(cone["rim_stiffness_factor"])
     spec["cell"] = cell_spec(config)["cell"]
     spec["cone_plate"] = {k: v for k, v in cone.items() if k.startswith("rheometer_")}
+    spec["control"] = "rate"
     return spec
+
+
+def stress_run_spec(config: Mapping[str, Any], shear_stress_pa: float) -> dict[str, Any]:
+    """One stress-controlled run imposing ``shear_stress_pa``; its rate (numerics, initial
+    Omega) is set by :func:`with_estimated_rate` from the rate-controlled runs."""
+    if not shear_stress_pa > 0:
+        raise ValueError(f"cone_plate.shear_stresses_pa: {shear_stress_pa} must be > 0 Pa")
+    spec = run_spec(config, 1.0)
+    spec["control"] = "stress"
+    spec["imposed_shear_stress_pa"] = float(shear_stress_pa)
+    return spec
+
+
+def estimate_rate(stress_pa: float, rate_rows: pd.DataFrame) -> float:
+    """gd(sigma) of the rate-controlled rows, log-log interpolated (linear extrapolation in
+    log-log beyond them; one row: its viscosity)."""
+    rows = rate_rows.sort_values("shear_stress_pa")
+    sig = np.log(rows["shear_stress_pa"].to_numpy(dtype=float))
+    gd = np.log(rows["shear_rate_1_per_s"].to_numpy(dtype=float))
+    if len(rows) == 1:
+        return float(stress_pa / rows["viscosity_pa_s"].iloc[0])
+    x = math.log(stress_pa)
+    i = int(np.clip(np.searchsorted(sig, x), 1, len(sig) - 1))
+    slope = (gd[i] - gd[i - 1]) / (sig[i] - sig[i - 1])
+    return float(math.exp(gd[i - 1] + slope * (x - sig[i - 1])))
+
+
+def with_estimated_rate(spec: Mapping[str, Any], rate_rows: pd.DataFrame) -> dict[str, Any]:
+    """The stress run's spec with ``shear_rate_1_per_s`` = :func:`estimate_rate` (it sets the
+    numerics, the initial Omega and the step count; the row reports the measured rate)."""
+    out = copy.deepcopy(dict(spec))
+    rows = rate_rows[rate_rows["control"] == "rate"]
+    if rows.empty:
+        raise ValueError("stress-controlled cone-plate runs need at least one rate-controlled run")
+    out["shear_rate_1_per_s"] = estimate_rate(out["imposed_shear_stress_pa"], rows)
+    return out
 
 
 # ---- the fill -------------------------------------------------------------------------------
@@ -341,13 +413,31 @@ def read_dump_atoms(path: str | os.PathLike[str]) -> list[tuple[int, pd.DataFram
     return frames
 
 
+def solvent_torque_coefficient(cell: cp.ConePlateCell, solid_fraction: float) -> float:
+    """c with T_solvent = c Omega: the torque of the solvent and one-body stress
+    eta_f (1 + 5 phi / 2) gd (:func:`stf.units.suspension_reduced_stress`) at gd = Omega / I."""
+    eta = units.suspension_reduced_stress(0.0, 1.0, solid_fraction)
+    return cp.cell_torque_from_stress(eta, cell) / cp.csc3_integral(cell.cone_angle)
+
+
+def imposed_torque(spec: Mapping[str, Any], cell: cp.ConePlateCell) -> float:
+    """Reduced drive torque of a stress-controlled run: T(sigma) by the cell's relation."""
+    u = units.ReducedUnits.from_config(spec)
+    sigma = u.stress_to_reduced(spec["imposed_shear_stress_pa"])
+    return cp.cell_torque_from_stress(sigma, cell, spec["run"]["truncation_flow_index"])
+
+
 def template_variables(
     spec: Mapping[str, Any],
     cell_data: str | os.PathLike[str],
     folder: str | os.PathLike[str],
     forcefield: str | os.PathLike[str] = FORCEFIELD,
+    solid_fraction: float = 0.0,
 ) -> tuple[dict[str, object], units.RunNumerics, int]:
-    """Index variables of ``cone_plate.in`` (outputs into ``folder``), numerics, step count."""
+    """Index variables of ``cone_plate.in`` (outputs into ``folder``), numerics, step count.
+
+    ``solid_fraction`` sets the solvent torque of a stress-controlled run.
+    """
     num, run = spec["numerics"], spec["run"]
     cell = cell_from_config(spec["cell"])
     folder = Path(folder)
@@ -365,13 +455,17 @@ def template_variables(
         if run["dump_interval_strain"] > 0
         else 0
     )
+    stress = spec.get("control", "rate") == "stress"
     variables: dict[str, object] = {
         "data_file": str(Path(cell_data).resolve()),
         "forcefield": str(Path(forcefield).resolve()),
         "density": nm.density,
-        "gd": gd,
+        "control": "stress" if stress else "rate",
         "omega": cp.omega_from_shear_rate(gd, cell.cone_angle),
+        "torque_imposed": imposed_torque(spec, cell) if stress else 0.0,
+        "solvent_coeff": solvent_torque_coefficient(cell, solid_fraction) if stress else 0.0,
         "tan_alpha": cell.tan_alpha,
+        "i_alpha": cp.csc3_integral(cell.cone_angle),
         "h_t": cell.truncation_gap,
         "rim": cell.cone_radius,
         "wall_radius": cell.wall_radius,
@@ -387,6 +481,8 @@ def template_variables(
         "dump_every": dump_every,
         "dump_file": str(folder / "particles.dump"),
         "final_particles": str(folder / "final_particles.dump"),
+        "profile_every": max(1, int(round(run["profile_interval_strain"] * nm.steps_per_strain))),
+        "profile_file": str(folder / "profile.dump"),
         "skin": num["neighbor_skin_a"],
     }
     variables.update(periodic.forcefield_variables(spec, nm))
@@ -409,12 +505,14 @@ def run_cone_plate(
 ) -> dict[str, Any]:
     """Shear the filled cell at the spec's rate; write the run's files into ``out_dir``.
 
-    Files: ``series.csv``, ``summary.json`` (the row + spec), ``particles.dump`` (OVITO:
+    Files: ``series.csv``, ``summary.json`` (the row + spec), ``profile.csv`` (the binned
+    w / Omega profile across the gap over the steady window), ``particles.dump`` (OVITO:
     id type radius x y z vx vy vz fx fy fz; first and last frame, and every
     ``dump_interval_strain`` if > 0), ``final_particles.dump`` (with omega and torque).
     Written to a scratch folder, moved to ``out_dir`` only on success. Raises LammpsError /
     ValueError with one line (lost atoms, NaN, overlap above ``numerics.max_overlap_bound``,
-    a sphere outside the cell, torque of the wrong sign, steady window too short).
+    a sphere outside the cell, torque or rotation of the wrong sign, steady window too short,
+    a stress-controlled run off its imposed stress by more than ``stress_tolerance``).
     """
     spec = copy.deepcopy(dict(params))
     inter = spec["interactions"]
@@ -429,7 +527,8 @@ def run_cone_plate(
     scratch = Path(tempfile.mkdtemp(prefix=".tmp_", dir=out_dir.parent))
     log_path = Path(log_file) if log_file is not None else scratch / "lammps.log"
     try:
-        variables, nm, n_steps = template_variables(spec, cell_data, scratch, forcefield)
+        phi = reference_solid_fraction(cell_info)
+        variables, nm, n_steps = template_variables(spec, cell_data, scratch, forcefield, phi)
         if extra_include is not None:
             variables.update({"use_extra": 1, "extra": str(Path(extra_include).resolve())})
         t0 = time.perf_counter()
@@ -442,12 +541,13 @@ def run_cone_plate(
             plugin=plugin if needs_plugin else None,
         )
         wall = time.perf_counter() - t0
-        series, row = analyse_run(spec, scratch, cell, cell_info, nm, n_steps, wall)
+        series, row, profile = analyse_run(spec, scratch, cell, cell_info, nm, n_steps, wall)
         series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
+        profile.to_csv(scratch / "profile.csv", index=False, float_format="%.10g")
         with open(scratch / "summary.json", "w") as fh:
             json.dump({**row, "spec": spec}, fh, indent=2, sort_keys=True)
             fh.write("\n")
-        for tmp in ("series.txt", "pairs.txt"):
+        for tmp in ("series.txt", "pairs.txt", "profile.dump"):
             (scratch / tmp).unlink(missing_ok=True)
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -460,35 +560,69 @@ def run_cone_plate(
         raise
 
 
-def analyse_run(
-    spec: Mapping[str, Any],
-    folder: Path,
-    cell: cp.ConePlateCell,
-    cell_info: Mapping[str, Any],
-    nm: units.RunNumerics,
-    n_steps: int,
-    wall_time_s: float,
-) -> tuple[pd.DataFrame, dict[str, Any]]:
-    """Time series and result row of a finished cone-plate run in ``folder``.
+def reference_solid_fraction(cell_info: Mapping[str, Any]) -> float:
+    """phi where the fill met its target: the core (comparable with the bulk) or the gap."""
+    ref = cell_info.get("solid_fraction_reference", "gap")
+    return float(cell_info["solid_fraction_core" if ref == "core" else "solid_fraction_gap"])
 
-    Stress: tau_pair = 3 T / (2 pi R^3 f) from the driving torque T = -T_cone (f: the
-    truncation factor), plus the solvent and one-body (Einstein) terms of
-    :func:`stf.units.suspension_reduced_stress`, exactly as the periodic cell adds them.
-    """
-    inter, num, run = spec["interactions"], spec["numerics"], spec["run"]
+
+def strain_series(omega: np.ndarray, steps: np.ndarray, dt: float, cone_angle: float):
+    """(angle turned, nominal strain) at each sample from the interval-mean Omega (reduced);
+    strain = angle / I(alpha) (the nominal rate is Omega / I)."""
+    d_steps = np.diff(np.r_[0, steps])
+    angle = np.cumsum(omega * d_steps * dt)
+    return angle, angle / cp.csc3_integral(cone_angle)
+
+
+def profile_frames(
+    path: Path, cell: cp.ConePlateCell, first_step: int
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per-frame (xi, w / Omega) of the suspension from the profile dump, frames at or after
+    ``first_step``; Omega of each frame from its cone spheres."""
+    out = []
+    for step, atoms in read_dump_atoms(path):
+        if step < first_step:
+            continue
+        cone = atoms[atoms["type"] == cp.TYPE_CONE]
+        r2 = cone["x"] ** 2 + cone["y"] ** 2
+        spin = ((cone["x"] * cone["vy"] - cone["y"] * cone["vx"]) / r2)[r2 > 1.0]
+        susp = atoms[atoms["type"] <= cp.TYPE_LARGE]
+        out.append(
+            cp.frame_gap_samples(
+                susp[["x", "y", "z"]].to_numpy(),
+                susp[["vx", "vy"]].to_numpy(),
+                float(spin.mean()),
+                cell,
+            )
+        )
+    return out
+
+
+def profile_table(profile: cp.SlipProfile) -> pd.DataFrame:
+    """profile.csv: bin centre xi, mean w / Omega, its error, samples, no-slip Newtonian."""
+    return pd.DataFrame(
+        {
+            "xi": profile.xi,
+            "omega_ratio": profile.ratio,
+            "omega_ratio_err": profile.ratio_err,
+            "count": profile.count,
+            "newtonian_no_slip": profile.xi,
+        },
+        columns=PROFILE_COLUMNS,
+    )
+
+
+def _series_frame(spec, folder, cell, cell_info, nm, u):
+    """The run's time series (SERIES_COLUMNS) from series.txt and the pair dumps."""
+    inter = spec["interactions"]
     raw = periodic.read_ave_time(
         folder / "series.txt",
-        ["step", "strain", "angle", "tcone", "tplate", "tdrag", "ketot", "rmax"],
+        ["step", "omega", "tcone", "tplate", "tdrag", "tdragw", "ketot", "rmax"],
     )
     if not np.all(np.isfinite(raw.to_numpy())):
         raise ValueError("time series contains NaN or inf")
-    u = units.ReducedUnits.from_config(spec)
-    gd = nm.reduced_rate
-    # phi where the fill met its target: the core (comparable with the bulk) or the gap average
-    ref = cell_info.get("solid_fraction_reference", "gap")
-    phi = float(cell_info["solid_fraction_core" if ref == "core" else "solid_fraction_gap"])
+    phi = reference_solid_fraction(cell_info)
     n_susp = int(cell_info["n_suspension"])
-    n_wall = int(cell_info["n_plate"]) + int(cell_info["n_cone"])
     radii = {1: 1.0, 2: float(cell_info["radius_large"]), 3: cell.wall_radius, 4: cell.wall_radius}
     frames = {
         step: contact_statistics(
@@ -497,20 +631,25 @@ def analyse_run(
         for step, rows in periodic.read_dump_local_frames(folder / "pairs.txt")
     }
     contacts = pd.DataFrame([frames.get(int(s), {}) for s in raw["step"]])
-    n_index = run["truncation_flow_index"]
+    n_index = spec["run"]["truncation_flow_index"]
+    omega = raw["omega"].to_numpy()
+    angle, strain = strain_series(omega, raw["step"].to_numpy(), nm.timestep, cell.cone_angle)
     drive = -raw["tcone"].to_numpy()
-    pair_tau = np.array(
-        [cp.stress_from_torque(t, cell.cone_radius, cell.truncation_radius, n_index) for t in drive]
-    )
-    total = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair_tau])
+    # pair torque averaged over the gap: what the drag-free periodic virial corresponds to
+    gap_torque = drive + raw["tdragw"].to_numpy()
+    rate = omega / cp.csc3_integral(cell.cone_angle)
+    pair_tau = np.array([cp.cell_stress_from_torque(t, cell, n_index) for t in gap_torque])
+    total = pair_tau + units.suspension_reduced_stress(0.0, 1.0, phi) * rate  # linear in gd
     series = pd.DataFrame(
         {
             "step": raw["step"].astype(int),
-            "strain": raw["strain"],
-            "cone_angle_turned": raw["angle"],
+            "strain": strain,
+            "cone_angle_turned": angle,
+            "cone_omega_reduced": omega,
             "torque_reduced": drive,
             "plate_torque_reduced": raw["tplate"],
             "drag_torque_reduced": raw["tdrag"],
+            "stress_torque_reduced": gap_torque,
             "shear_stress_reduced": total,
             "contact_number": contacts["contact_number"],
             "touching_fraction": contacts["touching_fraction"],
@@ -519,82 +658,180 @@ def analyse_run(
             "kinetic_energy_total": raw["ketot"],
         }
     )
-    series["shear_stress_pa"] = [u.stress_to_pa(s) for s in total]
+    series["shear_stress_pa"] = [u.stress_to_pa(x) for x in total]
     max_overlap = float(max((f["max_overlap"] for f in frames.values()), default=0.0))
-    if max_overlap > num["max_overlap_bound"]:
-        raise ValueError(
-            f"max overlap {max_overlap:.4g} a exceeds the bound {num['max_overlap_bound']:.4g} a"
-        )
+    return series, max_overlap
+
+
+def _check_run(spec, folder, cell, max_overlap):
+    """One-line ValueError for an overlap above the bound or a sphere outside the cell."""
+    bound = spec["numerics"]["max_overlap_bound"]
+    if max_overlap > bound:
+        raise ValueError(f"max overlap {max_overlap:.4g} a exceeds the bound {bound:.4g} a")
     final = read_dump_atoms(folder / "final_particles.dump")[-1][1]
     where = containment(
         final[["x", "y", "z"]].to_numpy(),
         final["radius"].to_numpy(),
         final["type"].to_numpy().astype(int),
         cell,
-        tol=RIM_ZONE + num["max_overlap_bound"],
+        tol=RIM_ZONE + bound,
     )
     if where:
         raise ValueError(where)
+
+
+def _steady_window(spec, series, u):
+    """Steady-state statistics: of the stress (rate control) or of the cone's rate (stress
+    control, whose stress is then averaged over the same window); checks signs and, under
+    stress control, that the stress held within ``stress_tolerance``."""
+    run = spec["run"]
     strain = series["strain"].to_numpy()
-    stats = analysis.steady_state(
-        strain, total, min_start=run["transient_strain"], min_window=run["min_steady_strain"]
-    )
-    if stats.mean <= 0:
-        raise ValueError(f"mean driving torque is not positive ({stats.mean:.4g}): wrong sign")
+    stress = series["shear_stress_reduced"].to_numpy()
+    kw = {"min_start": run["transient_strain"], "min_window": run["min_steady_strain"]}
+    if spec["control"] == "rate":
+        stats = analysis.steady_state(strain, stress, **kw)
+        if stats.mean <= 0:
+            raise ValueError(f"mean driving torque is not positive ({stats.mean:.4g}): wrong sign")
+        return stats, stats
+    omega = series["cone_omega_reduced"].to_numpy()
+    rate_stats = analysis.steady_state(strain, omega, **kw)
+    if rate_stats.mean <= 0:
+        raise ValueError(
+            f"stress-controlled cone turns the wrong way (mean Omega* {rate_stats.mean:.4g})"
+        )
+    stats = analysis.steady_state(strain, stress, start_index=rate_stats.start_index)
+    imposed = u.stress_to_reduced(spec["imposed_shear_stress_pa"])
+    off = stats.mean / imposed - 1.0
+    if abs(off) > run["stress_tolerance"]:
+        raise ValueError(
+            f"stress control: measured {u.stress_to_pa(stats.mean):.4g} Pa is {100 * off:+.1f} % "
+            f"off the imposed {spec['imposed_shear_stress_pa']:.4g} Pa over the steady window "
+            f"(cone_plate.stress_tolerance {run['stress_tolerance']:.3g})"
+        )
+    return stats, rate_stats
+
+
+def analyse_run(
+    spec: Mapping[str, Any],
+    folder: Path,
+    cell: cp.ConePlateCell,
+    cell_info: Mapping[str, Any],
+    nm: units.RunNumerics,
+    n_steps: int,
+    wall_time_s: float,
+) -> tuple[pd.DataFrame, dict[str, Any], pd.DataFrame]:
+    """Time series, result row and velocity profile of a finished run in ``folder``.
+
+    Stress: tau_pair = 3 T_gap / (2 pi R^3 f) (:func:`stf.cone_plate.cell_stress_from_torque`)
+    from the pair torque averaged over the gap, T_gap = -T_cone + sum xi_i T_drag,i, plus the
+    solvent and one-body (Einstein) terms of :func:`stf.units.suspension_reduced_stress`, as
+    the periodic cell adds them to its (drag-free) pair virial. Rate: gd = Omega / I(alpha).
+    """
+    inter, run = spec["interactions"], spec["run"]
+    u = units.ReducedUnits.from_config(spec)
+    phi = reference_solid_fraction(cell_info)
+    n_susp = int(cell_info["n_suspension"])
+    n_wall = int(cell_info["n_plate"]) + int(cell_info["n_cone"])
+    series, max_overlap = _series_frame(spec, folder, cell, cell_info, nm, u)
+    _check_run(spec, folder, cell, max_overlap)
+    stats, rate_stats = _steady_window(spec, series, u)
     sl = slice(stats.start_index, None)
 
     def window(col: str) -> tuple[float, float]:
         vals = series[col].to_numpy()[sl]
         return float(vals.mean()), float(analysis.block_standard_error(vals)[0])
 
-    rate = float(spec["shear_rate_1_per_s"])
+    omega_mean, _ = window("cone_omega_reduced")
+    gd_star = omega_mean / cp.csc3_integral(cell.cone_angle)
+    rate = (
+        float(spec["shear_rate_1_per_s"]) if spec["control"] == "rate" else u.physical_rate(gd_star)
+    )
+    measured = {**spec, "shear_rate_1_per_s": rate}
+    row: dict[str, Any] = periodic.flow_row(
+        measured, stats, u, nm, engine="lammps", geometry="cone_plate", phi=phi, n_particles=n_susp
+    )
+    row["reduced_shear_rate"] = gd_star
+    tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
+    profile = cp.slip_profile(
+        profile_frames(folder / "profile.dump", cell, int(series["step"].iloc[stats.start_index])),
+        int(run["profile_bins"]),
+        tuple(run["profile_core_range"]),
+    )
+    core_rate = profile.core_slope * rate
+    core_rate_err = profile.core_slope_err * rate
+    wall_speed = u.physical_rate(omega_mean) * cell.cone_radius * u.length_m  # Omega R, m/s
+    torque_unit = u.torque_unit_n_m
     t_mean, t_err = window("torque_reduced")
     tp_mean, tp_err = window("plate_torque_reduced")
     td_mean, _ = window("drag_torque_reduced")
+    ts_mean, ts_err = window("stress_torque_reduced")
     z, z_err = window("contact_number")
     touch, _ = window("touching_fraction")
     ke, _ = window("kinetic_energy_total")
-    n_total = n_susp + n_wall
-    row: dict[str, Any] = periodic.flow_row(
-        spec, stats, u, nm, engine="lammps", geometry="cone_plate", phi=phi, n_particles=n_susp
-    )
-    tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
+    n_index = run["truncation_flow_index"]
     row |= {
         "max_overlap": max_overlap,
         "contact_number": z,
         "contact_number_err": z_err,
         "frictional_fraction": touch if inter["friction_coefficient"] > 0 else 0.0,
         "touching_fraction": touch,
-        "torque_n_m": t_mean * u.torque_unit_n_m,
-        "torque_err_n_m": t_err * u.torque_unit_n_m,
-        "plate_torque_n_m": tp_mean * u.torque_unit_n_m,
-        "plate_torque_err_n_m": tp_err * u.torque_unit_n_m,
-        "drag_torque_n_m": td_mean * u.torque_unit_n_m,
+        "torque_n_m": t_mean * torque_unit,
+        "torque_err_n_m": t_err * torque_unit,
+        "control": spec["control"],
+        "imposed_shear_stress_pa": float(spec.get("imposed_shear_stress_pa", float("nan"))),
+        "cone_torque_n_m": t_mean * torque_unit,
+        "cone_torque_err_n_m": t_err * torque_unit,
+        "plate_torque_n_m": tp_mean * torque_unit,
+        "plate_torque_err_n_m": tp_err * torque_unit,
+        "drag_torque_n_m": td_mean * torque_unit,
+        "stress_torque_n_m": ts_mean * torque_unit,
+        "stress_torque_err_n_m": ts_err * torque_unit,
+        "cone_torque_reduced": t_mean,
+        "cone_torque_reduced_err": t_err,
+        "plate_torque_reduced": tp_mean,
+        "plate_torque_reduced_err": tp_err,
+        "drag_torque_reduced": td_mean,
+        "stress_torque_reduced": ts_mean,
+        "stress_torque_reduced_err": ts_err,
+        "core_shear_rate_1_per_s": core_rate,
+        "core_shear_rate_err_1_per_s": core_rate_err,
+        "viscosity_core_pa_s": tau / core_rate,
+        "viscosity_core_err_pa_s": abs(tau / core_rate)
+        * math.hypot(tau_err / tau, core_rate_err / core_rate),
+        "plate_slip_fraction": profile.plate_slip,
+        "plate_slip_fraction_err": profile.plate_slip_err,
+        "cone_slip_fraction": profile.cone_slip,
+        "cone_slip_fraction_err": profile.cone_slip_err,
+        "plate_slip_velocity_m_per_s": profile.plate_slip * wall_speed,
+        "cone_slip_velocity_m_per_s": profile.cone_slip * wall_speed,
         "rheometer_torque_n_m": u.rheometer_torque_n_m(tau),
         "rheometer_torque_err_n_m": u.rheometer_torque_n_m(tau_err),
-        "omega_rad_per_s": u.physical_rate(cp.omega_from_shear_rate(gd, cell.cone_angle)),
-        "rheometer_omega_rad_per_s": u.cone_angular_velocity(rate),
+        "omega_rad_per_s": u.physical_rate(omega_mean),
+        "rheometer_omega_rad_per_s": cp.omega_from_shear_rate(rate, u.cone_angle_rad),
         "cone_angle_rad": cell.cone_angle,
+        "finite_angle_ratio": cp.finite_angle_ratio(cell.cone_angle),
         "cone_radius": cell.cone_radius,
         "truncation": cell.truncation_gap,
         "truncation_radius": cell.truncation_radius,
         "truncation_factor": cp.truncation_factor(
-            cell.truncation_radius, cell.cone_radius, n_index
+            cell.truncation_radius, cell.cone_radius, n_index, cell.cone_angle
         ),
         "phi_core": float(cell_info["solid_fraction_core"]),
         "phi_gap": float(cell_info["solid_fraction_gap"]),
         "n_wall_particles": n_wall,
         "kinetic_energy": ke,
-        "stationary": bool(stats.stationary),
+        "stationary": bool(stats.stationary and rate_stats.stationary),
         "timestep": nm.timestep,
         "n_steps": int(n_steps),
         "tau_int_samples": stats.tau_int,
         "wall_time_s": wall_time_s,
-        "atom_steps_per_s": n_total * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
+        "atom_steps_per_s": (n_susp + n_wall) * n_steps / wall_time_s
+        if wall_time_s > 0
+        else float("nan"),
     }
     for key in ("relative_viscosity", "torque_n_m", "plate_torque_n_m", "contact_number"):
         periodic.finite(key, row[key])
-    return series, row
+    return series, row, profile_table(profile)
 
 
 # ---- tables ---------------------------------------------------------------------------------
@@ -629,6 +866,8 @@ def consistency_table(cone: pd.DataFrame, bulk: pd.DataFrame) -> pd.DataFrame:
     deviation_sigma = (ratio - 1) / ratio_err.
     """
     rows = []
+    if "control" in cone.columns:
+        cone = cone[cone["control"] == "rate"]
     for _, c in cone.iterrows():
         match = bulk[
             (bulk["state"] == c["state"])
