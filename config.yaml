@@ -84,7 +84,7 @@ cone_plate:
   fill_tolerance: 0.004          # accepted |phi_core - target|
   cone_radius_a: 15.0            # simulated cone radius R (= rim wall radius), in a; cost ~ R^3
   cone_angle_rad: 0.7            # simulated cone angle (a small cone needs a large angle to hold a gap of several diameters)
-  truncation_gap_a: 8.0          # plate-to-flat-apex gap between sphere centres, in a (4 small diameters); truncation radius = gap / tan(angle)
+  truncation_gap_a: 10.0         # plate-to-flat-apex gap between sphere centres, in a (5 small diameters; at 8 a, chains of 2-3 spheres bridged the flat centre and jammed at 100 1/s); truncation radius = gap / tan(angle)
   wall_particle_radius_a: 1.0    # glued wall spheres' radius in a (wall roughness)
   wall_particle_spacing_a: 2.0   # their centre distance in a (touching: no suspension sphere fits through)
   seed: 20261212                 # wall-ring phases and suspension insertion

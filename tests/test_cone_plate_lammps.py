@@ -60,6 +60,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
         f"fix bk_spin cone viscous/sphere {gamma}\n"
         f"dump bk_flow all custom {n_steps} {tmp_path / 'flow.dump'} id type x y z vx vy "
         "v_ff_ux v_ff_uy v_ff_wx v_ff_wy v_ff_wz v_cp_xi\n"
+        "dump_modify bk_flow format float %.14g\n"
     )
     variables.update({"use_extra": 1, "extra": str(extra)})
     run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables, plugin=plugin_so)  # drag/stf
@@ -167,11 +168,16 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
     assert row["torque_n_m"] > 0 and row["rheometer_torque_n_m"] > row["torque_n_m"]
     assert row["viscosity_pa_s"] > tiny_config["suspension"]["fluid_viscosity_pa_s"]
     assert row["geometry"] == "cone_plate" and row["shear_rate_1_per_s"] == rate
-    # torques of both walls in the row; the stress is taken from the gap-averaged pair torque,
-    # which lies between the cone's and the plate's
+    # torques of both walls in the row; the stress is that of the gap-averaged pair torque
+    # (finite-angle, truncated relation) plus the solvent and one-body terms
     assert row["cone_torque_reduced"] == pytest.approx(row["torque_n_m"] / _unit(spec))
-    lo, hi = sorted([row["cone_torque_reduced"], row["plate_torque_reduced"]])
-    assert lo <= row["stress_torque_reduced"] <= hi
+    assert row["plate_torque_reduced"] == pytest.approx(row["plate_torque_n_m"] / _unit(spec))
+    cell = cr.cell_from_config(spec["cell"])
+    u = cr.units.ReducedUnits.from_config(spec)
+    tau = cp.cell_stress_from_torque(row["stress_torque_reduced"], cell) + (
+        cr.units.suspension_reduced_stress(0.0, row["reduced_shear_rate"], row["phi"])
+    )
+    assert row["shear_stress_pa"] == pytest.approx(u.stress_to_pa(tau), rel=1e-9)
     assert row["control"] == "rate" and math.isnan(row["imposed_shear_stress_pa"])
     # slip: the measured core rate lies between 0 and the nominal rate; eta at that rate
     assert 0.0 < row["core_shear_rate_1_per_s"] < rate
@@ -180,12 +186,14 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
     )
     profile = pd.read_csv(out / "profile.csv")
     assert list(profile.columns) == cr.PROFILE_COLUMNS
-    assert profile["count"].sum() > 0 and profile["omega_ratio"].between(-0.2, 1.2).all()
+    filled = profile[profile["count"] > 0]  # no sphere centre lies within a radius of a wall
+    assert len(filled) >= 4 and profile.loc[profile["count"] == 0, "omega_ratio"].isna().all()
+    assert filled["omega_ratio"].between(-0.2, 1.2).all()
+    assert filled["omega_ratio"].iloc[-1] > filled["omega_ratio"].iloc[0] + 0.3
     table = cr.combine_rows([out / "summary.json"])
     assert list(table.columns) == cr.ROW_COLUMNS and len(table) == 1
     assert np.isfinite(table.select_dtypes("number").to_numpy(dtype=float)).all()
     # rim condition: in every dumped frame every suspension sphere is inside the cell
-    cell = cr.cell_from_config(spec["cell"])
     frames = cr.read_dump_atoms(out / "particles.dump")
     assert len(frames) >= 5
     n_atoms = summary["n_suspension"] + summary["n_plate"] + summary["n_cone"]

@@ -396,7 +396,7 @@ properties:
         type: number
         exclusiveMinimum: 2
         maximum: 200
-        default: 8.0
+        default: 10.0
       wall_particle_radius_a:
         description: radius of the glued wall spheres in a (the wall roughness)
         type: number
