@@ -427,6 +427,11 @@ properties:
         minimum: 1
         maximum: 200
         default: 10
+      strains:
+        description: total nominal strain of the run at each of shear_rates_1_per_s (same length); [] = strain for every rate (the stress-controlled runs always use strain)
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1000}
+        default: []
       strain:
         description: total nominal strain gd t of each run (dimensionless)
         type: number

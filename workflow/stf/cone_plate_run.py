@@ -168,12 +168,32 @@ def run_spec(config: Mapping[str, Any], shear_rate_1_per_s: float) -> dict[str, 
     for key, value in (cone.get("numerics") or {}).items():
         spec["numerics"][key] = value
     spec["run"] = {k: cone[k] for k in RUN_KEYS}
+    spec["run"]["strain"] = strain_for_rate(cone, shear_rate_1_per_s)
     spec["run"]["truncation_flow_index"] = float(cone["truncation_flow_index"])
     spec["run"]["rim_stiffness_factor"] = float(cone["rim_stiffness_factor"])
     spec["cell"] = cell_spec(config)["cell"]
     spec["cone_plate"] = {k: v for k, v in cone.items() if k.startswith("rheometer_")}
     spec["control"] = "rate"
     return spec
+
+
+def check_strains(cone: Mapping[str, Any]) -> None:
+    """ValueError (one line) unless ``strains`` is empty or pairs with ``shear_rates_1_per_s``."""
+    strains, rates = cone.get("strains") or [], cone["shear_rates_1_per_s"]
+    if strains and len(strains) != len(rates):
+        raise ValueError(
+            f"cone_plate.strains: {len(strains)} values for {len(rates)} shear_rates_1_per_s "
+            "(give one strain per rate, or [] for cone_plate.strain at every rate)"
+        )
+
+
+def strain_for_rate(cone: Mapping[str, Any], shear_rate_1_per_s: float) -> float:
+    """The run's strain: ``strains[i]`` for the i-th configured rate, else ``strain``."""
+    check_strains(cone)
+    for rate, strain in zip(cone["shear_rates_1_per_s"], cone.get("strains") or [], strict=False):
+        if math.isclose(float(rate), float(shear_rate_1_per_s), rel_tol=1e-9):
+            return float(strain)
+    return float(cone["strain"])
 
 
 def stress_run_spec(config: Mapping[str, Any], shear_stress_pa: float) -> dict[str, Any]:
