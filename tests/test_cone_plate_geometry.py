@@ -347,3 +347,15 @@ def test_consistency_table_ratio_and_error():
     # stress-controlled rows are left out (their rate is measured, not one of the table's)
     mixed = cone.assign(control=["rate", "stress"])
     assert list(cr.consistency_table(mixed, bulk)["shear_rate_1_per_s"]) == [10.0]
+
+
+def test_per_rate_strains_and_bad_inputs_name_their_key():
+    cone = {"shear_rates_1_per_s": [10.0, 30.0], "strain": 1.2, "strains": [2.4, 1.5]}
+    assert cr.strain_for_rate(cone, 10.0) == 2.4
+    assert cr.strain_for_rate(cone, 30.0) == 1.5
+    assert cr.strain_for_rate(cone, 77.0) == 1.2  # not a configured rate (stress runs)
+    assert cr.strain_for_rate({**cone, "strains": []}, 10.0) == 1.2
+    with pytest.raises(ValueError, match="cone_plate.strains: 1 values for 2"):
+        cr.check_strains({**cone, "strains": [2.0]})
+    with pytest.raises(ValueError, match="cone_plate.shear_stresses_pa"):
+        cr.stress_run_spec({}, -5.0)
