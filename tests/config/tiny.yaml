@@ -71,6 +71,8 @@ periodic:
 
 cone_plate:                      # tiny: a 12 a cone, two rates, 0.3 strain
   shear_rates_1_per_s: [10.0, 1000.0]
+  shear_stresses_pa: []          # the stress-controlled cone has its own tiny test
+  strains: []
   state: frictional
   solid_fraction: 0.5
   solid_fraction_reference: core
