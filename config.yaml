@@ -101,7 +101,7 @@ cone_plate:
   profile_bins: 10               # bins of the gap fraction xi (0 plate, 1 cone) in profile.csv
   profile_core_range: [0.25, 0.75]  # xi range of the core whose slope gives the core shear rate
   stress_tolerance: 0.1          # a stress-controlled run fails if its steady-window stress is off the imposed one by more than this fraction
-  numerics: {timestep_fraction_contact: 0.1}  # overrides of the numerics section for the cone-plate runs: dt = 0.1 contact time (31 steps per contact) halves the cost of 0.07
+  numerics: {timestep_fraction_contact: 0.1}  # overrides of the numerics section for the cone-plate runs: dt = 0.1 contact time (10 steps per contact; 0.07 costs 1.43x more)
   rim_stiffness_factor: 0.02     # compliant rim / contact stiffness: the sample may dilate at the rim like a meniscus (stiff backstop 1 a further out)
   mpi_tasks: 1                   # MPI ranks per run
   rheometer_cone_radius_m: 0.0125   # the user's rheometer: R_c (25 mm diameter cone) -> torque it would read
