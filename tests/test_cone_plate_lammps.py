@@ -192,7 +192,10 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
     assert filled["omega_ratio"].iloc[-1] > filled["omega_ratio"].iloc[0] + 0.3
     table = cr.combine_rows([out / "summary.json"])
     assert list(table.columns) == cr.ROW_COLUMNS and len(table) == 1
-    assert np.isfinite(table.select_dtypes("number").to_numpy(dtype=float)).all()
+    numbers = table.select_dtypes("number").drop(columns="imposed_shear_stress_pa")
+    assert np.isfinite(
+        numbers.to_numpy(dtype=float)
+    ).all()  # NaN only in a rate row's imposed stress
     # rim condition: in every dumped frame every suspension sphere is inside the cell
     frames = cr.read_dump_atoms(out / "particles.dump")
     assert len(frames) >= 5
