@@ -387,7 +387,8 @@ def contact_statistics(
     """Contacts of one frame from (dist, type_i, type_j) neighbour pairs (as the periodic cell).
 
     Z = (2 N_ss + N_sw) / N_susp counts the contacts per suspension sphere, walls included;
-    touching fraction = touching / (pairs with h < h_max); max overlap = max(-h, 0).
+    touching fraction = touching / (pairs with h < h_max a_m, a_m = (a_i + a_j)/2, the
+    lubrication range of pair lubricate/stf); max overlap = max(-h, 0).
     """
     if rows.size == 0:
         return {
@@ -404,7 +405,7 @@ def contact_statistics(
     touch = h < 0.0
     wall = (ti > cp.TYPE_LARGE) | (tj > cp.TYPE_LARGE)
     n_touch = int(touch.sum())
-    n_near = int(np.count_nonzero(h < h_max))
+    n_near = int(np.count_nonzero(h < h_max * 0.5 * (lookup[ti] + lookup[tj])))
     frac = n_touch / n_near if n_near else 0.0
     return {
         "contact_number": float(2 * np.sum(touch & ~wall) + np.sum(touch & wall)) / n_susp,
