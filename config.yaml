@@ -90,7 +90,7 @@ cone_plate:
   seed: 20261212                 # wall-ring phases and suspension insertion
   insertion_scale: 0.7           # fill: insert at 0.7 x radius, then grow to full size
   growth_stages: 10              # fill: growth stages (each an energy minimisation)
-  strain: 1.2                    # nominal strain of each run (cost ~ R^3 x strain: ~25 CPU-s per strain unit at R = 15 a)
+  strain: 1.2                    # nominal strain of each run (cost ~ R^3 x strain: 8-30 CPU-s per strain unit at R = 15 a, load-dependent)
   strains: [2.4, 1.2, 1.2, 1.2]  # per rate of shear_rates_1_per_s ([] = strain for all): at 10 1/s the stress still relaxes (-10 %) over 0.5-1.2
   transient_strain: 0.5          # strain always discarded before the stationarity test
   min_steady_strain: 0.5         # fail if less steady strain than this remains
