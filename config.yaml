@@ -68,12 +68,15 @@ periodic:
   samples_per_strain: 100        # time-series rows per strain unit (each an average over its interval)
   dump_interval_strain: 0.0      # particle dumps every this much strain (0 = first and last frame only)
   mpi_tasks: 1                   # MPI ranks per run
-# ---- Scaled cone-plate cell (the simulated rheometer; README section "Micro-rheology: cone-plate cell")
-# A rotating cone above a plate, both single layers of glued spheres (rough, rigid walls that see
+# ---- Scaled cone-plate cell (the simulated rheometer; docs/micro-cone-plate.md)
+# A cone above a plate, both single layers of glued spheres (rough, rigid walls that see
 # the same contact, repulsion and lubrication forces), the apex truncated flat, a smooth rim wall
 # (radial force only, no torque: like a rheometer's free surface) keeping the suspension in.
-# Lengths in units of the small radius a. The torque on the cone gives tau = 3T/(2 pi R^3 f)
-# (f: truncation factor), eta = tau / gd, and the torque the user's rheometer would read.
+# Rate control (shear_rates_1_per_s: the cone turns at Omega = gd I(alpha), I = int csc^3, the
+# exact Newtonian relation) or stress control (shear_stresses_pa: a free cone under a torque).
+# Lengths in units of the small radius a. The pair torque averaged over the gap gives
+# tau = 3T/(2 pi R^3 f) (f: truncation factor at the cell's angle), eta = tau / gd, and the
+# torque the user's rheometer would read; the velocity profile gives the core rate and the slip.
 cone_plate:
   shear_rates_1_per_s: [10.0, 30.0, 100.0, 300.0]  # nominal gd = Omega / I(alpha) (exact Newtonian rate), 1/s; one rate-controlled job each, across the onset (30-100 1/s)
   shear_stresses_pa: [40.0, 2000.0]  # stress-controlled runs (free cone driven by the torque of this stress), Pa; one job each; [] = none
