@@ -260,6 +260,27 @@ def test_tiny_stress_controlled_run(tiny_cell, tiny_config, plugin_so, tmp_path)
     assert row["shear_rate_1_per_s"] > 0
 
 
+def test_stress_run_off_its_stress_fails_with_one_line(tiny_cell, tiny_config, plugin_so, tmp_path):
+    folder, _ = tiny_cell
+    spec = cr.stress_run_spec(tiny_config, 30.0)
+    spec["shear_rate_1_per_s"] = 100.0
+    spec["run"]["stress_tolerance"] = 1e-6  # no run holds its stress that closely
+    out = tmp_path / "run"
+    with pytest.raises(
+        ValueError, match=r"stress control: measured .* off the imposed 30 Pa"
+    ) as err:
+        cr.run_cone_plate(
+            spec,
+            folder / "cell.data",
+            folder / "cell.json",
+            out,
+            plugin_so,
+            log_file=tmp_path / "log",
+        )
+    assert "\n" not in str(err.value) and "cone_plate.stress_tolerance" in str(err.value)
+    assert not out.exists() and (tmp_path / "log").exists()
+
+
 def test_failed_run_leaves_no_output(tiny_cell, tiny_config, plugin_so, tmp_path):
     folder, _ = tiny_cell
     spec = copy.deepcopy(cr.run_spec(tiny_config, 10.0))
