@@ -29,7 +29,7 @@ import pandas as pd
 
 from stf import analysis, periodic, units
 from stf import cone_plate as cp
-from stf.lammps_run import run_lammps
+from stf.lammps_run import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "lammps_inputs" / "cone_plate.in"
@@ -536,10 +536,11 @@ def run_cone_plate(
     a stress-controlled run off its imposed stress by more than ``stress_tolerance``).
     """
     spec = copy.deepcopy(dict(params))
-    inter = spec["interactions"]
-    needs_plugin = bool(inter["lubrication"] or inter["drag"])
-    if needs_plugin and plugin is None:
-        raise ValueError("lubrication or drag is on but no plugin .so was given")
+    if plugin is None:  # per-step overlap bound (compute overlap/stf), lubrication, drag
+        raise ValueError(
+            "the cone-plate run needs the plugin .so (overlap bound, lubrication, drag)"
+        )
+    bound = float(spec["numerics"]["max_overlap_bound"])
     with open(cell_json) as fh:
         cell_info = json.load(fh)
     cell = cell_from_config(spec["cell"])
@@ -552,17 +553,21 @@ def run_cone_plate(
         variables, nm, n_steps = template_variables(spec, cell_data, scratch, forcefield, phi)
         if extra_include is not None:
             variables.update({"use_extra": 1, "extra": str(Path(extra_include).resolve())})
+        variables["ff_overlap_bound"] = bound
         t0 = time.perf_counter()
-        run_lammps(
-            template,
-            log_path,
-            variables,
-            nprocs=nprocs,
-            launcher=launcher,
-            plugin=plugin if needs_plugin else None,
-        )
+        try:
+            log = run_lammps(
+                template, log_path, variables, nprocs=nprocs, launcher=launcher, plugin=plugin
+            )
+        except LammpsError as exc:
+            overlap = periodic.overlap_error(str(exc), bound)
+            if overlap is None:
+                raise
+            raise overlap from exc
         wall = time.perf_counter() - t0
-        series, row, profile = analyse_run(spec, scratch, cell, cell_info, nm, n_steps, wall)
+        series, row, profile = analyse_run(
+            spec, scratch, cell, cell_info, nm, n_steps, wall, periodic.logged_max_overlap(log)
+        )
         series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
         profile.to_csv(scratch / "profile.csv", index=False, float_format="%.10g")
         with open(scratch / "summary.json", "w") as fh:
@@ -740,8 +745,10 @@ def analyse_run(
     nm: units.RunNumerics,
     n_steps: int,
     wall_time_s: float,
+    step_max_overlap: float = 0.0,
 ) -> tuple[pd.DataFrame, dict[str, Any], pd.DataFrame]:
-    """Time series, result row and velocity profile of a finished run in ``folder``.
+    """Time series, result row and velocity profile of a finished run in ``folder``
+    (``step_max_overlap``: the largest overlap of every step, from the LAMMPS log).
 
     Stress: tau_pair = 3 T_gap / (2 pi R^3 f) (:func:`stf.cone_plate.cell_stress_from_torque`)
     from the pair torque averaged over the gap, T_gap = -T_cone + sum xi_i T_drag,i, plus the
@@ -753,7 +760,8 @@ def analyse_run(
     phi = reference_solid_fraction(cell_info)
     n_susp = int(cell_info["n_suspension"])
     n_wall = int(cell_info["n_plate"]) + int(cell_info["n_cone"])
-    series, max_overlap = _series_frame(spec, folder, cell, cell_info, nm, u)
+    series, sampled_overlap = _series_frame(spec, folder, cell, cell_info, nm, u)
+    max_overlap = max(sampled_overlap, step_max_overlap)
     _check_run(spec, folder, cell, max_overlap)
     stats, rate_stats = _steady_window(spec, series, u)
     sl = slice(stats.start_index, None)
