@@ -69,7 +69,7 @@ rule cone_plate_shear:
     benchmark:
         "benchmarks/cone_plate/{state}_gd{rate}.tsv"
     script:
-        "../scripts/cone_plate_shear.py"
+        "../scripts/cone_plate_run.py"
 
 
 rule cone_plate_stress:
@@ -101,7 +101,7 @@ rule cone_plate_stress:
     benchmark:
         "benchmarks/cone_plate/{state}_tau{stress}.tsv"
     script:
-        "../scripts/cone_plate_stress.py"
+        "../scripts/cone_plate_run.py"
 
 
 rule cone_plate_table:

@@ -1,4 +1,7 @@
-"""Rule cone_plate_stress: one stress-controlled cone-plate run (files in the run folder)."""
+"""Rules cone_plate_shear and cone_plate_stress: one cone-plate run (files in the run folder).
+
+A stress-controlled run (rule cone_plate_stress) starts the cone at the rate the rate-controlled
+rows give for its imposed stress (``rate_runs`` input)."""
 
 from pathlib import Path
 
@@ -8,7 +11,9 @@ from stf.lammps_run import fail_cleanly
 snakemake = globals()["snakemake"]
 
 with fail_cleanly(snakemake.log[0]):
-    spec = with_estimated_rate(snakemake.params.spec, combine_rows(list(snakemake.input.rate_runs)))
+    spec = snakemake.params.spec
+    if hasattr(snakemake.input, "rate_runs"):
+        spec = with_estimated_rate(spec, combine_rows(list(snakemake.input.rate_runs)))
     run_cone_plate(
         spec,
         snakemake.input.data,
