@@ -108,14 +108,23 @@ crosscheck:
   n_particles: 100               # small on purpose: YADE is ~20x slower (its share of the default run <= 5 min)
   seed: 20261212                 # insertion seed of the cross-check packing
   relax_gap_a: 0.02              # both engines start from this smallest surface gap (fraction of a)
-  shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s)
-  states:                        # matched states (normal lubrication only, see README): friction override
+  shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s); a state may set its own
+  states:                        # matched states (normal lubrication only, docs/crosscheck.md): overrides of
+                                 # friction, numerics, roughness_a, solid_fraction (own packing), shear_rates_1_per_s
     matched_frictionless: {friction_coefficient: 0.0}
     matched_frictional: {}       # mu = interactions.friction_coefficient
-  production_states:             # matched state -> production periodic state compared with it
+    matched_dense:               # thickened: a frictional contact network in both engines (docs/crosscheck.md)
+      solid_fraction: 0.585      # own, denser packing (same N and seed)
+      roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
+      stokes_number: 0.3         # halves YADE's steps at the stiffer contacts below
+      contact_force_per_rate: 1500.0
+      max_overlap_bound: 0.045
+      shear_rates_1_per_s: [1000.0]
+  production_states:             # matched state -> production periodic state compared with it (same packing)
     matched_frictionless: frictionless
     matched_frictional: frictional
-  roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (README mapping)
+    matched_dense: frictional
+  roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (docs/crosscheck.md)
   lubrication_max_gap_a: 0.25    # lubrication range h_max / a_mean in both engines (also the repulsion cut)
   restitution_coefficient: 1.0   # no contact damping in the matched LAMMPS (YADE has none)
   linear_tangential_stiffness_ratio: 0.5  # k_t / k_n (YADE: poisson = k_t / (2 k_n))
@@ -136,6 +145,10 @@ crosscheck:
   yade_threads: 1                # OpenMP threads per YADE run
   mpi_tasks: 1                   # MPI ranks per LAMMPS cross-check run
   agreement_tolerance: 0.15      # agree if within 15 % or two combined standard errors
+  coulomb_tolerance: 0.01        # frictional contact: |F_t| >= (1 - 0.01) mu |F_n| (both engines)
+  network:                       # "frictional contact network" flag of the table and figure (both engines)
+    contact_number: 2.5          # contacts per particle Z >= this
+    frictional_fraction: 0.3     # and this fraction of the contacts at the Coulomb limit
 # ---- Viscosity law fit (issue 7; README section "Viscosity law fit") --------------------
 # Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
 # weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,

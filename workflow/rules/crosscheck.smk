@@ -1,21 +1,50 @@
-# Rules of the crosscheck stage (issue 6): YADE vs LAMMPS with YADE's laws ("matched") on the
-# same small relaxed packing, plus the production LAMMPS states on it.
+# Rules of the crosscheck stage: YADE vs LAMMPS with YADE's laws ("matched") on the same small
+# relaxed packing (one per solid fraction the states use), plus the production LAMMPS states on it.
 #   crosscheck_packing -> crosscheck_lammps_matched / crosscheck_lammps_production /
 #   crosscheck_yade (one job per state and shear rate) -> crosscheck_table
 from stf import crosscheck as XC
 from stf.periodic import rate_label as _xc_rate_label
 
 _XC = config["crosscheck"]
-_XC_RATES = [_xc_rate_label(r) for r in _XC["shear_rates_1_per_s"]]
 _XC_STATES = list(_XC["states"])
+_XC_PACK_OF = {
+    s: XC.packing_label(XC.state_solid_fraction(config, s)) for s in _XC_STATES
+}
+_XC_PACKINGS = {
+    XC.packing_label(XC.state_solid_fraction(config, s)): XC.state_solid_fraction(config, s)
+    for s in _XC_STATES
+}
+_XC_RATES_OF = {s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES}
 _XC_PRODUCTION = {m: p for m, p in _XC["production_states"].items() if m in _XC["states"]}
 _XC_DIR = "results/crosscheck"
 _XC_CODE = str(ROOT / "workflow" / "stf" / "crosscheck.py")
 
 
+def _xc_matched_runs(kind):
+    """Summary files of every matched state and rate of one engine ('lammps_matched', 'yade')."""
+    return [
+        f"{_XC_DIR}/{kind}/{s}/rate_{r}/summary.json" for s in _XC_STATES for r in _XC_RATES_OF[s]
+    ]
+
+
+def _xc_production_runs():
+    """Production summaries: each production state on its matched states' packings and rates."""
+    runs = {
+        f"{_XC_DIR}/lammps_production/{_XC_PACK_OF[m]}/{p}/rate_{r}/summary.json"
+        for m, p in _XC_PRODUCTION.items()
+        for r in _XC_RATES_OF[m]
+    }
+    return sorted(runs)
+
+
+def _xc_packing(w, ext):
+    return f"{_XC_DIR}/packing/{_XC_PACK_OF[w.xc_state]}.{ext}"
+
+
 wildcard_constraints:
     xc_state="[A-Za-z][A-Za-z0-9_-]*",
     xc_rate="[0-9][0-9.eE+-]*",
+    xc_pack="phi[0-9.]+",
 
 
 rule crosscheck_packing:
@@ -23,9 +52,9 @@ rule crosscheck_packing:
         template=LMP_INPUTS / "packing.in",
         code=_XC_CODE,
     output:
-        data=f"{_XC_DIR}/packing.data",
-        csv=f"{_XC_DIR}/packing.csv",
-        summary=f"{_XC_DIR}/packing.json",
+        data=f"{_XC_DIR}/packing/{{xc_pack}}.data",
+        csv=f"{_XC_DIR}/packing/{{xc_pack}}.csv",
+        summary=f"{_XC_DIR}/packing/{{xc_pack}}.json",
     params:
         n_particles=_XC["n_particles"],
         seed=_XC["seed"],
@@ -33,30 +62,32 @@ rule crosscheck_packing:
         max_overlap=config["packing"]["max_overlap"],
         radius_ratio=config["suspension"]["radius_ratio"],
         volume_ratio=config["suspension"]["volume_ratio"],
-        solid_fraction=config["suspension"]["solid_fraction"],
+        solid_fraction=lambda w: _XC_PACKINGS[w.xc_pack],
     threads: 1
     resources:
         tasks=1,
     log:
-        "logs/crosscheck/packing.log",
+        "logs/crosscheck/packing_{xc_pack}.log",
     benchmark:
-        "benchmarks/crosscheck/packing.tsv"
+        "benchmarks/crosscheck/packing_{xc_pack}.tsv"
     script:
         "../scripts/crosscheck_packing.py"
 
 
 rule crosscheck_lammps_matched:
     input:
-        packing=f"{_XC_DIR}/packing.data",
+        packing=lambda w: _xc_packing(w, "data"),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
+        contacts=LMP_INPUTS / "crosscheck_contacts.in",
         code=_XC_CODE,
     output:
         summary=f"{_XC_DIR}/lammps_matched/{{xc_state}}/rate_{{xc_rate}}/summary.json",
         series=f"{_XC_DIR}/lammps_matched/{{xc_state}}/rate_{{xc_rate}}/series.csv",
     params:
         spec=lambda w: XC.matched_spec(config, w.xc_state, float(w.xc_rate)),
+        coulomb_tolerance=_XC["coulomb_tolerance"],
     threads: _XC["mpi_tasks"]
     resources:
         tasks=_XC["mpi_tasks"],
@@ -70,31 +101,32 @@ rule crosscheck_lammps_matched:
 
 rule crosscheck_lammps_production:
     input:
-        packing=f"{_XC_DIR}/packing.data",
+        packing=f"{_XC_DIR}/packing/{{xc_pack}}.data",
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
         code=_XC_CODE,
     output:
-        summary=f"{_XC_DIR}/lammps_production/{{xc_state}}/rate_{{xc_rate}}/summary.json",
-        series=f"{_XC_DIR}/lammps_production/{{xc_state}}/rate_{{xc_rate}}/series.csv",
+        summary=f"{_XC_DIR}/lammps_production/{{xc_pack}}/{{xc_state}}/rate_{{xc_rate}}/summary.json",
+        series=f"{_XC_DIR}/lammps_production/{{xc_pack}}/{{xc_state}}/rate_{{xc_rate}}/series.csv",
     params:
         spec=lambda w: XC.production_spec(config, w.xc_state, float(w.xc_rate)),
+        coulomb_tolerance=None,
     threads: _XC["mpi_tasks"]
     resources:
         tasks=_XC["mpi_tasks"],
     log:
-        "logs/crosscheck/lammps_production_{xc_state}_{xc_rate}.log",
+        "logs/crosscheck/lammps_production_{xc_pack}_{xc_state}_{xc_rate}.log",
     benchmark:
-        "benchmarks/crosscheck/lammps_production_{xc_state}_{xc_rate}.tsv"
+        "benchmarks/crosscheck/lammps_production_{xc_pack}_{xc_state}_{xc_rate}.tsv"
     script:
         "../scripts/crosscheck_lammps.py"
 
 
 rule crosscheck_yade:
     input:
-        packing=f"{_XC_DIR}/packing.csv",
-        packing_summary=f"{_XC_DIR}/packing.json",
+        packing=lambda w: _xc_packing(w, "csv"),
+        packing_summary=lambda w: _xc_packing(w, "json"),
         script=str(ROOT / "workflow" / "yade" / "shear_periodic.py"),
         code=_XC_CODE,
     output:
@@ -120,15 +152,9 @@ rule crosscheck_yade:
 
 rule crosscheck_table:
     input:
-        lammps=expand(
-            f"{_XC_DIR}/lammps_matched/{{s}}/rate_{{r}}/summary.json", s=_XC_STATES, r=_XC_RATES
-        ),
-        yade=expand(f"{_XC_DIR}/yade/{{s}}/rate_{{r}}/summary.json", s=_XC_STATES, r=_XC_RATES),
-        production=expand(
-            f"{_XC_DIR}/lammps_production/{{s}}/rate_{{r}}/summary.json",
-            s=sorted(set(_XC_PRODUCTION.values())),
-            r=_XC_RATES,
-        ),
+        lammps=_xc_matched_runs("lammps_matched"),
+        yade=_xc_matched_runs("yade"),
+        production=_xc_production_runs(),
         code=_XC_CODE,
     output:
         table=f"{_XC_DIR}/crosscheck.csv",
@@ -142,6 +168,7 @@ rule crosscheck_table:
     params:
         production_states=_XC_PRODUCTION,
         tolerance=_XC["agreement_tolerance"],
+        network=_XC["network"],
     threads: 1
     log:
         "logs/crosscheck/table.log",

@@ -514,7 +514,7 @@ properties:
         maximum: 0.2
         default: 0.02
       shear_rates_1_per_s:
-        description: physical shear rates in 1/s of the cross-check runs
+        description: physical shear rates in 1/s of the cross-check runs (states without their own list)
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
@@ -533,6 +533,35 @@ properties:
               type: number
               minimum: 0
               maximum: 10
+            solid_fraction:
+              description: solid fraction of the state's own packing (same n_particles, seed, relax_gap_a; absent = suspension.solid_fraction)
+              type: number
+              exclusiveMinimum: 0
+              maximum: 0.64
+            roughness_a:
+              description: this state's YADE roughness eps (absent = crosscheck.roughness_a)
+              type: number
+              exclusiveMinimum: 0
+              maximum: 0.1
+            shear_rates_1_per_s:
+              description: this state's shear rates in 1/s (absent = crosscheck.shear_rates_1_per_s)
+              type: array
+              minItems: 1
+              items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+            stokes_number:
+              description: this state's Stokes number (absent = crosscheck.stokes_number)
+              type: number
+              exclusiveMinimum: 0
+              maximum: 1
+            contact_force_per_rate:
+              description: this state's reference contact force per reduced rate in F0 (absent = crosscheck.contact_force_per_rate)
+              type: number
+              minimum: 0
+            max_overlap_bound:
+              description: this state's overlap bound, fraction of a (absent = crosscheck.max_overlap_bound); keep below 1.5 roughness_a
+              type: number
+              exclusiveMinimum: 0
+              maximum: 0.2
         default:
           matched_frictionless: {friction_coefficient: 0.0}
           matched_frictional: {}
@@ -541,6 +570,30 @@ properties:
         type: object
         additionalProperties: {type: string}
         default: {matched_frictionless: frictionless, matched_frictional: frictional}
+      coulomb_tolerance:
+        description: a contact is frictional (at the Coulomb limit) when |F_t| >= (1 - this) mu |F_n|, same test in both engines
+        type: number
+        minimum: 0
+        maximum: 0.5
+        default: 0.01
+      network:
+        description: thresholds of the table's frictional_network flag (both engines must reach both)
+        type: object
+        additionalProperties: false
+        default: {contact_number: 2.5, frictional_fraction: 0.3}
+        properties:
+          contact_number:
+            description: smallest contact number Z (contacts per particle)
+            type: number
+            minimum: 0
+            maximum: 20
+            default: 2.5
+          frictional_fraction:
+            description: smallest fraction of the contacts at the Coulomb limit
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.3
       roughness_a:
         description: YADE roughness eps (fraction of the mean radius); LAMMPS matched h_min = eps s with s = 2/(2+eps)
         type: number

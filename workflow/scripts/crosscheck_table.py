@@ -25,6 +25,7 @@ with fail_cleanly(snakemake.log[0]):
         rows(snakemake.input.production),
         dict(p.production_states),
         p.tolerance,
+        dict(p.network),
     )
     out = snakemake.output
     table.to_csv(out.table + ".tmp", index=False, float_format="%.6g")

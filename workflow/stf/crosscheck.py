@@ -218,12 +218,41 @@ def surface_scale(roughness: float) -> float:
     return 2.0 / (2.0 + roughness)
 
 
-def matched_state_overrides(crosscheck: dict, state: str) -> dict:
-    """Interaction and numerics overrides of one matched state (for stf.periodic.run_spec)."""
+#: state keys that are cross-check settings, not force-field or numerics overrides
+STATE_SETTINGS = ("roughness_a", "solid_fraction", "shear_rates_1_per_s")
+
+
+def state_setting(crosscheck: dict, state: str, key: str):
+    """A per-state cross-check setting (STATE_SETTINGS) or its stage-wide value.
+
+    ``solid_fraction`` has no stage-wide key: None means the suspension's solid fraction.
+    """
     states = crosscheck["states"]
     if state not in states:
         raise ValueError(f"unknown crosscheck state {state!r}; configured: {sorted(states)}")
-    eps = float(crosscheck["roughness_a"])
+    value = (states[state] or {}).get(key)
+    return value if value is not None else crosscheck.get(key)
+
+
+def state_rates(crosscheck: dict, state: str) -> list[float]:
+    """Shear rates (1/s) of one matched state."""
+    return [float(r) for r in state_setting(crosscheck, state, "shear_rates_1_per_s")]
+
+
+def packing_label(solid_fraction: float) -> str:
+    """File label of the cross-check packing at one solid fraction, e.g. 'phi0.585'."""
+    return f"phi{float(solid_fraction):.4g}"
+
+
+def state_solid_fraction(config: dict, state: str) -> float:
+    """Solid fraction of the packing a matched state runs on (default: the suspension's)."""
+    phi = state_setting(config["crosscheck"], state, "solid_fraction")
+    return float(phi if phi is not None else config["suspension"]["solid_fraction"])
+
+
+def matched_state_overrides(crosscheck: dict, state: str) -> dict:
+    """Interaction and numerics overrides of one matched state (for stf.periodic.run_spec)."""
+    eps = float(state_setting(crosscheck, state, "roughness_a"))
     s = surface_scale(eps)
     hmax = float(crosscheck["lubrication_max_gap_a"])
     over = dict(MATCHED_FIXED)
@@ -240,7 +269,8 @@ def matched_state_overrides(crosscheck: dict, state: str) -> dict:
     )
     for key in NUMERICS_FROM_CROSSCHECK:
         over[key] = crosscheck[key]
-    over.update(dict(states[state] or {}))
+    own = dict(crosscheck["states"][state] or {})
+    over.update({k: v for k, v in own.items() if k not in STATE_SETTINGS})
     return over
 
 
@@ -307,7 +337,7 @@ def yade_parameters(spec: dict, crosscheck: dict) -> dict:
     inter = spec["interactions"]
     nm = periodic.numerics_for(spec)
     u = periodic.reduced_units(spec)
-    eps = float(crosscheck["roughness_a"])
+    eps = float(state_setting(crosscheck, spec["state"], "roughness_a"))
     s = surface_scale(eps)
     lam = u.repulsion_length_a
     k_n = nm.contact_stiffness
@@ -331,7 +361,142 @@ def yade_parameters(spec: dict, crosscheck: dict) -> dict:
         "max_overlap": float(spec["numerics"]["max_overlap_bound"]),
         "timeout_s": float(crosscheck["yade_timeout_s"]),
         "radius_scale": s,
+        "coulomb_tolerance": float(crosscheck["coulomb_tolerance"]),
     }
+
+
+# ---- contact statistics (both engines) ---------------------------------------------------
+LMP_INPUTS = Path(__file__).resolve().parents[2] / "lammps_inputs"
+CONTACT_SNIPPET = LMP_INPUTS / "crosscheck_contacts.in"
+#: the include line of periodic_shear.in after which the contact block is spliced
+FORCEFIELD_INCLUDE = "include         ${forcefield}\n"
+#: per-pair file the contact block writes (beside the template's pair list)
+CONTACT_FILE = "pairs.txt.contacts"
+
+
+def contact_template(out_path: str | Path, template: str | Path | None = None) -> Path:
+    """periodic_shear.in with lammps_inputs/crosscheck_contacts.in spliced in after the force field.
+
+    The block only re-issues the same pair style (granular coefficients last, so that
+    ``compute pair/local p4`` sees the tangential force) and adds a per-pair dump.
+    """
+    from stf import periodic
+
+    text = Path(template or periodic.TEMPLATE).read_text()
+    if text.count(FORCEFIELD_INCLUDE) != 1:
+        raise ValueError(f"{template or periodic.TEMPLATE}: expected one '{FORCEFIELD_INCLUDE.strip()}'")
+    out_path = Path(out_path)
+    out_path.write_text(text.replace(FORCEFIELD_INCLUDE, FORCEFIELD_INCLUDE + CONTACT_SNIPPET.read_text()))
+    return out_path
+
+
+def frictional_mask(fn: np.ndarray, ft: np.ndarray, mu: float, tol: float) -> np.ndarray:
+    """Contacts at the Coulomb limit: |F_t| >= (1 - tol) mu |F_n| (none when mu = 0).
+
+    F_n is the contact (spring) normal force the Coulomb criterion of the engine uses, F_t
+    the tangential contact force; both engines cap |F_t| at mu |F_n| exactly while sliding.
+    """
+    if mu <= 0:
+        return np.zeros(np.shape(fn), dtype=bool)
+    return np.asarray(ft) >= (1.0 - tol) * mu * np.abs(np.asarray(fn))
+
+
+def lammps_contact_frame(
+    rows: np.ndarray, radius_large: float, kn: float, mu: float, tol: float, n_particles: int
+) -> tuple[float, float]:
+    """(contact number, frictional fraction) of one frame of the contact dump.
+
+    Rows are (centre distance, |F_t|, type_i, type_j) of every pair in force range; a contact
+    is a pair with surface gap h < 0, its normal contact force the Hooke force k_n (-h)
+    (matched contacts are undamped). Z = 2 N_contact / N.
+    """
+    if rows.size == 0:
+        return 0.0, 0.0
+    rad = np.where(rows[:, 2:4] > 1.5, radius_large, 1.0)
+    h = rows[:, 0] - rad.sum(axis=1)
+    touch = h < 0.0
+    n_touch = int(np.count_nonzero(touch))
+    if n_touch == 0:
+        return 0.0, 0.0
+    fric = frictional_mask(kn * (-h[touch]), rows[touch, 1], mu, tol)
+    return 2.0 * n_touch / n_particles, float(np.count_nonzero(fric)) / n_touch
+
+
+def window_mean_err(values: np.ndarray) -> tuple[float, float]:
+    """Mean and blocking standard error of a steady-window series."""
+    from stf import analysis
+
+    values = np.asarray(values, dtype=float)
+    if values.size < 2:
+        return float(values.mean()) if values.size else math.nan, 0.0
+    return float(values.mean()), float(analysis.block_standard_error(values)[0])
+
+
+def add_lammps_contacts(out_dir: str | Path, spec: dict, tolerance: float) -> dict:
+    """Contact number and frictional fraction of a matched run, from its contact dump.
+
+    Adds ``contact_number``/``frictional_fraction`` series to ``series.csv`` and their steady
+    window means and errors (the stress's window) to ``summary.json``; returns the row.
+    """
+    import json
+
+    import pandas as pd
+
+    from stf import periodic
+
+    out_dir = Path(out_dir)
+    with open(out_dir / "summary.json") as fh:
+        summary = json.load(fh)
+    nm = periodic.numerics_for(spec)
+    ff = periodic.forcefield_variables(spec, nm)
+    mu = float(spec["interactions"]["friction_coefficient"])
+    frames = {
+        step: lammps_contact_frame(
+            rows, float(ff["ff_rlarge"]), float(ff["ff_kn"]), mu, tolerance, summary["n_particles"]
+        )
+        for step, rows in periodic.read_dump_local_frames(out_dir / CONTACT_FILE)
+    }
+    series = pd.read_csv(out_dir / "series.csv")
+    missing = [int(s) for s in series["step"] if int(s) not in frames]
+    if missing:
+        raise ValueError(f"contact dump lacks steps {missing[:3]} of the stress series")
+    series["contact_number"] = [frames[int(s)][0] for s in series["step"]]
+    series["frictional_fraction"] = [frames[int(s)][1] for s in series["step"]]
+    steady = series["strain"].to_numpy() >= summary["strain_start"] - 1e-12
+    z, dz = window_mean_err(series["contact_number"].to_numpy()[steady])
+    f, df = window_mean_err(series["frictional_fraction"].to_numpy()[steady])
+    summary |= {
+        "contact_number": z,
+        "contact_number_err": dz,
+        "frictional_fraction": f,
+        "frictional_fraction_err": df,
+        "coulomb_tolerance": tolerance,
+    }
+    series.to_csv(out_dir / "series.csv", index=False, float_format="%.10g")
+    with open(out_dir / "summary.json", "w") as fh:
+        json.dump(summary, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+    return summary
+
+
+def run_matched_lammps(
+    spec: dict,
+    packing_data: str | Path,
+    out_dir: str | Path,
+    plugin: str | Path,
+    tolerance: float,
+    **kwargs,
+) -> dict:
+    """A matched LAMMPS run (stf.periodic.run_periodic_shear with the contact block) and its
+    contact statistics (:func:`add_lammps_contacts`); returns the row."""
+    import tempfile
+
+    from stf import periodic
+
+    with tempfile.TemporaryDirectory() as tmp:
+        template = contact_template(Path(tmp) / "crosscheck_shear.in")
+        periodic.run_periodic_shear(spec, packing_data, out_dir, plugin, template=template, **kwargs)
+    return add_lammps_contacts(out_dir, spec, tolerance)
 
 
 # ---- running YADE ------------------------------------------------------------------------
@@ -436,7 +601,8 @@ def yade_row(
         strain, total, min_start=run["transient_strain"], min_window=run["min_steady_strain"]
     )
     sl = slice(stats.start_index, None)
-    z = raw["contact_number"].to_numpy()[sl]
+    z, dz = window_mean_err(raw["contact_number"].to_numpy()[sl])
+    f, df = window_mean_err(raw["frictional_fraction"].to_numpy()[sl])
     n = int(summary["n_particles"])
     # the summed tensors are the Cauchy stress (tension positive; xy > 0 in positive shear),
     # i.e. minus LAMMPS's pressure tensor: particle pressure = -trace / 3
@@ -446,9 +612,11 @@ def yade_row(
     )
     row |= {
         "max_overlap": float(max(raw["max_overlap"].max(), 0.0)),
-        "contact_number": float(z.mean()),
-        "contact_number_err": float(analysis.block_standard_error(z)[0]) if z.size > 1 else 0.0,
-        "frictional_fraction": float(raw["sliding_fraction"].to_numpy()[sl].mean()),
+        "contact_number": z,
+        "contact_number_err": dz,
+        "frictional_fraction": f,
+        "frictional_fraction_err": df,
+        "sliding_fraction": float(raw["sliding_fraction"].to_numpy()[sl].mean()),
         "particle_pressure_pa": u.stress_to_pa(-(pxx + pyy + pzz) / 3.0),
         "pair_relative_viscosity": u.relative_viscosity_reduced(float(pair[sl].mean()), gd),
         "pair_relative_viscosity_err": u.relative_viscosity_reduced(stats.stderr, gd),
@@ -488,7 +656,14 @@ TABLE_COLUMNS = [
     "combined_error_sigmas",
     "agree",
     "contact_number_lammps",
+    "contact_number_lammps_err",
     "contact_number_yade",
+    "contact_number_yade_err",
+    "frictional_fraction_lammps",
+    "frictional_fraction_lammps_err",
+    "frictional_fraction_yade",
+    "frictional_fraction_yade_err",
+    "frictional_network",
     "eta_r_lammps_production",
     "eta_r_lammps_production_err",
     "production_state",
@@ -518,19 +693,30 @@ def agreement(
     return rel, n_sig, bool(rel <= tolerance or n_sig <= sigmas)
 
 
+def frictional_network(row: dict, network: dict) -> bool:
+    """True if one engine's run formed a frictional contact network under load: contact number
+    and frictional fraction at or above ``network`` (keys contact_number, frictional_fraction)."""
+    return bool(
+        float(row["contact_number"]) >= float(network["contact_number"])
+        and float(row["frictional_fraction"]) >= float(network["frictional_fraction"])
+    )
+
+
 def build_table(
     lammps_rows: list[dict],
     yade_rows: list[dict],
     production_rows: list[dict],
     production_of: dict[str, str],
     tolerance: float,
+    network: dict,
 ):
     """The cross-check table: one line per (matched state, shear rate).
 
     ``production_of`` maps a matched state to the production state it is compared with
     (LAMMPS, same packing, rate and run length, production force field).
     Agreement is judged on the pair part of eta_r (contacts + lubrication + repulsion), which
-    excludes the solvent and one-body terms both engines share exactly.
+    excludes the solvent and one-body terms both engines share exactly. ``frictional_network``
+    is true when both engines reach the ``network`` thresholds (:func:`frictional_network`).
     """
     import pandas as pd
 
@@ -539,8 +725,11 @@ def build_table(
     def key(r: dict) -> tuple[str, float]:
         return (r["state"], round(float(r["shear_rate_1_per_s"]), 9))
 
+    def packed(r: dict) -> tuple[str, float, float]:
+        return (*key(r), round(float(r["phi"]), 4))
+
     lam = {key(r): r for r in lammps_rows}
-    prod = {key(r): r for r in production_rows}
+    prod = {packed(r): r for r in production_rows}
     out = []
     for y in sorted(yade_rows, key=key):
         k = key(y)
@@ -553,7 +742,7 @@ def build_table(
         dp_l, dp_y = _pair_err(m), _pair_err(y)
         rel, nsig, ok = agreement(pr_l, dp_l, pr_y, dp_y, tolerance)
         pstate = production_of.get(k[0], "")
-        p = prod.get((pstate, k[1]))
+        p = prod.get((pstate, k[1], round(float(y["phi"]), 4)))
         er_p = float(p["relative_viscosity"]) if p else math.nan
         de_p = float(p["relative_viscosity_err"]) if p else math.nan
         out.append(
@@ -577,7 +766,15 @@ def build_table(
                 "combined_error_sigmas": nsig,
                 "agree": ok,
                 "contact_number_lammps": float(m["contact_number"]),
+                "contact_number_lammps_err": float(m["contact_number_err"]),
                 "contact_number_yade": float(y["contact_number"]),
+                "contact_number_yade_err": float(y["contact_number_err"]),
+                "frictional_fraction_lammps": float(m["frictional_fraction"]),
+                "frictional_fraction_lammps_err": float(m["frictional_fraction_err"]),
+                "frictional_fraction_yade": float(y["frictional_fraction"]),
+                "frictional_fraction_yade_err": float(y["frictional_fraction_err"]),
+                "frictional_network": frictional_network(m, network)
+                and frictional_network(y, network),
                 "eta_r_lammps_production": er_p,
                 "eta_r_lammps_production_err": de_p,
                 "production_state": pstate,
@@ -628,6 +825,9 @@ def timing_table(lammps: list[dict], yade: list[dict]):
 def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> None:
     """Parity plot eta_r(YADE) vs eta_r(LAMMPS matched), pair part, with error bars.
 
+    States where both engines form a frictional contact network (``frictional_network``) are
+    ringed; every point is labelled with its rate and the LAMMPS contact number.
+
     Deterministic output: Agg backend, fixed ``svg.hashsalt``, no date metadata.
     """
     import matplotlib
@@ -650,8 +850,18 @@ def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> 
                 label=state.replace("_", " "),
             )
             for _, r in grp.iterrows():
+                if bool(r["frictional_network"]):
+                    ax.plot(
+                        r["pair_eta_r_lammps_matched"],
+                        r["pair_eta_r_yade"],
+                        "o",
+                        ms=13,
+                        mfc="none",
+                        mec="k",
+                        mew=0.9,
+                    )
                 ax.annotate(
-                    f"{r['shear_rate_1_per_s']:g} 1/s",
+                    f"{r['shear_rate_1_per_s']:g} 1/s, Z {r['contact_number_lammps']:.1f}",
                     (r["pair_eta_r_lammps_matched"], r["pair_eta_r_yade"]),
                     textcoords="offset points",
                     xytext=(4, -9),
@@ -661,6 +871,8 @@ def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> 
         vals = vals[np.isfinite(vals) & (vals > 0)]
         lo, hi = (vals.min() / 1.6, vals.max() * 1.6) if vals.size else (1.0, 10.0)
         x = np.geomspace(lo, hi, 50)
+        if table["frictional_network"].astype(bool).any():
+            ax.plot([], [], "o", ms=9, mfc="none", mec="k", label="frictional network (both)")
         ax.plot(x, x, "k-", lw=0.8, label="parity")
         ax.fill_between(
             x, x * (1 - tolerance), x * (1 + tolerance), color="0.85", label=f"±{tolerance:.0%}"

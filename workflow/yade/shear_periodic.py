@@ -52,8 +52,9 @@ PARAMETERS = {
     "timeout_s": (float, 0.0, 1e7, "wall-clock limit of the run in seconds"),
     "radius_scale": (float, 0.5, 1.0, "YADE radius = packing radius * scale (surface shift)"),
     "contact_alpha": (float, 0.0, 1e3, "asperity (roughness contact) stiffness / kn"),
+    "coulomb_tolerance": (float, 0.0, 0.5, "frictional contact: |F_t| >= (1 - tol) mu |F_n|"),
 }
-INCLUSIVE = {"friction", "repulsion_amplitude", "radius_scale"}
+INCLUSIVE = {"friction", "repulsion_amplitude", "radius_scale", "coulomb_tolerance"}
 SERIES_COLUMNS = (
     "step",
     "time",
@@ -69,6 +70,7 @@ SERIES_COLUMNS = (
     "potential_xy",
     "kinetic_xy",
     "contact_number",
+    "frictional_fraction",
     "sliding_fraction",
     "max_overlap",
     "kinetic_energy",
@@ -185,6 +187,8 @@ def main():
             "lubrication needs every gap > 0 at start (relax it with stf.crosscheck.relax_packing)",
         )
 
+    sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+    from contact_stats import contact_counts
     from yade import (
         Bo1_Sphere_Aabb,
         ForceResetter,
@@ -327,17 +331,13 @@ def main():
         nc, sc, nl, sl, npot = Law2_ScGeom_PotentialLubricationPhys.getTotalStresses()
         kin = utils.getTotalDynamicStress()
         total = nc + sc + nl + sl + npot
-        n_contact = 0
-        n_slide = 0
+        n_contact, n_frictional, n_slide = contact_counts(
+            O.interactions, p["friction"], p["coulomb_tolerance"]
+        )
         overlap = -math.inf
         for inter in O.interactions:
             if not inter.isReal:
                 continue
-            ph = inter.phys
-            if ph.contact:
-                n_contact += 1
-                if ph.slip:
-                    n_slide += 1
             # overlap of the packing's (unshrunk) spheres: YADE penetration + (r1 + r2)(1 - scale)
             geom = inter.geom
             overlap = max(overlap, geom.penetrationDepth + (geom.refR1 + geom.refR2) * shift)
@@ -371,6 +371,7 @@ def main():
                 npot[0, 1],
                 kin[0, 1],
                 2.0 * n_contact / n_bodies,
+                (n_frictional / n_contact) if n_contact else 0.0,
                 (n_slide / n_contact) if n_contact else 0.0,
                 overlap,
                 ke,
