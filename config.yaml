@@ -111,13 +111,12 @@ crosscheck:
   shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s); a state may set its own
   states:                        # matched states (normal lubrication only, docs/crosscheck.md): overrides of
                                  # friction, numerics, roughness_a, solid_fraction (own packing), shear_rates_1_per_s
-    matched_frictionless: {friction_coefficient: 0.0}
-    matched_frictional: {}       # mu = interactions.friction_coefficient
-    matched_dense:               # thickened: a frictional contact network in both engines (docs/crosscheck.md)
-      solid_fraction: 0.585      # own, denser packing (same N and seed)
+    matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [100.0]}  # lubrication branch
+    matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
+    matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)
+      solid_fraction: 0.58       # own, denser packing (same N, seed and relaxation)
       roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
-      stokes_number: 0.3         # halves YADE's steps at the stiffer contacts below
-      contact_force_per_rate: 1500.0
+      contact_force_per_rate: 1000.0  # stiffer contacts: jamming bursts stay below the bound
       max_overlap_bound: 0.045
       shear_rates_1_per_s: [1000.0]
   production_states:             # matched state -> production periodic state compared with it (same packing)

@@ -99,7 +99,11 @@ def _row(state, rate, eta_r, err, pair, aps, engine):
         "relative_viscosity_err": err,
         "pair_relative_viscosity": pair,
         "contact_number": 1.0,
+        "contact_number_err": 0.1,
+        "frictional_fraction": 0.2,
+        "frictional_fraction_err": 0.02,
         "atom_steps_per_s": aps,
+        "wall_time_s": 1e6 / aps,
         "n_particles": 100,
         "phi": 0.57,
         "strain_end": 2.5,
@@ -118,10 +122,23 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
         _row("m_a", 100.0, 11.0, 0.5, 8.6, 2e4, "yade"),  # 13 % apart: agrees
         _row("m_b", 100.0, 45.0, 1.0, 42.6, 2e4, "yade"),
     ]  # 54 %, 10.6 sigma: does not
-    prod = [_row("prod", 100.0, 20.0, 1.0, 17.6, 4e5, "lammps")]
-    t = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15)
+    lam[1] |= {"contact_number": 3.0, "frictional_fraction": 0.4}
+    yade[1] |= {"contact_number": 2.6, "frictional_fraction": 0.31, "contact_number_err": 0.2}
+    prod = [
+        _row("prod", 100.0, 20.0, 1.0, 17.6, 4e5, "lammps"),
+        _row("prod", 100.0, 99.0, 1.0, 96.6, 4e5, "lammps") | {"phi": 0.585},  # other packing
+    ]
+    network = {"contact_number": 2.5, "frictional_fraction": 0.3}
+    t = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
     a, b = t.iloc[0], t.iloc[1]
     assert bool(a["agree"]) and not bool(b["agree"])
+    # the network flag needs both engines above both thresholds
+    assert not bool(a["frictional_network"]) and bool(b["frictional_network"])
+    assert b["contact_number_yade"] == 2.6 and b["contact_number_yade_err"] == 0.2
+    assert b["frictional_fraction_lammps"] == 0.4 and a["frictional_fraction_yade_err"] == 0.02
+    yade[1]["frictional_fraction"] = 0.29
+    t2 = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
+    assert not t2["frictional_network"].any()
     assert a["pair_ratio"] == pytest.approx(8.6 / 7.6)
     assert b["combined_error_sigmas"] == pytest.approx(15.0 / math.hypot(1.0, 1.0))
     assert a["production_over_matched"] == pytest.approx(2.0)
@@ -136,3 +153,29 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
         outs.append((png.read_bytes(), svg.read_bytes()))
     assert outs[0] == outs[1]
     assert b"Date" not in outs[0][1]
+
+
+def test_state_settings_override_the_stage_values(config):
+    from stf import crosscheck as cc
+    from stf import periodic
+
+    xc = dict(config["crosscheck"])
+    xc["states"] = {
+        "plain": {},
+        "dense": {"solid_fraction": 0.585, "roughness_a": 0.03, "shear_rates_1_per_s": [1000.0]},
+    }
+    cfg = {**config, "crosscheck": xc}
+    assert cc.state_rates(xc, "plain") == [float(r) for r in xc["shear_rates_1_per_s"]]
+    assert cc.state_rates(xc, "dense") == [1000.0]
+    assert cc.state_solid_fraction(cfg, "plain") == config["suspension"]["solid_fraction"]
+    assert cc.state_solid_fraction(cfg, "dense") == 0.585
+    assert cc.packing_label(0.585) == "phi0.585" and cc.packing_label(0.57) == "phi0.57"
+    for state, eps in (("plain", xc["roughness_a"]), ("dense", 0.03)):
+        spec = cc.matched_spec(cfg, state, 1000.0)
+        assert not set(cc.STATE_SETTINGS) & (set(spec["interactions"]) | set(spec["numerics"]))
+        ff = periodic.forcefield_variables(spec, periodic.numerics_for(spec))
+        y = cc.yade_parameters(spec, xc)
+        assert y["roughness"] == eps and y["radius_scale"] == cc.surface_scale(eps)
+        assert ff["ff_hmin"] == pytest.approx(eps * cc.surface_scale(eps), rel=1e-12)
+    with pytest.raises(ValueError, match="unknown crosscheck state 'nope'"):
+        cc.state_rates(xc, "nope")

@@ -67,6 +67,22 @@ def test_bad_parameter_is_named(tmp_path, tiny_params, packing_csv):
     params = write_json(tmp_path / "missing.json", missing)
     proc = run_yade("shear_periodic.py", [params, packing_csv, series, summary], timeout=60)
     assert proc.returncode == 2 and "missing ['kn']" in _error(proc)
+    for value, why in ((0.7, "outside [0, 0.5]"), ("0.01", "must be a finite number")):
+        bad = {**tiny_params, "coulomb_tolerance": value}
+        params = write_json(tmp_path / "tol.json", bad)
+        proc = run_yade("shear_periodic.py", [params, packing_csv, series, summary], timeout=60)
+        assert proc.returncode == 2 and f"coulomb_tolerance = {value!r} {why}" in _error(proc)
+    assert not series.exists() and not summary.exists()
+
+
+@needs_yade
+def test_pair_contacts_refuses_bad_arguments(tmp_path, tiny_params):
+    proc = run_yade("pair_contacts.py", [tmp_path / "only_one.json"], timeout=60)
+    assert proc.returncode == 2 and "expected 2 arguments" in _error(proc)
+    params = write_json(tmp_path / "p.json", {**tiny_params, "friction": 0.0})
+    proc = run_yade("pair_contacts.py", [params, tmp_path / "out.json"], timeout=60)
+    assert proc.returncode == 2 and "friction = 0.0 must be > 0" in _error(proc)
+    assert not (tmp_path / "out.json").exists()
 
 
 @needs_yade
@@ -105,6 +121,13 @@ def test_tiny_run_gives_finite_positive_shear_stress(tmp_path, tiny_params, pack
     # the sum of the five tensors is the pair stress; its lubrication part dominates at start
     lub = np.array([float(r["normal_lubrication_xy"]) for r in rows])
     assert lub[0] > 0.5 * xy[0]
+    # contact statistics: frictional contacts are a subset of the contacts; with mu > 0 and
+    # tolerance 1 % they include every contact YADE flags as slipping (capped at mu F_n)
+    z = np.array([float(r["contact_number"]) for r in rows])
+    fric = np.array([float(r["frictional_fraction"]) for r in rows])
+    slide = np.array([float(r["sliding_fraction"]) for r in rows])
+    assert np.all(z >= 0) and np.all((fric >= 0) & (fric <= 1))
+    assert np.all(fric >= slide - 1e-12)
     info = json.loads(summary.read_text())
     assert info["n_particles"] == 40 and info["steps"] > 100
     # the time step comes from YADE's own stiffness: dt = f sqrt(m_min / (2 k_max))

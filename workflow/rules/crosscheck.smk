@@ -128,6 +128,7 @@ rule crosscheck_yade:
         packing=lambda w: _xc_packing(w, "csv"),
         packing_summary=lambda w: _xc_packing(w, "json"),
         script=str(ROOT / "workflow" / "yade" / "shear_periodic.py"),
+        stats=str(ROOT / "workflow" / "yade" / "contact_stats.py"),
         code=_XC_CODE,
     output:
         params=f"{_XC_DIR}/yade/{{xc_state}}/rate_{{xc_rate}}/params.json",

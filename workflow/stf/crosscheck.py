@@ -794,11 +794,14 @@ TIMING_COLUMNS = [
     "lammps_atom_steps_per_s",
     "yade_atom_steps_per_s",
     "yade_slowdown",
+    "lammps_wall_time_s",
+    "yade_wall_time_s",
 ]
 
 
 def timing_table(lammps: list[dict], yade: list[dict]):
-    """Atom-steps per second of the matched LAMMPS and the YADE run of each state and rate.
+    """Atom-steps per second and wall times of the matched LAMMPS and the YADE run of each
+    state and rate.
 
     Kept apart from the cross-check table (it goes to ``benchmarks/``), so that the same
     config gives the same ``crosscheck.csv``.
@@ -817,6 +820,8 @@ def timing_table(lammps: list[dict], yade: list[dict]):
                 "lammps_atom_steps_per_s": float(m["atom_steps_per_s"]),
                 "yade_atom_steps_per_s": float(y["atom_steps_per_s"]),
                 "yade_slowdown": float(m["atom_steps_per_s"]) / float(y["atom_steps_per_s"]),
+                "lammps_wall_time_s": float(m["wall_time_s"]),
+                "yade_wall_time_s": float(y["wall_time_s"]),
             }
         )
     return pd.DataFrame(out, columns=TIMING_COLUMNS)
