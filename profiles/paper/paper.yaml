@@ -57,6 +57,9 @@ cone_plate:
 crosscheck:
   n_particles: 1000
   shear_rates_1_per_s: [10.0, 100.0, 300.0, 1000.0]
+  states:                        # the phi = 0.57 states at all four rates (config.yaml: one rate each)
+    matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [10.0, 100.0, 300.0, 1000.0]}
+    matched_frictional: {shear_rates_1_per_s: [10.0, 100.0, 300.0, 1000.0]}
   stokes_number: 0.05
   strain: 10.0
   production_strain: 10.0

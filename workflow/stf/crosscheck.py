@@ -384,9 +384,13 @@ def contact_template(out_path: str | Path, template: str | Path | None = None) -
 
     text = Path(template or periodic.TEMPLATE).read_text()
     if text.count(FORCEFIELD_INCLUDE) != 1:
-        raise ValueError(f"{template or periodic.TEMPLATE}: expected one '{FORCEFIELD_INCLUDE.strip()}'")
+        raise ValueError(
+            f"{template or periodic.TEMPLATE}: expected one '{FORCEFIELD_INCLUDE.strip()}'"
+        )
     out_path = Path(out_path)
-    out_path.write_text(text.replace(FORCEFIELD_INCLUDE, FORCEFIELD_INCLUDE + CONTACT_SNIPPET.read_text()))
+    out_path.write_text(
+        text.replace(FORCEFIELD_INCLUDE, FORCEFIELD_INCLUDE + CONTACT_SNIPPET.read_text())
+    )
     return out_path
 
 
@@ -495,7 +499,9 @@ def run_matched_lammps(
 
     with tempfile.TemporaryDirectory() as tmp:
         template = contact_template(Path(tmp) / "crosscheck_shear.in")
-        periodic.run_periodic_shear(spec, packing_data, out_dir, plugin, template=template, **kwargs)
+        periodic.run_periodic_shear(
+            spec, packing_data, out_dir, plugin, template=template, **kwargs
+        )
     return add_lammps_contacts(out_dir, spec, tolerance)
 
 

@@ -89,7 +89,11 @@ def main():
         InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=f)]),
         InteractionLoop(
             [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=f)],
-            [Ip2_FrictMat_FrictMat_LubricationPhys(eta=1e-9 * p["eta"], eps=p["roughness"], keps=1.0)],
+            [
+                Ip2_FrictMat_FrictMat_LubricationPhys(
+                    eta=1e-9 * p["eta"], eps=p["roughness"], keps=1.0
+                )
+            ],
             [law],
         ),
         NewtonIntegrator(damping=0.0),
