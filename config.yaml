@@ -148,6 +148,7 @@ crosscheck:
   network:                       # "frictional contact network" flag of the table and figure (both engines)
     contact_number: 2.5          # contacts per particle Z >= this
     frictional_fraction: 0.3     # and this fraction of the contacts at the Coulomb limit
+    window_strain: 0.5           # strain bins of the table's network-window comparison
 # ---- Viscosity law fit (issue 7; README section "Viscosity law fit") --------------------
 # Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
 # weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,

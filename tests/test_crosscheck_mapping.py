@@ -139,6 +139,7 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
     yade[1]["frictional_fraction"] = 0.29
     t2 = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
     assert not t2["frictional_network"].any()
+    assert t2["network_strain"].isna().all()  # no series given: no window columns
     assert a["pair_ratio"] == pytest.approx(8.6 / 7.6)
     assert b["combined_error_sigmas"] == pytest.approx(15.0 / math.hypot(1.0, 1.0))
     assert a["production_over_matched"] == pytest.approx(2.0)
@@ -179,3 +180,40 @@ def test_state_settings_override_the_stage_values(config):
         assert ff["ff_hmin"] == pytest.approx(eps * cc.surface_scale(eps), rel=1e-12)
     with pytest.raises(ValueError, match="unknown crosscheck state 'nope'"):
         cc.state_rates(xc, "nope")
+
+
+def _series(strain, burst, eta, eta_burst, z_burst):
+    in_burst = (strain >= burst[0]) & (strain < burst[1])
+    return pd.DataFrame(
+        {
+            "strain": strain,
+            "pair_eta_r": np.where(in_burst, eta_burst, eta),
+            "contact_number": np.where(in_burst, z_burst, 1.0),
+            "frictional_fraction": np.full(strain.size, 0.4),
+        }
+    )
+
+
+def test_same_window_and_network_window_comparison():
+    """Both engines on the same strain windows: all of [start, end), and only the bins where
+    both form a frictional network (a jamming burst at the same strain in both)."""
+    from stf import crosscheck as cc
+
+    strain = np.arange(0.0, 5.0, 0.01)
+    lam = _series(strain, (2.0, 2.5), 10.0, 100.0, 3.0)
+    yade = _series(strain, (2.0, 2.5), 11.0, 110.0, 2.8)
+    net = {"contact_number": 2.5, "frictional_fraction": 0.3}
+    out = cc.window_comparison(lam, yade, 0.75, 5.0, 0.5, net, 0.15)
+    assert out["network_strain"] == pytest.approx(0.5)
+    assert out["pair_eta_r_lammps_network"] == pytest.approx(100.0)
+    assert out["pair_eta_r_yade_network"] == pytest.approx(110.0)
+    assert out["contact_number_yade_network"] == pytest.approx(2.8)
+    assert out["network_relative_difference"] == pytest.approx(0.1) and out["network_agree"]
+    fixed = (10.0 * 3.75 + 100.0 * 0.5) / 4.25
+    assert out["pair_eta_r_lammps_fixed"] == pytest.approx(fixed, rel=1e-9)
+    assert out["pair_eta_r_yade_fixed"] == pytest.approx(1.1 * fixed, rel=1e-9)
+    # a burst in one engine only is not a network window
+    yade_flowing = _series(strain, (2.0, 2.5), 11.0, 11.0, 1.0)
+    out = cc.window_comparison(lam, yade_flowing, 0.75, 5.0, 0.5, net, 0.15)
+    assert out["network_strain"] == 0.0 and not out["network_agree"]
+    assert math.isnan(out["pair_eta_r_yade_network"])

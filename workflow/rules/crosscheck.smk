@@ -155,6 +155,8 @@ rule crosscheck_table:
     input:
         lammps=_xc_matched_runs("lammps_matched"),
         yade=_xc_matched_runs("yade"),
+        lammps_series=[f.replace("summary.json", "series.csv") for f in _xc_matched_runs("lammps_matched")],
+        yade_series=[f.replace("summary.json", "series.csv") for f in _xc_matched_runs("yade")],
         production=_xc_production_runs(),
         code=_XC_CODE,
     output:

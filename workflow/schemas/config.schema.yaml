@@ -580,7 +580,7 @@ properties:
         description: thresholds of the table's frictional_network flag (both engines must reach both)
         type: object
         additionalProperties: false
-        default: {contact_number: 2.5, frictional_fraction: 0.3}
+        default: {contact_number: 2.5, frictional_fraction: 0.3, window_strain: 0.5}
         properties:
           contact_number:
             description: smallest contact number Z (contacts per particle)
@@ -594,6 +594,12 @@ properties:
             minimum: 0
             maximum: 1
             default: 0.3
+          window_strain:
+            description: strain width of the bins in which both engines are compared while both form a frictional network (table columns *_network)
+            type: number
+            exclusiveMinimum: 0
+            maximum: 100
+            default: 0.5
       roughness_a:
         description: YADE roughness eps (fraction of the mean radius); LAMMPS matched h_min = eps s with s = 2/(2+eps)
         type: number

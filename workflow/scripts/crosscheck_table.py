@@ -8,6 +8,7 @@ from stf.lammps_run import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params
+inp = snakemake.input
 
 
 def rows(paths):
@@ -18,19 +19,37 @@ def rows(paths):
     return out
 
 
+def windows(lammps, yade):
+    """(state, rate) -> both engines' series and the common window [transient, strain]."""
+    out = {}
+    for m, y, ls, ys in zip(lammps, yade, inp.lammps_series, inp.yade_series, strict=True):
+        key = (m["state"], round(float(m["shear_rate_1_per_s"]), 9))
+        if (y["state"], round(float(y["shear_rate_1_per_s"]), 9)) != key:
+            raise ValueError(f"series lists out of order at {key}")
+        gd = float(m["reduced_shear_rate"])
+        run = m["spec"]["run"]
+        out[key] = (
+            cc.engine_series(ls, "lammps", gd),
+            cc.engine_series(ys, "yade", gd),
+            float(run["transient_strain"]),
+            float(run["strain"]),
+        )
+    return out
+
+
 with fail_cleanly(snakemake.log[0]):
+    lammps, yade = rows(inp.lammps), rows(inp.yade)
     table = cc.build_table(
-        rows(snakemake.input.lammps),
-        rows(snakemake.input.yade),
-        rows(snakemake.input.production),
+        lammps,
+        yade,
+        rows(inp.production),
         dict(p.production_states),
         p.tolerance,
         dict(p.network),
+        windows(lammps, yade),
     )
     out = snakemake.output
     table.to_csv(out.table + ".tmp", index=False, float_format="%.6g")
     cc.parity_figure(table, out.png, out.svg, p.tolerance)
-    cc.timing_table(rows(snakemake.input.lammps), rows(snakemake.input.yade)).to_csv(
-        out.timings, index=False, float_format="%.4g"
-    )
+    cc.timing_table(lammps, yade).to_csv(out.timings, index=False, float_format="%.4g")
     os.replace(out.table + ".tmp", out.table)

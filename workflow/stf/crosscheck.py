@@ -677,6 +677,27 @@ TABLE_COLUMNS = [
     "n_particles",
     "phi",
     "strain_end",
+    # same strain window in both engines, [transient_strain, strain] (no transient detection)
+    "pair_eta_r_lammps_fixed",
+    "pair_eta_r_lammps_fixed_err",
+    "pair_eta_r_yade_fixed",
+    "pair_eta_r_yade_fixed_err",
+    "fixed_relative_difference",
+    "fixed_combined_error_sigmas",
+    "fixed_agree",
+    # only the strain windows in which both engines form a frictional network (NETWORK_COLUMNS)
+    "network_strain",
+    "pair_eta_r_lammps_network",
+    "pair_eta_r_lammps_network_err",
+    "pair_eta_r_yade_network",
+    "pair_eta_r_yade_network_err",
+    "contact_number_lammps_network",
+    "contact_number_yade_network",
+    "frictional_fraction_lammps_network",
+    "frictional_fraction_yade_network",
+    "network_relative_difference",
+    "network_combined_error_sigmas",
+    "network_agree",
 ]
 
 
@@ -708,6 +729,102 @@ def frictional_network(row: dict, network: dict) -> bool:
     )
 
 
+def engine_series(path: str | Path, engine: str, reduced_rate: float):
+    """strain, pair eta_r, contact number, frictional fraction of one run's series.csv."""
+    import pandas as pd
+
+    from stf import units
+
+    raw = pd.read_csv(path)
+    sigma = raw["pair_shear_stress_reduced" if engine == "lammps" else "stress_xy"]
+    return pd.DataFrame(
+        {
+            "strain": raw["strain"],
+            "pair_eta_r": sigma / (units.ETA_F_REDUCED * reduced_rate),
+            "contact_number": raw["contact_number"],
+            "frictional_fraction": raw["frictional_fraction"],
+        }
+    )
+
+
+def _window(series, mask: np.ndarray) -> tuple[float, float, float, float]:
+    """(pair eta_r, its blocking error, Z, frictional fraction) over the selected samples."""
+    eta, err = window_mean_err(series["pair_eta_r"].to_numpy()[mask])
+    z = float(series["contact_number"].to_numpy()[mask].mean())
+    return eta, err, z, float(series["frictional_fraction"].to_numpy()[mask].mean())
+
+
+def window_comparison(
+    lammps, yade, start: float, end: float, width: float, network: dict, tolerance: float
+) -> dict:
+    """Both engines on the same strain windows (the runs start from the same packing and flow).
+
+    ``fixed``: all of [start, end). ``network``: only the bins of ``width`` strain in which
+    both engines' mean contact number and frictional fraction reach ``network`` (a conditional
+    comparison: the stress while a frictional network carries the load in both); the bins
+    start at whole multiples of ``width``.
+    """
+    out: dict = {}
+    masks = {}
+    for name, ser in (("lammps", lammps), ("yade", yade)):
+        st = ser["strain"].to_numpy()
+        masks[name] = (st >= start) & (st < end)
+    fl, fy = _window(lammps, masks["lammps"]), _window(yade, masks["yade"])
+    rel, nsig, ok = agreement(fl[0], fl[1], fy[0], fy[1], tolerance)
+    out |= {
+        "pair_eta_r_lammps_fixed": fl[0],
+        "pair_eta_r_lammps_fixed_err": fl[1],
+        "pair_eta_r_yade_fixed": fy[0],
+        "pair_eta_r_yade_fixed_err": fy[1],
+        "fixed_relative_difference": rel,
+        "fixed_combined_error_sigmas": nsig,
+        "fixed_agree": ok,
+    }
+    # bins at whole multiples of ``width`` inside [start, end)
+    edges = np.arange(math.ceil(start / width - 1e-9) * width, end - 0.5 * width, width)
+    sel = {"lammps": np.zeros(len(lammps), bool), "yade": np.zeros(len(yade), bool)}
+    n_bins = 0
+    for lo in edges:
+        binned = {}
+        for name, ser in (("lammps", lammps), ("yade", yade)):
+            st = ser["strain"].to_numpy()
+            binned[name] = (st >= lo) & (st < lo + width)
+        if all(binned[k].any() for k in binned) and all(
+            frictional_network(
+                {
+                    "contact_number": ser["contact_number"].to_numpy()[binned[k]].mean(),
+                    "frictional_fraction": ser["frictional_fraction"].to_numpy()[binned[k]].mean(),
+                },
+                network,
+            )
+            for k, ser in (("lammps", lammps), ("yade", yade))
+        ):
+            n_bins += 1
+            for k in sel:
+                sel[k] |= binned[k]
+    out["network_strain"] = n_bins * width
+    if n_bins:
+        nl, ny = _window(lammps, sel["lammps"]), _window(yade, sel["yade"])
+        rel, nsig, ok = agreement(nl[0], nl[1], ny[0], ny[1], tolerance)
+    else:
+        nl = ny = (math.nan,) * 4
+        rel, nsig, ok = math.nan, math.nan, False
+    out |= {
+        "pair_eta_r_lammps_network": nl[0],
+        "pair_eta_r_lammps_network_err": nl[1],
+        "pair_eta_r_yade_network": ny[0],
+        "pair_eta_r_yade_network_err": ny[1],
+        "contact_number_lammps_network": nl[2],
+        "contact_number_yade_network": ny[2],
+        "frictional_fraction_lammps_network": nl[3],
+        "frictional_fraction_yade_network": ny[3],
+        "network_relative_difference": rel,
+        "network_combined_error_sigmas": nsig,
+        "network_agree": ok,
+    }
+    return out
+
+
 def build_table(
     lammps_rows: list[dict],
     yade_rows: list[dict],
@@ -715,6 +832,7 @@ def build_table(
     production_of: dict[str, str],
     tolerance: float,
     network: dict,
+    windows: dict | None = None,
 ):
     """The cross-check table: one line per (matched state, shear rate).
 
@@ -723,6 +841,8 @@ def build_table(
     Agreement is judged on the pair part of eta_r (contacts + lubrication + repulsion), which
     excludes the solvent and one-body terms both engines share exactly. ``frictional_network``
     is true when both engines reach the ``network`` thresholds (:func:`frictional_network`).
+    ``windows`` maps (state, rate) to (LAMMPS series, YADE series, start, end) of
+    :func:`engine_series` for the same-window columns (:func:`window_comparison`; NaN without).
     """
     import pandas as pd
 
@@ -790,6 +910,11 @@ def build_table(
                 "strain_end": float(y["strain_end"]),
             }
         )
+        if windows and k in windows:
+            ls, ys, start, end = windows[k]
+            out[-1] |= window_comparison(
+                ls, ys, start, end, float(network["window_strain"]), network, tolerance
+            )
     return pd.DataFrame(out, columns=TABLE_COLUMNS)
 
 
@@ -837,7 +962,9 @@ def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> 
     """Parity plot eta_r(YADE) vs eta_r(LAMMPS matched), pair part, with error bars.
 
     States where both engines form a frictional contact network (``frictional_network``) are
-    ringed; every point is labelled with its rate and the LAMMPS contact number.
+    ringed; stars: the same runs restricted to the strain windows in which both engines form
+    one (``*_network`` columns); every point is labelled with its rate and the LAMMPS contact
+    number.
 
     Deterministic output: Agg backend, fixed ``svg.hashsalt``, no date metadata.
     """
@@ -848,6 +975,7 @@ def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> 
 
     with matplotlib.rc_context({"svg.hashsalt": "stf-crosscheck", "font.size": 9}):
         fig, ax = plt.subplots(figsize=(4.2, 4.0))
+        net = table[table["network_strain"].fillna(0) > 0]
         markers = ["o", "s", "^", "D", "v", "P"]
         for i, (state, grp) in enumerate(table.groupby("state", sort=True)):
             ax.errorbar(
@@ -878,10 +1006,29 @@ def parity_figure(table, png: str | Path, svg: str | Path, tolerance: float) -> 
                     xytext=(4, -9),
                     fontsize=7,
                 )
-        vals = np.concatenate([table["pair_eta_r_lammps_matched"], table["pair_eta_r_yade"]])
+        vals = np.concatenate(
+            [
+                table["pair_eta_r_lammps_matched"],
+                table["pair_eta_r_yade"],
+                net["pair_eta_r_lammps_network"],
+                net["pair_eta_r_yade_network"],
+            ]
+        )
         vals = vals[np.isfinite(vals) & (vals > 0)]
         lo, hi = (vals.min() / 1.6, vals.max() * 1.6) if vals.size else (1.0, 10.0)
         x = np.geomspace(lo, hi, 50)
+        if len(net):
+            ax.errorbar(
+                net["pair_eta_r_lammps_network"],
+                net["pair_eta_r_yade_network"],
+                xerr=net["pair_eta_r_lammps_network_err"],
+                yerr=net["pair_eta_r_yade_network_err"],
+                fmt="*",
+                ms=9,
+                color="k",
+                capsize=2,
+                label="windows with a frictional network in both",
+            )
         if table["frictional_network"].astype(bool).any():
             ax.plot([], [], "o", ms=9, mfc="none", mec="k", label="frictional network (both)")
         ax.plot(x, x, "k-", lw=0.8, label="parity")
