@@ -25,14 +25,14 @@ packing:
 # 6 pi eta_f a^2 / F0 (stf.units). Each term can be switched off for a control run.
 interactions:
   contact_model: hertz_mindlin   # hertz_mindlin (Hertz + Mindlin friction, as the study) | linear (Hooke + Coulomb, YADE-matched)
-  friction_coefficient: 0.5      # Coulomb sliding friction mu between touching surfaces (0 = frictionless; 1 gives DST, README)
+  friction_coefficient: 0.5      # Coulomb sliding friction mu between touching surfaces (0 = frictionless; 1 gives DST, docs/periodic-cell.md)
   youngs_modulus_pa: 7.0e+10      # silica's E; reported as E a^2/F0 only: the runs scale the stiffness (numerics.target_max_overlap)
   poisson_ratio: 0.17            # silica; sets the Mindlin tangential stiffness (hertz/material)
   restitution_coefficient: 0.5   # contact damping (tsuji form) of dry collisions; lubrication dominates anyway
   tangential_damping_ratio: 1.0  # tangential / normal contact damping
   linear_tangential_stiffness_ratio: 0.5  # linear model only: k_t / k_n
   repulsion: true                # short-range repulsion F0 exp(-h/lambda) (electrostatic/steric); sets the onset stress
-  repulsion_force_n: 1.5e-10     # F0 in N (150 pN; force unit, F0/a^2 = 2400 Pa): thickening onset between 30 and 100 1/s; onset rate ~ F0 (README)
+  repulsion_force_n: 1.5e-10     # F0 in N (150 pN; force unit, F0/a^2 = 2400 Pa): thickening onset between 30 and 100 1/s; onset rate ~ F0 (docs/periodic-cell.md)
   repulsion_length_a: 0.02       # lambda / a (5 nm for a = 250 nm)
   repulsion_cutoff_lengths: 10.0 # repulsion cut at h = 10 lambda (force jump exp(-10) F0)
   lubrication: true              # pair lubricate/stf (the plugin): 6 pi eta R*^2 v_n / max(h, h_min)
@@ -109,7 +109,7 @@ cone_plate:
   mpi_tasks: 1                   # MPI ranks per run
   rheometer_cone_radius_m: 0.0125   # the user's rheometer: R_c (25 mm diameter cone) -> torque it would read
   rheometer_cone_angle_rad: 0.1     # the user's rheometer: cone angle -> its Omega = gd tan(alpha)
-# ---- YADE cross-check of the periodic cell (issue 6; README section "YADE cross-check") ------
+# ---- YADE cross-check of the periodic cell (docs/yade-crosscheck.md, docs/crosscheck.md) ----
 # YADE (Debian's 2023.02a) and LAMMPS with YADE's laws ("matched": linear springs + Coulomb,
 # roughness contact, no damping, no drag) shear the same small relaxed packing; the production
 # LAMMPS states run on it too. Output: results/crosscheck/crosscheck.csv + parity figure.
@@ -118,14 +118,22 @@ crosscheck:
   n_particles: 100               # small on purpose: YADE is ~20x slower (its share of the default run <= 5 min)
   seed: 20261212                 # insertion seed of the cross-check packing
   relax_gap_a: 0.02              # both engines start from this smallest surface gap (fraction of a)
-  shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s)
-  states:                        # matched states (normal lubrication only, see README): friction override
-    matched_frictionless: {friction_coefficient: 0.0}
-    matched_frictional: {}       # mu = interactions.friction_coefficient
-  production_states:             # matched state -> production periodic state compared with it
+  shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s); a state may set its own
+  states:                        # matched states (normal lubrication only, docs/crosscheck.md): overrides of
+                                 # friction, numerics, roughness_a, solid_fraction (own packing), shear_rates_1_per_s
+    matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [100.0]}  # lubrication branch
+    matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
+    matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)
+      solid_fraction: 0.58       # own, denser packing (same N, seed and relaxation)
+      roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
+      contact_force_per_rate: 1000.0  # stiffer contacts: jamming bursts stay below the bound
+      max_overlap_bound: 0.045
+      shear_rates_1_per_s: [1000.0]
+  production_states:             # matched state -> production periodic state compared with it (same packing)
     matched_frictionless: frictionless
     matched_frictional: frictional
-  roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (README mapping)
+    matched_dense: frictional
+  roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (docs/crosscheck.md)
   lubrication_max_gap_a: 0.25    # lubrication range h_max / a_mean in both engines (also the repulsion cut)
   restitution_coefficient: 1.0   # no contact damping in the matched LAMMPS (YADE has none)
   linear_tangential_stiffness_ratio: 0.5  # k_t / k_n (YADE: poisson = k_t / (2 k_n))
@@ -141,11 +149,16 @@ crosscheck:
   min_steady_strain: 1.0         # fail with less steady strain than this
   samples_per_strain: 50         # stress samples per strain unit
   yade_dt_factor: 0.2            # YADE dt = 0.2 sqrt(m_min / (2 k_max)) from its own stiffness
-  yade_series_stiffness_factor: 2.0  # YADE's elastic spring = 2 x k_n in series with film + asperity spring (README)
+  yade_series_stiffness_factor: 2.0  # YADE's elastic spring = 2 x k_n in series with film + asperity spring (docs/yade-crosscheck.md)
   yade_timeout_s: 1800           # a YADE run is stopped with a message after this wall time (s)
   yade_threads: 1                # OpenMP threads per YADE run
   mpi_tasks: 1                   # MPI ranks per LAMMPS cross-check run
   agreement_tolerance: 0.15      # agree if within 15 % or two combined standard errors
+  coulomb_tolerance: 0.01        # frictional contact: |F_t| >= (1 - 0.01) mu |F_n| (both engines)
+  network:                       # "frictional contact network" flag of the table and figure (both engines)
+    contact_number: 2.5          # contacts per particle Z >= this
+    frictional_fraction: 0.3     # and this fraction of the contacts at the Coulomb limit
+    window_strain: 0.5           # strain bins of the table's network-window comparison
 # ---- Viscosity law fit (docs/viscosity-fit.md) ------------------------------------------
 # Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
 # weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,
