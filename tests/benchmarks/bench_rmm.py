@@ -40,12 +40,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def _default_cfg(law) -> dict:
-    section = yaml.safe_load((ROOT / "config.yaml").read_text())["rmm"]
-    section = dict(section)
+    full = yaml.safe_load((ROOT / "config.yaml").read_text())
+    section = dict(full["rmm"])
     section["interfaces"] = [
         dict(itf, law=law) if itf.get("type") == "stf" else itf for itf in section["interfaces"]
     ]
-    return validate_plate_config(section)
+    return validate_plate_config(section, suspension=full.get("suspension"))
 
 
 def _best(fn, repeat: int) -> tuple[float, float]:
