@@ -3,7 +3,8 @@
 1. The same (w, k) grid solved by the O(N) layer recursion (rmm.system.solve_fields,
    the default; also with the layer matrices prepared once, as in the STF iteration), by
    the batched dense LU (solver="dense") and by a per-(w, k) Python loop (assemble one
-   20x20 system, numpy.linalg.solve): systems per second and ratios, all in one process.
+   20x20 system, numpy.linalg.solve): systems per second and ratios, all in one process,
+   every method timed once per round (the loop on a slice of the grid), ratios per round.
 2. Time of the default frequency sweep (config.yaml rmm section, 40 frequencies, bonded
    and STF with the study's quadratic law at the unit load; recursion and dense) and of one
    blast run (STF).
@@ -76,7 +77,17 @@ def _loop(plate, om_flat, k_flat, c) -> np.ndarray:
     return out
 
 
+def _timed(fn) -> tuple[float, float]:
+    """Wall and CPU seconds of one call."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    fn()
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
 def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
+    """Every round times each method once (the loop on its own slice of ``loop_systems //
+    repeat`` systems, scaled to the grid), so a change of machine load hits all methods of
+    a round alike; the ratios are taken per round (median and range reported)."""
     cfg = _default_cfg(STUDY_QUADRATIC_LAW)
     m = build_model(cfg)
     plate = m["plate"]
@@ -88,29 +99,43 @@ def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
     k_flat = k.ravel()
     n = k_flat.size
     out: dict = {"systems": n, "size": 4 * plate.n_layers}
-    res = {}
     mats = LayerMatrices(plate, om_flat, k_flat)
     runs = {
         "recursion": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0),
         "recursion_reused": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, mats=mats),
         "dense": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="dense"),
     }
-    for name, fn in runs.items():
-        res[name] = fn()[1][:, -1, 1]
-        out[name] = (np.inf, np.inf)
-    for _ in range(repeat):  # interleaved, so that a change of machine load hits all methods
+    res = {name: fn()[1][:, -1, 1] for name, fn in runs.items()}
+    per_round = max(1, min(loop_systems, n) // repeat)
+    times = {name: [] for name in (*runs, "loop")}  # (wall, cpu) per round
+    loop_uz, loop_idx = [], []
+    for r in range(repeat):
         for name, fn in runs.items():
-            wall, cpu = _best(fn, 1)
-            out[name] = (min(out[name][0], wall), min(out[name][1], cpu))
-    sub = slice(0, min(loop_systems, n))
-    t0, c0 = time.perf_counter(), time.process_time()
-    loop_uz = _loop(plate, om_flat[sub], k_flat[sub], c)
-    frac = n / loop_uz.size
-    out["loop"] = ((time.perf_counter() - t0) * frac, (time.process_time() - c0) * frac)
+            times[name].append(_timed(fn))
+        sub = np.arange(r * per_round, (r + 1) * per_round) % n
+        t0, c0 = time.perf_counter(), time.process_time()
+        loop_uz.append(_loop(plate, om_flat[sub], k_flat[sub], c))
+        scale = n / sub.size
+        times["loop"].append(
+            ((time.perf_counter() - t0) * scale, (time.process_time() - c0) * scale)
+        )
+        loop_idx.append(sub)
+    t = {name: np.array(v) for name, v in times.items()}  # (repeat, 2)
+    for name, v in t.items():
+        out[name] = tuple(v.min(axis=0))
+        out[f"x_loop {name}"] = t["loop"] / v  # per-round ratios, wall and cpu columns
+        out[f"x_dense {name}"] = t["dense"] / v
     scale = np.max(np.abs(res["dense"]))
     out["diff_rec_dense"] = np.max(np.abs(res["recursion"] - res["dense"])) / scale
-    out["diff_loop_dense"] = np.max(np.abs(loop_uz - res["dense"][sub])) / scale
+    idx = np.concatenate(loop_idx)
+    out["diff_loop_dense"] = np.max(np.abs(np.concatenate(loop_uz) - res["dense"][idx])) / scale
+    out["loop_systems"] = idx.size
     return out
+
+
+def _ratio(r: np.ndarray) -> str:
+    """Median [min-max] of per-round ratios."""
+    return f"{np.median(r):.1f} [{r.min():.1f}-{r.max():.1f}]"
 
 
 def bench_sweep(repeat: int) -> dict:
@@ -154,16 +179,19 @@ def main() -> None:
     g = bench_grid(args.freqs, args.repeat, args.loop_systems)
     n = g["systems"]
     print(f"grid: {n} systems of {g['size']}x{g['size']} (same grid for every method)")
-    print(f"{'method':<34}{'wall s':>9}{'cpu s':>9}{'systems/s':>12}{'x loop':>9}{'x dense':>9}")
+    print("best of the rounds; ratios: median [min-max] over the rounds (wall, then CPU)")
+    head = f"{'method':<18}{'wall s':>8}{'cpu s':>8}{'systems/s':>11}"
+    print(f"{head}{'x loop wall':>19}{'x loop cpu':>19}{'x dense wall':>16}{'x dense cpu':>16}")
     for name in ("recursion", "recursion_reused", "dense", "loop"):
         wall, cpu = g[name]
+        xl, xd = g[f"x_loop {name}"], g[f"x_dense {name}"]
         print(
-            f"{name:<34}{wall:>9.3f}{cpu:>9.3f}{n / wall:>12.0f}"
-            f"{g['loop'][0] / wall:>9.1f}{g['dense'][0] / wall:>9.2f}"
+            f"{name:<18}{wall:>8.3f}{cpu:>8.3f}{n / wall:>11.0f}{_ratio(xl[:, 0]):>19}"
+            f"{_ratio(xl[:, 1]):>19}{_ratio(xd[:, 0]):>16}{_ratio(xd[:, 1]):>16}"
         )
     print(
         f"max |u_z| difference / max |u_z|: recursion vs dense {g['diff_rec_dense']:.1e}, "
-        f"loop vs dense {g['diff_loop_dense']:.1e} (loop timed on {args.loop_systems} systems)"
+        f"loop vs dense {g['diff_loop_dense']:.1e} (loop timed on {g['loop_systems']} systems)"
     )
     print(f"{'run (default config)':<34}{'wall s':>9}{'cpu s':>9}{'freqs':>8}{'iters':>7}")
     for name, (wall, cpu, nf, it) in bench_sweep(args.repeat).items():
