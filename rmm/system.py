@@ -391,7 +391,19 @@ class Workspace:
         self.stages = np.empty((max(n_layers - 1, 0), 6, 9, size), dtype=complex)
         self.top = np.empty((4, 5, size), dtype=complex)
         self.buf = np.empty((5, 9, size), dtype=complex)
+        self.iface = np.empty((4, 9, size), dtype=complex)  # rows of a repeated interface
         self.amps = np.empty((4, n_layers, size), dtype=complex)
+
+
+def _same_interface(mats: LayerMatrices, c: np.ndarray, j: int) -> bool:
+    """Whether interface j has the rows of interface j - 1: the same layer matrices on both
+    sides (identical layers share their arrays) and the same C (in a stack of equal layers
+    and films every interface but the faces repeats; the copy is ~4x cheaper than the rows)."""
+    return (
+        mats.top[j] is mats.top[j - 1]
+        and mats.bot[j + 1] is mats.bot[j]
+        and np.array_equal(c[j], c[j - 1])
+    )
 
 
 def recursion_amplitudes(
@@ -420,6 +432,7 @@ def recursion_amplitudes(
     stages, top, buf = work.stages, work.top, work.buf
     stages[:, :2, 4:8] = 0.0  # carried rows do not involve layer j+1
     stages[:, 2:, 8] = 0.0  # interface rows have no source
+    repeated = [j > 0 and _same_interface(mats, c, j) for j in range(n - 1)] + [False]
     first = stages[0, :2] if n > 1 else top[:2]
     first[:, :4] = mats.bot[0][2:4]
     if face == "bottom":
@@ -430,9 +443,14 @@ def recursion_amplitudes(
     _unit_rows(first)
     for j in range(n - 1):
         m = stages[j]
-        a, b = _interface_weights(omega, c[j], zs)
-        _interface_rows(mats.top[j], mats.bot[j + 1], a, b, out=m[2:, :8])
-        _unit_rows(m[2:])
+        if repeated[j]:
+            m[2:] = work.iface  # the rows of interface j - 1
+        else:
+            a, b = _interface_weights(omega, c[j], zs)
+            _interface_rows(mats.top[j], mats.bot[j + 1], a, b, out=m[2:, :8])
+            _unit_rows(m[2:])
+            if repeated[j + 1]:
+                work.iface[...] = m[2:]  # kept for interface j + 1 (elimination overwrites m)
         _eliminate(m, 4, buf)
         nxt = stages[j + 1, :2] if j + 2 < n else top[:2]
         nxt[:, :4] = m[4:6, 4:8]  # not rescaled: the dense LU's elimination does not either
