@@ -331,6 +331,42 @@ def test_recursion_equals_dense_solve_on_random_plates():
     assert n_well > 0.6 * 24 * 48  # most systems (cond < 1e6) are held to ~1e-8 itself
 
 
+@pytest.mark.parametrize("face", ["bottom", "top"])
+def test_recursion_reuses_rows_of_repeated_interfaces_exactly(face):
+    """A stack of equal layers whose interfaces repeat (same C) copies the rows of the
+    previous interface instead of rebuilding them: the amplitudes equal those of the same
+    plate with unshared layer arrays (every interface built anew) bit for bit, including
+    after a change of C in the middle of the stack, and satisfy the dense equilibrated system
+    to a backward error < 1e-14 (a stale or misplaced copy would miss both)."""
+    from rmm.system import LayerMatrices, assemble, equilibrate, load_vector, recursion_amplitudes
+
+    n = 6
+    c = np.array([2.0e3, 2.0e3, 2.0e3, 5.0e5, 5.0e5])  # repeats at interfaces 1, 2 and 4
+    plate = Plate.from_lists(
+        [STEEL] * n, [Interface("viscous", c_eq_pa_s_per_m=float(ci)) for ci in c]
+    )
+    om = 2 * np.pi * 3000.0
+    k, _ = contour(plate, np.array([om]), ContourSpec(dip_nodes=32, tail_nodes=32))
+    k = np.concatenate([k[0], np.linspace(0.05, 3.0, 16) * om / STEEL.cs])
+    s = k.size
+    shared = LayerMatrices(plate, np.full(s, om), k)
+    assert all(b is shared.bot[0] for b in shared.bot)  # equal layers share their arrays
+    unshared = LayerMatrices.__new__(LayerMatrices)
+    unshared.bot = [b.copy() for b in shared.bot]
+    unshared.top = [t.copy() for t in shared.top]
+    unshared.size = s
+    args = (np.full(s, om), np.repeat(c[:, None], s, axis=1), np.ones(s, complex))
+    extra = (np.zeros(s, complex), face)
+    a_shared = recursion_amplitudes(plate, shared, *args, *extra).copy()
+    a_fresh = recursion_amplitudes(plate, unshared, *args, *extra)
+    np.testing.assert_array_equal(a_shared, a_fresh)
+    m, f = equilibrate(assemble(plate, om, k, c), load_vector(n, np.ones(s), 0, face))
+    amps = a_shared.transpose(2, 1, 0).reshape(s, -1)
+    resid = np.linalg.norm(np.einsum("sij,sj->si", m, amps) - f, axis=1)
+    scale = np.linalg.norm(m, ord=2, axis=(1, 2)) * np.linalg.norm(amps, axis=1)
+    assert np.all(resid / scale < 1e-14)
+
+
 @pytest.mark.parametrize("kind", ["bonded", "slip"])
 def test_node_count_grows_with_frequency_and_u_converges_at_80_khz(kind):
     """At 80 kHz (K1 H = 30) the default rule puts ~3400 nodes on the dip and u_z(top, 0)

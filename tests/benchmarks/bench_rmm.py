@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+import rmm.system
 from rmm.blast import blast_response
 from rmm.config import STUDY_QUADRATIC_LAW, build_model, validate_plate_config
 from rmm.contour import contour
@@ -133,6 +134,50 @@ def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
     return out
 
 
+def _eliminate_unpivoted(m: np.ndarray, n_elim: int, buf: np.ndarray) -> None:
+    """The arithmetic of ``rmm.system._eliminate`` without pivot search and row swaps (timing
+    bound only: unstable, wrong near small pivots)."""
+    rows, cols, _ = m.shape
+    for p in range(n_elim):
+        lmul = buf[: rows - p - 1, 0]
+        np.multiply(m[p + 1 :, p], np.reciprocal(m[p, p]), out=lmul)
+        prod = buf[: rows - p - 1, 1 : cols - p]
+        np.multiply(lmul[:, None], m[p, p + 1 :][None], out=prod)
+        np.subtract(m[p + 1 :, p + 1 :], prod, out=m[p + 1 :, p + 1 :])
+
+
+def bench_bounds(n_freq: int, repeat: int) -> dict:
+    """How fast the recursion could get by a cheaper pivoting: the grid of ``bench_grid``
+    solved with the elimination replaced by its arithmetic alone (free pivoting) and by
+    nothing (everything but the elimination); ratios to the dense solve per round. Timing
+    only: the answers of both variants are wrong."""
+    cfg = _default_cfg(STUDY_QUADRATIC_LAW)
+    m = build_model(cfg)
+    plate = m["plate"]
+    om = 2 * np.pi * np.geomspace(100.0, 20000.0, n_freq)
+    k, _ = contour(plate, om, m["numerics"].contour)
+    om_flat, k_flat = np.repeat(om, k.shape[1]), k.ravel()
+    c = np.full(plate.n_layers - 1, 2.0e3)
+    variants = {
+        "partial pivoting (as shipped)": rmm.system._eliminate,
+        "arithmetic only (free pivoting)": _eliminate_unpivoted,
+        "no elimination": lambda *a: None,
+    }
+    ratios: dict = {name: [] for name in variants}
+    shipped = rmm.system._eliminate
+    try:
+        for _ in range(repeat):
+            for name, elim in variants.items():
+                rmm.system._eliminate = elim
+                t = _timed(lambda: solve_fields(plate, om_flat, k_flat, c, 1.0))
+                rmm.system._eliminate = shipped
+                d = _timed(lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="dense"))
+                ratios[name].append(np.array(d) / np.array(t))
+    finally:
+        rmm.system._eliminate = shipped
+    return {name: np.array(v) for name, v in ratios.items()}
+
+
 def _ratio(r: np.ndarray) -> str:
     """Median [min-max] of per-round ratios."""
     return f"{np.median(r):.1f} [{r.min():.1f}-{r.max():.1f}]"
@@ -174,6 +219,11 @@ def main() -> None:
     ap.add_argument("--freqs", type=int, default=8, help="frequencies of the solver comparison")
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--loop-systems", type=int, default=1500, help="systems timed in the loop")
+    ap.add_argument(
+        "--bounds",
+        action="store_true",
+        help="also time the recursion without pivoting / elimination",
+    )
     args = ap.parse_args()
     load0 = os.getloadavg()
     g = bench_grid(args.freqs, args.repeat, args.loop_systems)
@@ -193,6 +243,10 @@ def main() -> None:
         f"max |u_z| difference / max |u_z|: recursion vs dense {g['diff_rec_dense']:.1e}, "
         f"loop vs dense {g['diff_loop_dense']:.1e} (loop timed on {g['loop_systems']} systems)"
     )
+    if args.bounds:
+        print("recursion variants (timing bounds, wrong answers)   x dense wall      x dense cpu")
+        for name, r in bench_bounds(args.freqs, args.repeat).items():
+            print(f"{name:<50}{_ratio(r[:, 0]):>16}{_ratio(r[:, 1]):>17}")
     print(f"{'run (default config)':<34}{'wall s':>9}{'cpu s':>9}{'freqs':>8}{'iters':>7}")
     for name, (wall, cpu, nf, it) in bench_sweep(args.repeat).items():
         print(f"{name:<34}{wall:>9.3f}{cpu:>9.3f}{nf:>8d}{it:>7d}")
