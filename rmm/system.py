@@ -393,6 +393,7 @@ class Workspace:
         self.buf = np.empty((5, 9, size), dtype=complex)
         self.iface = np.empty((4, 9, size), dtype=complex)  # rows of a repeated interface
         self.amps = np.empty((4, n_layers, size), dtype=complex)
+        self.fields = np.empty((2, 4, n_layers, size), dtype=complex)  # w_bot, w_top
 
 
 def _same_interface(mats: LayerMatrices, c: np.ndarray, j: int) -> bool:
@@ -483,14 +484,18 @@ def recursion_fields(
 ) -> tuple[np.ndarray, np.ndarray]:
     """(w_bot, w_top) (4, N, S) of S systems by the O(N) recursion (batch-last), written to
     ``out`` if given (any strides, e.g. transposed views of (S, N, 4) arrays)."""
+    if work is None or work.size != mats.size:
+        work = Workspace(plate.n_layers, mats.size)
     amps = recursion_amplitudes(plate, mats, omega, c, pz, px, face, work)
-    if out is None:
-        out = (np.empty_like(amps), np.empty_like(amps))
-    w_bot, w_top = out
+    w_bot, w_top = work.fields  # contiguous: einsum into strided views is ~1.4x slower
     for j in range(plate.n_layers):
         np.einsum("ij...,j...->i...", mats.bot[j], amps[:, j], out=w_bot[:, j])
         np.einsum("ij...,j...->i...", mats.top[j], amps[:, j], out=w_top[:, j])
-    return w_bot, w_top
+    if out is None:
+        return w_bot.copy(), w_top.copy()
+    out[0][...] = w_bot
+    out[1][...] = w_top
+    return out
 
 
 SOLVERS = ("recursion", "dense")
