@@ -399,7 +399,7 @@ class Workspace:
 def _same_interface(mats: LayerMatrices, c: np.ndarray, j: int) -> bool:
     """Whether interface j has the rows of interface j - 1: the same layer matrices on both
     sides (identical layers share their arrays) and the same C (in a stack of equal layers
-    and films every interface but the faces repeats; the copy is ~4x cheaper than the rows)."""
+    and films every interface but the first repeats; the copy costs ~1/4 of building the rows)."""
     return (
         mats.top[j] is mats.top[j - 1]
         and mats.bot[j + 1] is mats.bot[j]
