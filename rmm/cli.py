@@ -2,11 +2,13 @@
 ``python -m rmm blast PLATE.yaml --out blast.csv [--summary blast.json]``.
 
 PLATE.yaml has the schema of the ``rmm:`` section of config.yaml (a file with an ``rmm:``
-section, such as config.yaml itself, is accepted too). Relative law paths are taken relative to the
-current directory. Bad input exits with status 2 and one line naming the field or the cause
-(YAML syntax error, an --out/--summary that is a directory or cannot be created, a viscosity
-law returning eta <= 0 or NaN, a request above numerics.memory_limit_bytes), before the solve
-where it can be known then; no partial output file is left behind.
+section, such as config.yaml itself, is accepted too; its ``suspension:`` section, when
+present, resolves ``film_density_kg_m3: suspension``, which is refused without it). Relative
+law paths are taken relative to the current directory. Bad input exits with status 2 and one
+line naming the field or the cause (YAML syntax error, an --out/--summary that is a directory
+or cannot be created, a viscosity law returning eta <= 0 or NaN, a request above
+numerics.memory_limit_bytes), before the solve where it can be known then; no partial output
+file is left behind.
 
 response CSV columns: frequency_hz, uz_top_abs_m, input_power_w_per_m,
 response_per_power_m_per_w, dissipated_fraction, then per interface i = 1..N-1
@@ -31,7 +33,9 @@ import numpy as np
 import yaml
 
 
-def _read_section(path: Path) -> dict[str, Any]:
+def _read_section(path: Path) -> tuple[dict[str, Any], dict[str, Any] | None]:
+    """The plate section of ``path`` and the file's ``suspension:`` section (None if absent;
+    it resolves ``film_density_kg_m3: suspension``)."""
     if not path.is_file():
         raise ValueError(f"plate file {str(path)!r} does not exist")
     try:
@@ -44,9 +48,10 @@ def _read_section(path: Path) -> dict[str, Any]:
         raise ValueError(f"plate file {str(path)!r}: YAML syntax error{where}: {what}") from exc
     if data is None:
         data = {}
+    suspension = data.get("suspension") if isinstance(data, dict) else None
     if isinstance(data, dict) and "rmm" in data and "layers" not in data:
         data = data["rmm"] or {}  # a file with an rmm: section, e.g. the workflow's config.yaml
-    return data
+    return data, suspension if isinstance(suspension, dict) else None
 
 
 def check_output(path: Path, option: str) -> None:
@@ -119,7 +124,8 @@ def main(argv: list[str] | None = None) -> int:
     from rmm.summary import json_safe
 
     try:
-        cfg = validate_plate_config(_read_section(args.plate))
+        section, suspension = _read_section(args.plate)
+        cfg = validate_plate_config(section, suspension=suspension)
         for i, itf in enumerate(cfg["interfaces"]):
             law = itf.get("law")
             if isinstance(law, str) and not Path(law).is_file():

@@ -273,11 +273,13 @@ def _film_density(path: str, rho: Any, suspension: Mapping[str, Any] | None) -> 
         return rho  # unresolved 'suspension' is refused by build_model
     from rmm.film import suspension_density
 
-    return suspension_density(
-        float(suspension["solid_fraction"]),
-        float(suspension["particle_density_kg_m3"]),
-        float(suspension["fluid_density_kg_m3"]),
-    )
+    keys = ("solid_fraction", "particle_density_kg_m3", "fluid_density_kg_m3")
+    missing = [k for k in keys if not isinstance(suspension.get(k), (int, float))]
+    if missing:
+        raise ValueError(
+            f"{path} = 'suspension' needs suspension.{missing[0]} (a number) in the config"
+        )
+    return suspension_density(*(float(suspension[k]) for k in keys))
 
 
 def _frequencies(path: str, v: Any) -> list[float]:

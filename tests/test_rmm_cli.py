@@ -343,3 +343,64 @@ def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, 
         "memory_limit_bytes",
         "observation_half_width_m = 30",
     )
+
+
+def _project_config_for_cli(tmp_path, monkeypatch, keep_suspension: bool):
+    """The repository's config.yaml with a small sweep, its law path served by a quadratic law
+    in tmp_path (results/fit/law.json), and its suspension section kept or removed."""
+    from pathlib import Path
+
+    full = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())
+    law = {
+        "model": "quadratic",
+        "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 4e-5},
+        "shear_rate_range_1_per_s": [1e-6, 1e4],
+        "extrapolation": "clamp",
+    }
+    (tmp_path / "results" / "fit").mkdir(parents=True)
+    (tmp_path / "results" / "fit" / "law.json").write_text(json.dumps(law))
+    monkeypatch.chdir(tmp_path)
+    rmm = full["rmm"]
+    assert rmm["interfaces"][0]["film_density_kg_m3"] == "suspension"
+    rmm["frequencies_hz"] = [5000.0]
+    rmm["numerics"] = {"dip_nodes": 48, "tail_nodes": 32, "x_points": 21}
+    rmm["observation_half_width_m"] = 0.2
+    cfg = {"rmm": rmm, "suspension": full["suspension"]} if keep_suspension else {"rmm": rmm}
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path, full["suspension"]
+
+
+def test_cli_reads_the_suspension_section_of_the_project_config(tmp_path, monkeypatch):
+    """film_density_kg_m3: suspension resolves to phi rho_p + (1 - phi) rho_f of the file's
+    suspension section: the same table as the density given as that number (1738 kg/m^3 for
+    the project's suspension), and a different one from the film without inertia."""
+    import pandas as pd
+
+    path, susp = _project_config_for_cli(tmp_path, monkeypatch, keep_suspension=True)
+    rho = (
+        susp["solid_fraction"] * susp["particle_density_kg_m3"]
+        + (1 - susp["solid_fraction"]) * susp["fluid_density_kg_m3"]
+    )
+    assert rho == pytest.approx(1738.0, rel=1e-3)
+    assert main(["response", str(path), "--out", str(tmp_path / "a.csv")]) == 0
+    cfg = yaml.safe_load(path.read_text())
+    for value, name in ((rho, "b.csv"), (None, "c.csv")):
+        cfg["rmm"]["interfaces"][0]["film_density_kg_m3"] = value
+        other = tmp_path / f"{name}.yaml"
+        other.write_text(yaml.safe_dump({"rmm": cfg["rmm"]}))
+        assert main(["response", str(other), "--out", str(tmp_path / name)]) == 0
+    a, b, c = (pd.read_csv(tmp_path / n) for n in ("a.csv", "b.csv", "c.csv"))
+    np.testing.assert_allclose(a["c_eq_1_pa_s_per_m"], b["c_eq_1_pa_s_per_m"], rtol=1e-9)
+    # a 1 mm film at 5 kHz: inertia raises |C| several-fold (Stokes layer thinner than the film)
+    assert a["c_eq_1_pa_s_per_m"].iloc[0] > 2.0 * c["c_eq_1_pa_s_per_m"].iloc[0]
+
+
+def test_cli_refuses_suspension_density_without_the_section(tmp_path, monkeypatch, capsys):
+    path, _ = _project_config_for_cli(tmp_path, monkeypatch, keep_suspension=False)
+    out = tmp_path / "a.csv"
+    assert main(["response", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert "rmm.interfaces[0].film_density_kg_m3" in err and "suspension" in err
+    assert not out.exists()
