@@ -32,9 +32,24 @@ trapezoidal rule on the samples underestimates E_in by ~2 % at the default 128 s
 zero-padded synthesis. Increments of E_i are >= 0 up to rounding (a negative rounding
 residue, where the slip velocity vanishes, is set to 0), so E_i(t) is non-decreasing.
 
-STF interfaces use one equivalent-linear C per interface for the whole event, iterated
-like the harmonic case with gd_eff the dissipation-weighted rate over (x, t) (or max/rms),
-t <= t_e (the same window as the energies).
+STF interfaces: one energy-equivalent viscosity per interface for the whole event, the
+transient analogue of the harmonic cycle average (rmm.film):
+
+    eta_eq = int_0^t_e int_0^X eta(gd) gd^2 dx dt / int_0^t_e int_0^X gd^2 dx dt,
+    gd(x, t) = |Delta v_x(x, t)| / h_f
+
+(the viscosity of the linear film that dissipates what the nonlinear one would with the same
+slip history; trapezoid in x and t over the synthesised samples, t <= t_e the window of the
+energies), or eta(gd_eff) with the former statistics (``effective_rate``
+dissipation_weighted | max | rms over (x, t)). The film's C per synthesis frequency is
+C(w_m) = Interface.c_from_viscosity(eta_eq, w_m): eta_eq/h_f, or with a film density the
+oscillating-Couette impedance (complex, with the film's inertia) at the shifted frequency,
+the causal film's transfer function. The iteration relaxes log eta_eq to its fixed point.
+The energy absorbed by interface i is then the work done on its film,
+E_i(t) = int_0^t int_{-X}^{X} sigma_xz Delta v_x dx ds with sigma_xz synthesised from
+C(w_m) Delta V(w_m): for a real C it is C int (Delta v_x)^2, the dissipation; with inertia
+its rate also carries the film's (small) kinetic energy, which averages out over the event
+(by Parseval the total is the dissipation (1/2 pi) int Re C(w) |Delta V(w)|^2 dw).
 """
 
 from __future__ import annotations
@@ -130,12 +145,13 @@ class BlastResult:
     absorbed_energy: np.ndarray  # (N-1,) J/m, = absorbed_energy_t[:, i] at energy_time_s
     input_energy_t: np.ndarray  # (T,) cumulative work of the pulse, J/m
     absorbed_energy_t: np.ndarray  # (N-1, T) cumulative energy absorbed per interface, J/m
-    c_eq: np.ndarray  # (N-1,)
+    c_eq: np.ndarray  # (N-1,) fixed C, or eta_eq / h_f of an STF film (its w -> 0 value)
     effective_rate: np.ndarray  # (N-1,)
     peak_rate: np.ndarray  # (N-1,)
     converged: bool
     iterations: int
     energy_time_s: float = float("nan")  # t_e of the totals (BlastSpec.energy_window_fraction)
+    viscosity_eq: np.ndarray | None = None  # (N-1,) eta_eq of the STF films (Pa s), NaN others
 
     @property
     def absorbed_fraction(self) -> float:
@@ -165,6 +181,9 @@ class BlastResult:
             "absorbed_energy_total_j_per_m": float(self.absorbed_energy.sum()),
             "absorbed_fraction": self.absorbed_fraction,
             "c_eq_pa_s_per_m": [float(c) for c in self.c_eq],
+            "viscosity_eq_pa_s": [float(v) for v in self.viscosity_eq]
+            if self.viscosity_eq is not None
+            else [float("nan")] * len(self.c_eq),
             "shear_rate_eff_1_per_s": [float(g) for g in self.effective_rate],
             "shear_rate_peak_1_per_s": [float(g) for g in self.peak_rate],
             "peak_uz_top_m": float(np.max(np.abs(self.uz_top))),
@@ -220,18 +239,25 @@ def cumulative_work(spec: BlastSpec, rate_spectrum: np.ndarray) -> np.ndarray:
 
 
 def cumulative_dissipation(
-    spec: BlastSpec, velocity_spectrum: np.ndarray, x: np.ndarray, c: float
+    spec: BlastSpec, velocity_spectrum: np.ndarray, x: np.ndarray, c: complex | np.ndarray
 ) -> np.ndarray:
-    """E(t_j) = int_0^t_j c int_{-X}^{X} v(x, s)^2 dx ds for an odd-in-x field v synthesised
-    from ``velocity_spectrum`` (shape (X, M+1)) on 0 <= x <= X; exact in time, trapezoidal
-    in x; non-decreasing, E(t_0) = 0."""
+    """E(t_j) = int_0^t_j int_{-X}^{X} sigma(x, s) v(x, s) dx ds for an odd-in-x field v
+    synthesised from ``velocity_spectrum`` (shape (X, M+1)) on 0 <= x <= X and the traction
+    sigma of spectrum c(w_m) V(w_m) (c a number or per frequency, shape (M+1,)); exact in
+    time, trapezoidal in x; E(t_0) = 0. For a real constant c (sigma = c v, a dissipation)
+    the increments are clipped at 0 (rounding), so E is non-decreasing; for a complex or
+    frequency-dependent c they are kept (the film's stored energy moves both ways)."""
+    c_m = np.broadcast_to(np.asarray(c), velocity_spectrum.shape[-1:])
+    dissipative = np.ndim(c) == 0 and np.imag(c) == 0
     b = _coefficients(spec, velocity_spectrum)  # (X, M)
+    bs = _coefficients(spec, velocity_spectrum * c_m)  # traction coefficients
     m = b.shape[-1]
     d = np.diff(x)
     wx = np.zeros(x.size)  # trapezoid weights
     wx[:-1] += 0.5 * d
     wx[1:] += 0.5 * d
-    wb = b * (2.0 * c * wx)[:, None]
+    wb = bs * (2.0 * wx)[:, None]
+    # Re(a) Re(b) = (1/2) Re(a b + a conj(b)) term by term
     outer_sum = np.einsum("xm,xn->mn", wb, b)  # -> exp(i W (m+n) t)
     outer_diff = np.einsum("xm,xn->mn", wb, np.conj(b))  # -> exp(i W (m-n) t)
     mm, nn = np.meshgrid(np.arange(m), np.arange(m), indexing="ij")
@@ -253,17 +279,32 @@ def cumulative_dissipation(
     seg_sum = np.exp(lam_sum * t0) * dt * _exp_moment(lam_sum * dt, 0)
     seg_diff = np.exp(lam_diff * t0) * dt * _exp_moment(lam_diff * dt, 0)
     inc = 0.5 * np.real(seg_sum @ a_sum + seg_diff @ a_diff)
-    return np.concatenate([[0.0], np.cumsum(np.maximum(inc, 0.0))])
+    if dissipative:
+        inc = np.maximum(inc, 0.0)
+    return np.concatenate([[0.0], np.cumsum(inc)])
 
 
-def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics, plan: SweepPlan):
+def film_impedance(plate: Plate, viscosity: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """C_i(w) (N-1, W) of every interface: STF films from their viscosity (Pa s) by
+    Interface.c_from_viscosity (with inertia if they have a density), the others fixed.
+    Real when no film has inertia."""
+    om = np.asarray(omega)
+    rows = []
+    for i, itf in enumerate(plate.interfaces):
+        if itf.kind == "stf":
+            rows.append(itf.c_from_viscosity(np.full(om.shape, viscosity[i]), om))
+        else:
+            rows.append(np.full(om.shape, itf.fixed_c()))
+    cc = np.array(rows)
+    return cc.real.copy() if np.all(np.imag(cc) == 0) else cc
+
+
+def _one_pass(plate: Plate, spec: BlastSpec, cc: np.ndarray, numerics: Numerics, plan: SweepPlan):
     om = spec.omegas()
     f_re = om.real / (2 * np.pi)
     load = Load("strip", spec.width_m, spec.face, spec.width_m)  # F = 1 Pa * w: unit pressure
-    cc = np.repeat(c[:, None], om.size, axis=1)
     res = harmonic_solve(plate, f_re, load, cc, numerics, omega=om, plan=plan)
     pw = spec.pressure_spectrum(om)
-    t = spec.times()
     uz = synthesize(spec, res.uz_top * pw)
     vz = synthesize(spec, -1j * om * res.uz_top * pw)
     slip_spec = np.moveaxis(-1j * om[:, None, None] * res.slip, 0, -1) * pw  # (N-1, X, M+1)
@@ -271,16 +312,38 @@ def _one_pass(plate: Plate, spec: BlastSpec, c: np.ndarray, numerics: Numerics, 
     # input work: int p v_n dx = p(t) int_{|x|<w/2} v_n dx, whose spectrum is that of
     # int p u_n dx for unit pressure (res.un_load * F_unit), times -i w P(w)
     e_in = cumulative_work(spec, -1j * om * res.un_load * spec.width_m * pw)
-    p_t = spec.pressure(t)
-    x = res.x
-    e_abs = np.zeros((plate.n_layers - 1, t.size))
+    e_abs = np.zeros((plate.n_layers - 1, spec.time_samples))
     for i in range(plate.n_layers - 1):
-        if np.isfinite(c[i]) and c[i] > 0:
-            e_abs[i] = cumulative_dissipation(spec, slip_spec[i], x, float(c[i]))
-    eff = np.full(plate.n_layers - 1, np.nan)
-    peak = np.full(plate.n_layers - 1, np.nan)
-    hf = np.array([i.film_thickness_m or 1.0 for i in plate.interfaces])
-    return uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t
+        ci = cc[i]
+        if np.all(np.isfinite(ci)) and np.any(ci != 0):
+            c_arg = float(ci[0].real) if np.all(ci == ci[0]) and np.isrealobj(ci) else ci
+            e_abs[i] = cumulative_dissipation(spec, slip_spec[i], res.x, c_arg)
+    return uz, vz, slip_v, e_in, res.x, e_abs
+
+
+def _event_viscosity(
+    itf, rate: np.ndarray, x: np.ndarray, t: np.ndarray, statistic: str
+) -> tuple[float, float, float]:
+    """(target viscosity, effective rate, peak rate) of a film with slip rate gd(x, t):
+    energy_equivalent: int eta(gd) gd^2 / int gd^2 over (x, t) (trapezoid in both), its
+    effective rate the dissipation-weighted one; otherwise eta(gd_eff) with gd_eff the
+    dissipation-weighted rate int gd^3 / int gd^2, the max or the rms."""
+
+    def integral(f: np.ndarray) -> float:
+        return float(np.trapezoid(np.trapezoid(f, t, axis=-1), x))
+
+    peak = float(rate.max())
+    g2 = integral(rate**2)
+    if statistic == "max":
+        eff = peak
+    elif statistic == "rms":
+        eff = np.sqrt(g2 / (x[-1] * t[-1]))
+    else:
+        eff = integral(rate**3) / g2 if g2 > 0 else 0.0
+    if statistic == "energy_equivalent" and g2 > 0:
+        eta = itf.viscosity(rate.ravel()).reshape(rate.shape)
+        return integral(eta * rate**2) / g2, eff, peak
+    return float(itf.viscosity(np.array([eff]))[0]), eff, peak
 
 
 def blast_response(
@@ -289,77 +352,67 @@ def blast_response(
     numerics: Numerics | None = None,
     stf: StfOptions | None = None,
 ) -> BlastResult:
-    """Blast response with energies; STF interfaces by the equivalent-linear iteration."""
+    """Blast response with energies; STF interfaces by the equivalent-linear iteration on
+    their energy-equivalent viscosity (module docstring)."""
     numerics = numerics or Numerics()
     stf = stf or StfOptions()
     n_if = plate.n_layers - 1
     stf_idx = [i for i, itf in enumerate(plate.interfaces) if itf.kind == "stf"]
-    c = np.empty(n_if)
-    for i, itf in enumerate(plate.interfaces):
-        c[i] = (
-            float(itf.c_from_rate(np.array([stf.initial_rate_1_per_s]))[0])
-            if itf.kind == "stf"
-            else itf.fixed_c()
-        )
+    om = spec.omegas()
+    eta = np.full(n_if, np.nan)
+    for i in stf_idx:
+        eta[i] = float(plate.interfaces[i].viscosity(np.array([stf.initial_rate_1_per_s]))[0])
     converged = not stf_idx
     it = 0
     relax = stf.relaxation
     prev_resid = np.inf
     max_it = stf.max_iterations if stf_idx else 1
-    plan = numerics.plan(plate, spec.omegas(), reuse=bool(stf_idx))
+    plan = numerics.plan(plate, om, reuse=bool(stf_idx))
     i_e = spec.energy_index()
+    t = spec.times()
+    eff = np.full(n_if, np.nan)
+    peak = np.full(n_if, np.nan)
     while True:
         it += 1
-        uz, vz, slip_v, e_in, x, t, e_abs, eff, peak, hf, p_t = _one_pass(
-            plate, spec, c, numerics, plan
-        )
-        t_w = t[: i_e + 1]  # rate statistics over the energy window
-        for i in range(n_if):  # slip_v: (N-1, X, T), real
-            if plate.interfaces[i].kind != "stf":  # a rate needs a film thickness
-                continue
-            rate = np.abs(slip_v[i, :, : i_e + 1]) / hf[i]
-            peak[i] = rate.max()
-            if stf.effective_rate == "max":
-                eff[i] = peak[i]
-            else:
-                g2 = np.trapezoid(np.trapezoid(rate**2, t_w, axis=-1), x)
-                if stf.effective_rate == "rms":
-                    eff[i] = np.sqrt(g2 / (x[-1] * t_w[-1]))
-                else:
-                    g3 = np.trapezoid(np.trapezoid(rate**3, t_w, axis=-1), x)
-                    eff[i] = g3 / g2 if g2 > 0 else 0.0
+        cc = film_impedance(plate, eta, om)
+        uz, vz, slip_v, e_in, x, e_abs = _one_pass(plate, spec, cc, numerics, plan)
+        targets = {}
+        for i in stf_idx:  # slip_v: (N-1, X, T), real; rates over the energy window
+            rate = np.abs(slip_v[i, :, : i_e + 1]) / plate.interfaces[i].film_thickness_m
+            targets[i], eff[i], peak[i] = _event_viscosity(
+                plate.interfaces[i], rate, x, t[: i_e + 1], stf.effective_rate
+            )
         if not stf_idx or it >= max_it:
             break
-        done = True
-        c_new = c.copy()
-        targets = {}
-        resid = 0.0
-        for i in stf_idx:
-            targets[i] = float(plate.interfaces[i].c_from_rate(np.array([eff[i]]))[0])
-            done &= abs(targets[i] / c[i] - 1.0) < stf.tolerance
-            resid = max(resid, abs(np.log(targets[i] / c[i])))
+        resid = max(abs(np.log(targets[i] / eta[i])) for i in stf_idx)
+        if resid < np.log1p(stf.tolerance):
+            converged = True
+            break
         if resid > prev_resid:
             relax *= 0.5
         prev_resid = resid
         for i in stf_idx:
-            c_new[i] = np.exp((1 - relax) * np.log(c[i]) + relax * np.log(targets[i]))
-        if done:
-            converged = True
-            break
-        c = c_new
+            eta[i] = np.exp((1 - relax) * np.log(eta[i]) + relax * np.log(targets[i]))
+    c_static = np.array(
+        [
+            eta[i] / itf.film_thickness_m if itf.kind == "stf" else np.real(itf.fixed_c())
+            for i, itf in enumerate(plate.interfaces)
+        ]
+    )
     return BlastResult(
         time_s=t,
-        pressure_pa=p_t,
+        pressure_pa=spec.pressure(t),
         uz_top=uz,
         vz_top=vz,
         input_energy=float(e_in[i_e]),
         absorbed_energy=e_abs[:, i_e].copy(),
         input_energy_t=e_in,
         absorbed_energy_t=e_abs,
-        c_eq=c,
+        c_eq=c_static,
         effective_rate=eff,
         peak_rate=peak,
         converged=converged,
         iterations=it,
         energy_time_s=float(t[i_e]),
+        viscosity_eq=eta,
     )

@@ -43,8 +43,10 @@ def couette_impedance(
     """Z = eta q coth(q h), q = sqrt(-i w rho / eta) (Re q > 0): traction per unit slip
     velocity of an oscillating Couette film (one wall fixed, one moving), Pa s / m.
 
-    Series for |q h| < 1e-3 (Z = eta/h + eta q^2 h / 3), eta q for Re(q h) > 20."""
-    om = np.asarray(omega, dtype=float)
+    omega may be complex (the blast's shifted synthesis frequencies w + i eps: Z there is
+    the causal film's transfer function). Series for |q h| < 1e-3 (Z = eta/h + eta q^2 h / 3),
+    eta q for Re(q h) > 20."""
+    om = np.asarray(omega)
     eta = np.asarray(viscosity, dtype=float)
     q = np.sqrt(-1j * om * density / eta)
     q = np.where(q.real < 0, -q, q)

@@ -223,6 +223,7 @@ def run_blast_case(cfg: Mapping[str, Any], case: str):
 def blast_summary(cfg: Mapping[str, Any], case: str, res) -> dict[str, Any]:
     """The blast's JSON summary with its window named, plus the intrinsic half-absorption
     distance and time of the flexural wave at the pulse's peak frequency (the blast's C)."""
+    from rmm.blast import film_impedance
     from rmm.response import window_tag
 
     m = case_model(cfg, case, blast=True)
@@ -234,7 +235,8 @@ def blast_summary(cfg: Mapping[str, Any], case: str, res) -> dict[str, Any]:
     out["window_s"] = spec.window_s
     out[f"absorbed_fraction_{tag}"] = out.pop("absorbed_fraction")
     f_peak = pulse_peak_frequency(spec)
-    fl = flexural_columns(m["plate"], np.array([f_peak]), np.asarray(res.c_eq)[:, None])
+    c_peak = film_impedance(m["plate"], res.viscosity_eq, np.array([2 * np.pi * f_peak]))
+    fl = flexural_columns(m["plate"], np.array([f_peak]), c_peak)
     out["pulse_peak_frequency_hz"] = f_peak
     for key in ("flexural_loss_factor", "half_absorption_distance_m", "half_absorption_time_s"):
         out[f"{key}_at_peak"] = float(fl[key][0])
