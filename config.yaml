@@ -233,8 +233,9 @@ rmm:
       blast_window_s: 0.01
       contour_nodes: 128                    # Gauss nodes per contour segment (map only)
       max_iterations: 12                    # equivalent-linear steps per map point (map only)
-    uncertainty:                  # the law's parameter covariance propagated by sampling
-      samples: 2                  # laws drawn from N(parameters, covariance); 0 = off
+    uncertainty:                  # the law's parameter covariance propagated to *_lo/*_hi bands
+      method: linearised          # linearised (delta method: one run per law parameter, adds *_sd) | sampling | none
+      samples: 8                  # sampling only: laws drawn from N(parameters, covariance) (5-95 % quantiles)
       seed: 20261217
       cases: [stf_thick]          # response cases with *_lo/*_hi bands (5-95 %); the design map's STF rows too
 

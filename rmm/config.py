@@ -107,7 +107,12 @@ DEFAULTS: dict[str, Any] = {
             "contour_nodes": 128,
             "max_iterations": 12,
         },
-        "uncertainty": {"samples": 2, "seed": 20261217, "cases": ["stf_thick"]},
+        "uncertainty": {
+            "method": "linearised",
+            "samples": 8,
+            "seed": 20261217,
+            "cases": ["stf_thick"],
+        },
     },
 }
 DESIGN_MAP_MATERIALS = ("steel", "aluminium", "pmma", "polyurea")
@@ -533,7 +538,8 @@ def _design_map(path: str, d: Any) -> dict:
 
 
 def _uncertainty(path: str, d: Any) -> dict:
-    """Sampling of the law's parameter covariance (samples 0 = off)."""
+    """Propagation of the law's parameter covariance (rmm.uncertainty): method linearised
+    (one run per parameter), sampling (``samples`` draws; 0 = off) or off."""
     du = DEFAULTS["workflow"]["uncertainty"]
     if not isinstance(d, Mapping):
         _fail(path, d, "must be a mapping")
@@ -546,7 +552,11 @@ def _uncertainty(path: str, d: Any) -> dict:
     allowed = ("stf_unit", "stf_thick")
     if not isinstance(cases, (list, tuple)) or any(c not in allowed for c in cases):
         _fail(f"{path}.cases", cases, "must be a list of " + ", ".join(allowed))
+    method = d.get("method", du["method"])
+    if method not in ("linearised", "sampling", "none"):
+        _fail(f"{path}.method", method, "must be one of 'linearised', 'sampling', 'none'")
     return {
+        "method": method,
         "samples": _number(f"{path}.samples", d.get("samples", du["samples"]), ("int", 0, 10000)),
         "seed": _number(f"{path}.seed", d.get("seed", du["seed"]), ("int", 0, 2**63 - 1)),
         "cases": list(cases),

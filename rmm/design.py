@@ -43,6 +43,8 @@ MATERIALS: dict[str, tuple[float, float, float]] = {
     "polyurea": (0.25e9, 0.48, 1070.0),
 }
 FLUIDS = ("stf", "newtonian")
+#: design-map columns given a law-covariance band
+BAND_KEYS = ("c_eq_pa_s_per_m", "loss_factor", "blast_absorbed_fraction")
 
 
 def material_plate(
@@ -84,14 +86,14 @@ def point(
 def design_map(
     cfg: Mapping[str, Any],
     stf_law,
-    stf_samples: list | None = None,
+    variations=None,
 ) -> tuple[dict[str, list], dict[str, list]]:
     """Rows of design_map.csv and of design_map_c_sweep.csv from a validated rmm section.
 
-    ``stf_samples``: laws drawn from the STF law's covariance; their 5-95 % band is added to
-    the STF rows (``*_lo``, ``*_hi``); None: no band columns."""
+    ``variations`` (rmm.uncertainty.LawVariations of the STF law): their band is added to the
+    STF rows (``*_lo``, ``*_hi``, and ``*_sd`` for the linearised method); None: no band
+    columns."""
     from rmm.config import build_model
-    from rmm.uncertainty import bands
 
     dm = cfg["workflow"]["design_map"]
     base = build_model({**cfg, "interfaces": [{"type": "bonded"}] * len(cfg["interfaces"])})
@@ -113,27 +115,19 @@ def design_map(
     h_layer = cfg["layers"][0]["thickness_m"]
     count = cfg["layer_count"]
     tag = window_tag(numerics.observation_half_width_m)
+
+    def run(h: float, law, name: str) -> dict[str, np.ndarray]:
+        plate = material_plate(mat, h_layer, count, _film(h, law, density, name))
+        return point(plate, f, load, numerics, stf, blast)
+
     records: list[dict] = []
     for mat in dm["materials"]:
         for h in dm["film_thickness_m"]:
             for fluid in FLUIDS:
-                plate = material_plate(mat, h_layer, count, _film(h, laws[fluid], density, fluid))
-                res = point(plate, f, load, numerics, stf, blast)
-                if fluid == "stf" and stf_samples:
-                    runs = [
-                        point(
-                            material_plate(mat, h_layer, count, _film(h, law, density, "sample")),
-                            f,
-                            load,
-                            numerics,
-                            stf,
-                            blast,
-                        )
-                        for law in stf_samples
-                    ]
-                    res.update(
-                        bands(runs, ("c_eq_pa_s_per_m", "loss_factor", "blast_absorbed_fraction"))
-                    )
+                res = run(h, laws[fluid], fluid)
+                if fluid == "stf" and variations is not None:
+                    runs = [run(h, law, "variation") for law in variations.laws]
+                    res.update(variations.bands(res, runs, BAND_KEYS))
                 records += _records(mat, h, fluid, f, res, tag, numerics, blast)
     return _columns(records), c_sweep(cfg, f)
 

@@ -157,25 +157,20 @@ def _response_columns(m: dict) -> dict[str, np.ndarray]:
     return cols
 
 
-def _sampled_models(cfg: Mapping[str, Any], case: str, m: dict) -> list[dict]:
-    """Models of ``case`` with every STF law replaced by draws from its covariance."""
-    from rmm.uncertainty import sample_laws
+def _law_runs(cfg: Mapping[str, Any], m: dict, run) -> tuple[Any, list]:
+    """(LawVariations or None, run(model) per variation): the STF interfaces sharing the first
+    STF interface's law get each varied law of workflow.uncertainty (rmm.uncertainty)."""
+    from rmm.uncertainty import law_variations
 
-    unc = cfg["workflow"]["uncertainty"]
-    stf = [i for i, itf in enumerate(m["plate"].interfaces) if itf.kind == "stf"]
-    draws = {
-        i: sample_laws(
-            m["plate"].interfaces[i].law, unc["samples"], unc["seed"], f"rmm.interfaces[{i}].law"
-        )
-        for i in stf
-    }
-    if any(d is None for d in draws.values()):
-        return []
-    out = []
-    for s in range(unc["samples"]):
-        laws = {i: draws[i][s] for i in stf}
-        out.append({**m, "plate": _with_laws(m["plate"], laws)})
-    return out
+    itfs = m["plate"].interfaces
+    first = next(i for i, itf in enumerate(itfs) if itf.kind == "stf")
+    law = itfs[first].law
+    shared = [i for i, itf in enumerate(itfs) if itf.kind == "stf" and itf.law is law]
+    var = law_variations(law, cfg["workflow"]["uncertainty"], f"rmm.interfaces[{first}].law")
+    if var is None:
+        return None, []
+    runs = [run({**m, "plate": _with_laws(m["plate"], dict.fromkeys(shared, v))}) for v in var.laws]
+    return var, runs
 
 
 def _with_laws(plate, laws: Mapping[int, Any]):
@@ -194,15 +189,19 @@ BAND_COLUMNS = ("response_per_power_m_per_w", "flexural_loss_factor")
 
 def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
     """Response table of a case; STF cases listed in workflow.uncertainty.cases get the
-    5-95 % band over laws sampled from the fitted covariance (BAND_COLUMNS _lo/_hi)."""
-    from rmm.uncertainty import bands, nan_bands
+    law-covariance band of BAND_COLUMNS (rmm.uncertainty: ``_lo``/``_hi``, and ``_sd`` for
+    the linearised method)."""
+    from rmm.uncertainty import enabled, nan_bands
 
     m = case_model(cfg, case)
     cols = _response_columns(m)
     unc = cfg["workflow"]["uncertainty"]
-    if case in unc["cases"] and unc["samples"] > 0:
-        runs = [_response_columns(ms) for ms in _sampled_models(cfg, case, m)]
-        cols.update(bands(runs, BAND_COLUMNS) if runs else nan_bands(cols, BAND_COLUMNS))
+    if case in unc["cases"] and enabled(unc):
+        var, runs = _law_runs(cfg, m, _response_columns)
+        if var is None:
+            cols.update(nan_bands(cols, BAND_COLUMNS, unc["method"]))
+        else:
+            cols.update(var.bands(cols, runs, BAND_COLUMNS))
     cols["load_amplitude_n_per_m"] = np.full(len(cols["frequency_hz"]), m["load"].amplitude_n_per_m)
     return cols
 
@@ -245,19 +244,15 @@ def blast_summary(cfg: Mapping[str, Any], case: str, res) -> dict[str, Any]:
 
 def run_design_map(cfg: Mapping[str, Any]) -> tuple[dict[str, list], dict[str, list]]:
     """design_map.csv and design_map_c_sweep.csv rows (rmm.design) for the configured STF law;
-    its covariance samples (workflow.uncertainty.samples) band the STF rows."""
+    its covariance (workflow.uncertainty) bands the STF rows."""
     from rmm.design import design_map
-    from rmm.uncertainty import sample_laws
+    from rmm.uncertainty import enabled, law_variations
 
     stf_i = next(i for i, d in enumerate(cfg["interfaces"]) if d["type"] == "stf")
     law = case_model(cfg, "stf_unit")["plate"].interfaces[stf_i].law
     unc = cfg["workflow"]["uncertainty"]
-    samples = (
-        sample_laws(law, unc["samples"], unc["seed"], f"rmm.interfaces[{stf_i}].law")
-        if unc["samples"] > 0
-        else None
-    )
-    return design_map(cfg, law, samples)
+    variations = law_variations(law, unc, f"rmm.interfaces[{stf_i}].law") if enabled(unc) else None
+    return design_map(cfg, law, variations)
 
 
 def dispersion_table(cfg: Mapping[str, Any]) -> dict[str, list]:

@@ -106,3 +106,25 @@ def test_design_map_rows_and_c_sweep_optimum():
     c_imp = sweep["c_impedance_estimate_pa_s_per_m"][0]
     assert c_imp == pytest.approx(impedance_optimum(build_model(cfg)["plate"]))
     assert c_imp / 10 < best[0] < 10 * c_imp
+
+
+def test_linearised_band_scales_with_the_covariance_and_collapses_at_zero():
+    """Delta method: sd = sqrt(J S J^T); x4 covariance gives x2 width (to 3 %: the forward
+    step is one standard error, so the secant changes a little with S), zero covariance a
+    zero width; lo/hi = nominal -/+ 1.645 sd."""
+    from rmm.uncertainty import Z95
+    from rmm.workflow import run_response_case
+
+    unc = {"method": "linearised", "cases": ["stf_unit"]}
+    cov = np.array([[1e-4, 2e-5], [2e-5, 1e-4]])
+    runs = [
+        run_response_case(_cfg((s * cov).tolist(), uncertainty=unc), "stf_unit") for s in (0, 1, 4)
+    ]
+    for col in ("response_per_power_m_per_w", "flexural_loss_factor"):
+        zero, one, four = (r[f"{col}_sd"] for r in runs)
+        assert np.all(zero == 0)
+        np.testing.assert_allclose(runs[0][f"{col}_lo"], runs[0][col], rtol=0)
+        assert np.all(one > 0)  # a finite band
+        np.testing.assert_allclose(four / one, 2.0, rtol=0.03)
+        np.testing.assert_allclose(runs[1][f"{col}_hi"] - runs[1][col], Z95 * one, rtol=1e-6)
+        np.testing.assert_allclose(runs[1][col] - runs[1][f"{col}_lo"], Z95 * one, rtol=1e-6)

@@ -109,5 +109,5 @@ rmm:                             # tiny: 3 frequencies, a coarse contour, a shor
     design_map: {materials: [steel], film_thickness_m: [3.0e-5, 1.0e-3], frequencies_hz: [1000.0],
                  c_sweep_count: 5, blast_time_samples: 16, blast_window_s: 0.005, contour_nodes: 48,
                  max_iterations: 6}
-    uncertainty: {samples: 2}
+    uncertainty: {method: linearised}
 figures: {}

@@ -871,12 +871,13 @@ properties:
               contour_nodes: {description: "Gauss nodes per contour segment of the map's solves", type: integer, minimum: 8, default: 128}
               max_iterations: {description: "equivalent-linear steps per map point", type: integer, minimum: 1, default: 12}
           uncertainty:
-            description: propagation of the STF law's parameter covariance by sampling
+            description: propagation of the STF law's parameter covariance to the bands (rmm.uncertainty)
             type: object
             additionalProperties: false
             default: {}
             properties:
-              samples: {description: "laws drawn from N(parameters, covariance); 0 = off", type: integer, minimum: 0, maximum: 10000, default: 2}
+              method: {description: "linearised (delta method, one run per law parameter; *_sd and *_lo/*_hi = nominal -/+ 1.645 sd) | sampling (samples draws, *_lo/*_hi = 5 and 95 % quantiles) | none", enum: [linearised, sampling, none], default: linearised}
+              samples: {description: "sampling: laws drawn from N(parameters, covariance); 0 = off", type: integer, minimum: 0, maximum: 10000, default: 8}
               seed: {description: "seed of the draws", type: integer, minimum: 0, default: 20261217}
               cases: {description: "response cases given *_lo/*_hi (5-95 %) bands", type: array, items: {enum: [stf_unit, stf_thick]}, default: [stf_thick]}
   figures:
