@@ -27,9 +27,11 @@ from rmm.system import assemble, smallest_singular_value
 
 #: relative frequency step of the group-velocity difference
 _DW = 1.0e-4
-#: C ratio per continuation step (coarse pass, then finer for lost entries), and the
-#: largest relative distance from the predicted root
-_STEPS = (1.6, 1.2)
+#: C ratio per continuation step (coarse pass, then finer ones for the entries it lost),
+#: and the largest relative distance from the predicted root. Near the exceptional point of
+#: a strongly damped stack (steel, several films at C ~ 2-3 C_opt) the root moves by ~2 %
+#: per 1 % of C and a neighbouring root is close: only steps of 1.02 follow it there.
+_STEPS = (1.6, 1.2, 1.02)
 _JUMP = 0.1
 
 

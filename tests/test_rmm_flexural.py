@@ -56,3 +56,25 @@ def test_limits_have_no_loss_and_the_optimum_is_frequency_independent():
         eta = [flexural_wave(plate, [f], np.array([[c]])).loss_factor[0] for c in cs]
         c_peak = cs[int(np.nanargmax(eta))]
         assert impedance_optimum(plate) / 3 < c_peak < 3 * impedance_optimum(plate)
+
+
+def test_root_near_the_exceptional_point_is_found_and_continuous():
+    """5 x 0.02 m steel with four films at C = 3.55e7 Pa s/m (~2.5 C_opt; the default map's
+    1 um STF film) at 1 kHz: both continuations lose the root with steps of 1.6 and 1.2 in C;
+    with 1.02 it is found (k = 7.555 + 5.864i rad/m), is a root (sigma_min of the node
+    matrix 1e-16 against 3e-7 at 1 % from it) and moves smoothly with C (1.5-2 % in k per
+    1 % in C)."""
+    from rmm.design import material_plate
+    from rmm.system import smallest_singular_value
+
+    plate = material_plate("steel", 0.02, 5, Interface("viscous", c_eq_pa_s_per_m=1.0))
+    c = 3.55e7 * np.array([0.99, 1.0, 1.01])
+    fw = flexural_wave(plate, np.full(3, 1000.0), np.tile(c + 0j, (4, 1)))
+    assert np.all(fw.converged) and np.all(np.isfinite(fw.loss_factor))
+    k = fw.wavenumber
+    assert k[1] == pytest.approx(7.555 + 5.864j, rel=2e-3)
+    assert np.all(np.abs(np.diff(k)) / np.abs(k[1]) < 0.03)  # continuous in C
+    probe = k[1] * np.array([1.0, 1.01, 0.99, 1 + 0.01j, 1 - 0.01j])
+    om = np.full(5, 2 * np.pi * 1000.0)
+    sv = smallest_singular_value(plate, om, probe, np.full((4, 5), c[1] + 0j))
+    assert sv[0] < 1e-6 * sv[1:].min()
