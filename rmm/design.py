@@ -10,8 +10,10 @@ law's low-rate viscosity eta(initial_rate)), the equivalent-linear iteration at 
 load gives the films' C at each map frequency; the flexural root gives the plate's loss
 factor and decay length at that C (intrinsic), and the blast gives the fraction of the
 pulse's work absorbed within |x| <= X and t <= T (windowed, named so). A sweep of a plain
-viscous C (``c_sweep``) gives the loss-factor curve of each material, its optimum, and the
-impedance estimate C_opt = E'h sqrt(m / D) / 2 (rmm.flexural.impedance_optimum).
+viscous C (``c_sweep_count`` values) gives the loss-factor curve of each material, its
+optimum, and the impedance estimate C_opt = E'h sqrt(m / D) / 2
+(rmm.flexural.impedance_optimum). The flexural roots of a material (map points, their law
+variations and the sweep) are found in one batched call.
 """
 
 from __future__ import annotations
@@ -43,6 +45,16 @@ MATERIALS: dict[str, tuple[float, float, float]] = {
     "polyurea": (0.25e9, 0.48, 1070.0),
 }
 FLUIDS = ("stf", "newtonian")
+#: per-point columns of a design-map row, in table order (bands follow)
+ROW_KEYS = (
+    "c_eq_pa_s_per_m",
+    "loss_factor",
+    "decay_length_m",
+    "flexural_converged",
+    "dissipated_fraction",
+    "blast_absorbed_fraction",
+    "converged",
+)
 #: design-map columns given a law-covariance band
 BAND_KEYS = ("c_eq_pa_s_per_m", "loss_factor", "blast_absorbed_fraction")
 
@@ -66,21 +78,32 @@ def point(
     stf: StfOptions,
     blast: BlastSpec,
 ) -> dict[str, np.ndarray]:
-    """C, loss factor, decay length, windowed dissipated fraction (per frequency) and the
-    blast's absorbed fraction of one plate."""
+    """The films' C (``c``, (N-1, F)), their geometric-mean |C|, the windowed dissipated
+    fraction (per frequency) and the blast's absorbed fraction of one plate; the flexural
+    columns are added by ``add_flexural`` (one batched root search per material)."""
     fr = frequency_response(plate, frequency_hz, load, numerics, stf)
-    fw = flexural_wave(plate, frequency_hz, fr.c_eq)
     bl = blast_response(plate, blast, numerics, stf)
-    c_mean = np.exp(np.mean(np.log(np.abs(fr.c_eq)), axis=0))
     return {
-        "c_eq_pa_s_per_m": c_mean,
-        "loss_factor": fw.loss_factor,
-        "decay_length_m": fw.decay_length,
-        "flexural_converged": fw.converged,
+        "c": fr.c_eq,
+        "c_eq_pa_s_per_m": np.exp(np.mean(np.log(np.abs(fr.c_eq)), axis=0)),
         "dissipated_fraction": fr.dissipated_fraction,
         "blast_absorbed_fraction": np.full(frequency_hz.size, bl.absorbed_fraction),
         "converged": fr.converged & bl.converged,
     }
+
+
+def add_flexural(plate: Plate, frequency_hz: np.ndarray, points: list[dict]) -> None:
+    """Loss factor, decay length and flexural_converged of every point (same layers, own C)
+    from one flexural_wave call over all their (C, frequency) pairs; drops ``c``."""
+    n = frequency_hz.size
+    c = np.concatenate([p["c"] for p in points], axis=1)
+    fw = flexural_wave(plate, np.tile(frequency_hz, len(points)), c)
+    for j, p in enumerate(points):
+        part = slice(j * n, (j + 1) * n)
+        p.pop("c")
+        p["loss_factor"] = fw.loss_factor[part]
+        p["decay_length_m"] = fw.decay_length[part]
+        p["flexural_converged"] = fw.converged[part]
 
 
 def design_map(
@@ -121,15 +144,27 @@ def design_map(
         return point(plate, f, load, numerics, stf, blast)
 
     records: list[dict] = []
+    sweep = {k: [] for k in SWEEP_COLUMNS}
     for mat in dm["materials"]:
-        for h in dm["film_thickness_m"]:
-            for fluid in FLUIDS:
-                res = run(h, laws[fluid], fluid)
-                if fluid == "stf" and variations is not None:
-                    runs = [run(h, law, "variation") for law in variations.laws]
-                    res.update(variations.bands(res, runs, BAND_KEYS))
-                records += _records(mat, h, fluid, f, res, tag, numerics, blast)
-    return _columns(records), c_sweep(cfg, f)
+        grid = [(h, fluid) for h in dm["film_thickness_m"] for fluid in FLUIDS]
+        res = {key: run(key[0], laws[key[1]], key[1]) for key in grid}
+        varied = {}
+        if variations is not None:
+            varied = {
+                h: [run(h, law, "variation") for law in variations.laws]
+                for h in dm["film_thickness_m"]
+            }
+        bare = material_plate(mat, h_layer, count, Interface("viscous", c_eq_pa_s_per_m=1.0))
+        c_imp = impedance_optimum(bare)
+        cs = c_imp * np.geomspace(1e-3, 1e3, dm["c_sweep_count"])
+        swept = [{"c": np.full((count - 1, f.size), c)} for c in cs]
+        add_flexural(bare, f, [*res.values(), *(r for rs in varied.values() for r in rs), *swept])
+        _sweep_rows(sweep, mat, f, cs, c_imp, swept)
+        for h, fluid in grid:
+            if fluid == "stf" and variations is not None:
+                res[h, fluid].update(variations.bands(res[h, fluid], varied[h], BAND_KEYS))
+            records += _records(mat, h, fluid, f, res[h, fluid], tag, numerics, blast)
+    return _columns(records), sweep
 
 
 def _records(mat, h, fluid, f, res, tag, numerics, blast) -> list[dict]:
@@ -144,7 +179,8 @@ def _records(mat, h, fluid, f, res, tag, numerics, blast) -> list[dict]:
     out = []
     for j, fj in enumerate(f):
         row = dict(fixed, frequency_hz=float(fj))
-        for key, val in res.items():
+        ordered = [k for k in ROW_KEYS if k in res] + [k for k in res if k not in ROW_KEYS]
+        for key, val in ((k, res[k]) for k in ordered):
             name = f"dissipated_fraction_{tag}" if key == "dissipated_fraction" else key
             row[name] = np.asarray(val)[j].item()
         out.append(row)
@@ -159,39 +195,32 @@ def _columns(records: list[dict]) -> dict[str, list]:
     return {k: [r.get(k, np.nan) for r in records] for k in keys}
 
 
-def c_sweep(cfg: Mapping[str, Any], f: np.ndarray) -> dict[str, list]:
-    """Loss factor of each material's stack with plain viscous films of C from 1e-3 to 1e3
-    times the impedance estimate; the numerical optimum per frequency is marked."""
-    dm = cfg["workflow"]["design_map"]
-    h_layer = cfg["layers"][0]["thickness_m"]
-    count = cfg["layer_count"]
-    out: dict[str, list] = {
-        k: []
-        for k in (
-            "layer_material",
-            "frequency_hz",
-            "c_pa_s_per_m",
-            "loss_factor",
-            "converged",
-            "c_impedance_estimate_pa_s_per_m",
-            "is_optimum",
-        )
-    }
-    for mat in dm["materials"]:
-        plate = material_plate(mat, h_layer, count, Interface("viscous", c_eq_pa_s_per_m=1.0))
-        c_imp = impedance_optimum(plate)
-        cs = c_imp * np.geomspace(1e-3, 1e3, dm["c_sweep_count"])
-        ff, cc = np.meshgrid(f, cs, indexing="ij")
-        fw = flexural_wave(plate, ff.ravel(), np.tile(cc.ravel(), (count - 1, 1)))
-        eta = np.where(fw.converged, fw.loss_factor, np.nan).reshape(ff.shape)
-        for j in range(f.size):
-            best = int(np.nanargmax(eta[j])) if np.any(np.isfinite(eta[j])) else -1
-            for i, c in enumerate(cs):
-                out["layer_material"].append(mat)
-                out["frequency_hz"].append(float(f[j]))
-                out["c_pa_s_per_m"].append(float(c))
-                out["loss_factor"].append(float(eta[j, i]))
-                out["converged"].append(bool(np.isfinite(eta[j, i])))
-                out["c_impedance_estimate_pa_s_per_m"].append(float(c_imp))
-                out["is_optimum"].append(i == best)
-    return out
+#: columns of design_map_c_sweep.csv
+SWEEP_COLUMNS = (
+    "layer_material",
+    "frequency_hz",
+    "c_pa_s_per_m",
+    "loss_factor",
+    "converged",
+    "c_impedance_estimate_pa_s_per_m",
+    "is_optimum",
+)
+
+
+def _sweep_rows(
+    out: dict[str, list], mat: str, f: np.ndarray, cs: np.ndarray, c_imp: float, swept: list
+) -> None:
+    """Rows of the loss-factor sweep of one material (plain viscous films of C from 1e-3 to
+    1e3 times the impedance estimate); the numerical optimum per frequency is marked."""
+    eta = np.array([np.where(p["flexural_converged"], p["loss_factor"], np.nan) for p in swept])
+    for j in range(f.size):
+        col = eta[:, j]
+        best = int(np.nanargmax(col)) if np.any(np.isfinite(col)) else -1
+        for i, c in enumerate(cs):
+            out["layer_material"].append(mat)
+            out["frequency_hz"].append(float(f[j]))
+            out["c_pa_s_per_m"].append(float(c))
+            out["loss_factor"].append(float(col[i]))
+            out["converged"].append(bool(np.isfinite(col[i])))
+            out["c_impedance_estimate_pa_s_per_m"].append(float(c_imp))
+            out["is_optimum"].append(i == best)

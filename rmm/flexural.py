@@ -33,6 +33,8 @@ _DW = 1.0e-4
 #: per 1 % of C and a neighbouring root is close: only steps of 1.02 follow it there.
 _STEPS = (1.6, 1.2, 1.02)
 _JUMP = 0.1
+#: restart points of the finer passes: |C| <= 0.1 C_opt (from slip), >= 30 C_opt (bonded)
+_SAFE = (0.1, 30.0)
 
 
 @dataclass(frozen=True)
@@ -167,9 +169,14 @@ def _track(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Roots at C (N-1, F) continued from the ``kind`` limit: C -> s C with s from
     1e-3 C_opt / c_ref (slip) or 1e3 C_opt / c_ref (bonded) to 1, linear predictor in log s;
-    a coarse pass (factor _STEPS[0] per step) and, for the entries it lost, finer ones."""
-    s0 = (1e-3 if kind == "slip" else 1e3) * impedance_optimum(plate) / c_ref
+    a coarse pass (factor _STEPS[0] per step) and, for the entries it lost, finer ones.
+    A finer pass restarts from the last root the previous one accepted at s c_ref <=
+    _SAFE[0] C_opt (slip) or >= _SAFE[1] C_opt (bonded), far from the optimum, where the
+    flexural root is well separated from the others (or from the limit if there is none)."""
+    c_opt = impedance_optimum(plate)
+    s0 = (1e-3 if kind == "slip" else 1e3) * c_opt / c_ref
     s0 = np.minimum(s0, 1.0) if kind == "slip" else np.maximum(s0, 1.0)
+    s_safe = (_SAFE[0] if kind == "slip" else _SAFE[1]) * c_opt / c_ref
     k_start = limit_roots(plate, omega, kind).astype(complex)
     k = k_start.copy()
     ok = np.zeros(omega.size, dtype=bool)
@@ -177,24 +184,33 @@ def _track(
         todo = np.nonzero(~ok)[0]
         if todo.size == 0:
             break
-        kk, oo = _march(plate, omega[todo], c[:, todo], s0[todo], k_start[todo], step)
+        kk, oo, k_s, s_s = _march(
+            plate, omega[todo], c[:, todo], s0[todo], k_start[todo], step, s_safe[todo]
+        )
         k[todo], ok[todo] = kk, oo
+        k_start[todo], s0[todo] = k_s, s_s
     return k, ok
 
 
-def _march(plate, omega, c, s0, k, step: float) -> tuple[np.ndarray, np.ndarray]:
-    """One continuation pass; a root that fails or lands further than _JUMP |k| from its
-    prediction has jumped to another branch and is marked lost."""
+def _march(plate, omega, c, s0, k, step: float, s_safe: np.ndarray):
+    """One continuation pass from (s0, k) to s = 1; a root that fails or lands further than
+    _JUMP |k| from its prediction has jumped to another branch and is marked lost. Returns
+    the roots, whether they were followed to s = 1, and the last accepted root and its s
+    at most as far from s0 as s_safe (in log s)."""
     n = max(2, int(np.ceil(np.max(np.abs(np.log(s0))) / np.log(step))) + 1)
     k_prev = None
     ok = np.ones(omega.size, dtype=bool)
+    k_safe, s_ok = k.copy(), s0.copy()
+    reach = np.abs(np.log(s_safe / s0))
     for u in np.linspace(0.0, 1.0, n):
         s = s0 ** (1.0 - u)
         guess = k if k_prev is None else 2 * k - k_prev
         k_new, conv = muller_root(_det_batch(plate, omega, _scaled_c(c, s), guess), guess)
         ok &= conv & (np.abs(k_new - guess) < _JUMP * np.abs(guess))
         k_prev, k = k, np.where(ok, k_new, k)
-    return k, ok
+        take = ok & (np.abs(np.log(s / s0)) <= reach)
+        k_safe, s_ok = np.where(take, k, k_safe), np.where(take, s, s_ok)
+    return k, ok, k_safe, s_ok
 
 
 def _valid(k: np.ndarray, ok: np.ndarray) -> np.ndarray:
