@@ -11,4 +11,4 @@ rmm:
       frequencies_hz: [300.0, 3000.0, 10000.0]
       c_sweep_count: 25
     uncertainty:
-      samples: 8
+      method: linearised            # delta method: one run per law parameter (the default)
