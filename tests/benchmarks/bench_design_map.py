@@ -3,7 +3,8 @@
 Runs rmm.workflow.run_design_map on config.yaml's rmm section (suspension density resolved)
 with a law JSON (``--law``; default: the power law of the tiny configuration's fit, K = 0.5
 Pa s^n, n = 1.617, fitted 10-1000 1/s, relative standard errors 5 % on K and 1 % on n) and
-prints the CPU seconds of this process (time.process_time) and the wall time; ``--profile``
+prints the CPU seconds of this process (time.process_time), the wall time, the map's rows and
+the loss-factor sweep; ``--profile``
 adds the 15 most expensive functions (cumulative). ``--configfile`` overlays a file (e.g.
 profiles/study/study.yaml) on config.yaml's rmm section. config.yaml is that of the checkout
 whose ``rmm`` is imported (PYTHONPATH), so another checkout's cost is measured the same way.
@@ -74,6 +75,12 @@ def main() -> None:
         sd = rows.get("loss_factor_sd", [np.nan] * len(rows["fluid"]))[i]
         text = " ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in vals)
         print(text, f"loss_factor_sd={sd:.3g}")
+    for i in range(len(sweep["c_pa_s_per_m"])):
+        mark = " optimum" if sweep["is_optimum"][i] else ""
+        print(
+            f"sweep {sweep['layer_material'][i]} {sweep['frequency_hz'][i]:g} Hz "
+            f"C = {sweep['c_pa_s_per_m'][i]:.3g}: loss factor {sweep['loss_factor'][i]:.4g}{mark}"
+        )
     if prof:
         pstats.Stats(prof).sort_stats("cumulative").print_stats(15)
 
