@@ -48,6 +48,8 @@ def test_config_keys_are_checked_and_the_suspension_density_resolved():
         validate_plate_config({"stf_iteration": {"threshold_strain": -1}})
     with pytest.raises(ValueError, match=r"uncertainty: unknown key"):
         validate_plate_config({"workflow": {"uncertainty": {"n": 3}}})
+    with pytest.raises(ValueError, match=r"uncertainty\.method"):
+        validate_plate_config({"workflow": {"uncertainty": {"method": "bootstrap"}}})
 
 
 def test_response_bands_collapse_without_covariance_and_open_with_it():
