@@ -51,11 +51,11 @@ rule cone_plate_shear:
         forcefield=LMP_INPUTS / "forcefield.in",
         code=CONE_CODE,
     output:
-        summary=CONE_RUN + "/summary.json",
-        series=CONE_RUN + "/series.csv",
-        profile=CONE_RUN + "/profile.csv",
-        particles=CONE_RUN + "/particles.dump",
-        final_particles=CONE_RUN + "/final_particles.dump",
+        summary=f"{CONE_RUN}/summary.json",
+        series=f"{CONE_RUN}/series.csv",
+        profile=f"{CONE_RUN}/profile.csv",
+        particles=f"{CONE_RUN}/particles.dump",
+        final_particles=f"{CONE_RUN}/final_particles.dump",
     wildcard_constraints:
         state=r"[A-Za-z][A-Za-z0-9_-]*",
         rate=r"[0-9.e+-]+",
@@ -77,17 +77,17 @@ rule cone_plate_stress:
     input:
         data=rules.cone_plate_build.output.data,
         cell=rules.cone_plate_build.output.summary,
-        rate_runs=expand(CONE_RUN + "/summary.json", state=[CONE["state"]], rate=CONE_RATES),
+        rate_runs=expand(f"{CONE_RUN}/summary.json", state=[CONE["state"]], rate=CONE_RATES),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "cone_plate.in",
         forcefield=LMP_INPUTS / "forcefield.in",
         code=CONE_CODE,
     output:
-        summary=CONE_STRESS_RUN + "/summary.json",
-        series=CONE_STRESS_RUN + "/series.csv",
-        profile=CONE_STRESS_RUN + "/profile.csv",
-        particles=CONE_STRESS_RUN + "/particles.dump",
-        final_particles=CONE_STRESS_RUN + "/final_particles.dump",
+        summary=f"{CONE_STRESS_RUN}/summary.json",
+        series=f"{CONE_STRESS_RUN}/series.csv",
+        profile=f"{CONE_STRESS_RUN}/profile.csv",
+        particles=f"{CONE_STRESS_RUN}/particles.dump",
+        final_particles=f"{CONE_STRESS_RUN}/final_particles.dump",
     wildcard_constraints:
         state=r"[A-Za-z][A-Za-z0-9_-]*",
         stress=r"[0-9.e+-]+",
@@ -106,8 +106,8 @@ rule cone_plate_stress:
 
 rule cone_plate_table:
     input:
-        summaries=expand(CONE_RUN + "/summary.json", state=[CONE["state"]], rate=CONE_RATES)
-        + expand(CONE_STRESS_RUN + "/summary.json", state=[CONE["state"]], stress=CONE_STRESSES),
+        summaries=expand(f"{CONE_RUN}/summary.json", state=[CONE["state"]], rate=CONE_RATES)
+        + expand(f"{CONE_STRESS_RUN}/summary.json", state=[CONE["state"]], stress=CONE_STRESSES),
     output:
         table="results/micro/cone_plate/viscosity.csv",
     log:

@@ -55,11 +55,11 @@ rule periodic_shear:
         forcefield=LMP_INPUTS / "forcefield.in",
         code=[str(ROOT / "workflow" / "stf" / f"{m}.py") for m in ("periodic", "units", "analysis")],
     output:
-        summary=PER_RUN + "/summary.json",
-        series=PER_RUN + "/series.csv",
-        particles=PER_RUN + "/particles.dump",
-        final_particles=PER_RUN + "/final_particles.dump",
-        final_pairs=PER_RUN + "/final_pairs.dump",
+        summary=f"{PER_RUN}/summary.json",
+        series=f"{PER_RUN}/series.csv",
+        particles=f"{PER_RUN}/particles.dump",
+        final_particles=f"{PER_RUN}/final_particles.dump",
+        final_pairs=f"{PER_RUN}/final_pairs.dump",
     wildcard_constraints:
         state=r"[A-Za-z][A-Za-z0-9_-]*",
         phi=r"[0-9.]+",
@@ -81,7 +81,7 @@ rule periodic_shear:
 rule periodic_table:
     input:
         summaries=expand(
-            PER_RUN + "/summary.json", state=PER_STATES, phi=PER_PHIS, seed=PER_SEEDS, rate=PER_RATES
+            f"{PER_RUN}/summary.json", state=PER_STATES, phi=PER_PHIS, seed=PER_SEEDS, rate=PER_RATES
         ),
     output:
         table="results/micro/periodic/viscosity.csv",
