@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from stf import lammps_io
 from stf.lammps_run import run_lammps
 
 DUMP_COLUMNS = ("id type radius x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz").split()
@@ -40,12 +41,9 @@ def dump_command(path: Path, columns: tuple[str, ...] | list[str] = DUMP_COLUMNS
 
 
 def read_dump(path: Path) -> dict[str, np.ndarray]:
-    """Columns of a LAMMPS custom dump with one snapshot."""
-    lines = Path(path).read_text().splitlines()
-    start = next(k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
-    names = lines[start].split()[2:]
-    data = np.loadtxt(lines[start + 1 :], ndmin=2)
-    return {name: data[:, k] for k, name in enumerate(names)}
+    """Columns (as float arrays) of the last snapshot of a LAMMPS custom dump."""
+    table = lammps_io.read_dump(path)[-1][1]
+    return {name: table[name].to_numpy(dtype=float) for name in table.columns}
 
 
 def run_plugin_input(
@@ -197,21 +195,14 @@ def write_sphere_data(
     if types is None:
         sizes = sorted(set(radius.tolist()))
         types = np.array([sizes.index(r) + 1 for r in radius])
-    ntypes = int(np.max(types))
-    g = "%.17g"
-    lines = ["LAMMPS data file (plugin tests)", "", f"{n} atoms", f"{ntypes} atom types", ""]
-    lines += [f"{g % box[0]} {g % box[1]} xlo xhi", f"{g % box[2]} {g % box[3]} ylo yhi"]
-    lines += [f"{g % box[4]} {g % box[5]} zlo zhi"]
-    if tilt is not None:
-        lines.append(" ".join(g % t for t in tilt) + " xy xz yz")
-    lines += ["", "Atoms # sphere", ""]
-    for k in range(n):
-        lines.append(
-            f"{k + 1} {types[k]} {g % (2 * radius[k])} {g % density} "
-            + " ".join(g % c for c in x[k])
-        )
-    lines += ["", "Velocities", ""]
-    for k in range(n):
-        lines.append(f"{k + 1} " + " ".join(g % c for c in (*v[k], *omega[k])))
-    Path(path).write_text("\n".join(lines) + "\n")
-    return Path(path)
+    return lammps_io.write_sphere_data(
+        path,
+        x,
+        radius,
+        types,
+        np.asarray(box, dtype=float),
+        title="LAMMPS data file (plugin tests)",
+        density=density,
+        tilt=tilt,
+        velocities=np.hstack([v, omega]),
+    )

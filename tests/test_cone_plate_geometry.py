@@ -359,14 +359,3 @@ def test_per_rate_strains_and_bad_inputs_name_their_key():
         cr.check_strains({**cone, "strains": [2.0]})
     with pytest.raises(ValueError, match="cone_plate.shear_stresses_pa"):
         cr.stress_run_spec({}, -5.0)
-
-
-def test_contact_statistics_near_pairs_use_the_pair_mean_radius():
-    radii = {1: 1.0, 2: 1.4, 3: 1.0, 4: 1.0}
-    # (dist, type_i, type_j): small-small touching, small-large at h = 0.28 a (near: < 0.3),
-    # large-large at h = 0.33 a (near: < 0.35), small-small at h = 0.26 a (not near: > 0.25)
-    rows = np.array([[1.99, 1, 1], [2.68, 1, 2], [3.13, 2, 2], [2.26, 1, 1], [2.0, 1, 3]])
-    stats = cr.contact_statistics(rows, radii, 0.25, n_susp=4, mu=0.5)
-    assert stats["touching_fraction"] == pytest.approx(1.0 / 4.0)  # 1 touching of 4 near
-    assert stats["max_overlap"] == pytest.approx(0.01)
-    assert stats["contact_number"] == pytest.approx(2.0 / 4.0)

@@ -15,6 +15,7 @@ import yaml
 from stf import cone_plate as cp
 from stf import cone_plate_run as cr
 from stf.config import check_config
+from stf.lammps_io import read_ave_time, read_dump
 from stf.lammps_run import run_lammps
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -64,7 +65,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     )
     variables.update({"use_extra": 1, "extra": str(extra)})
     run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables, plugin=plugin_so)  # drag/stf
-    series = np.loadtxt(tmp_path / "series.txt", comments="#", ndmin=2)
+    series = read_ave_time(tmp_path / "series.txt", cr.AVE_TIME_COLUMNS).to_numpy()
     assert len(series) >= 5
     omega = variables["omega"]
     r = np.hypot(cone[:, 0], cone[:, 1])
@@ -77,7 +78,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     # the torque term of the per-atom torques alone is sizeable: forces alone would miss it
     assert gamma * omega * len(cone) > 1e-3 * abs(expected)
 
-    final = cr.read_dump_atoms(tmp_path / "final_particles.dump")[-1][1].sort_values("id")
+    final = read_dump(tmp_path / "final_particles.dump")[-1][1].sort_values("id")
     c = final[final["type"] == cp.TYPE_CONE]
     p = final[final["type"] == cp.TYPE_PLATE]
     # every cone sphere moves at Omega x r and spins at Omega about z
@@ -91,7 +92,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     assert c[["x", "y"]].to_numpy() == pytest.approx(cone[:, :2] @ rot.T, abs=1e-8)
     assert c["z"].to_numpy() == pytest.approx(cone[:, 2], abs=1e-9)
     # the drag's imposed flow equals the wall velocity at both walls' sphere centres
-    flow = cr.read_dump_atoms(tmp_path / "flow.dump")[-1][1]
+    flow = read_dump(tmp_path / "flow.dump")[-1][1]
     walls = flow[flow["type"] >= cp.TYPE_PLATE]
     assert walls["v_ff_ux"].to_numpy() == pytest.approx(walls["vx"].to_numpy(), abs=1e-9)
     assert walls["v_ff_uy"].to_numpy() == pytest.approx(walls["vy"].to_numpy(), abs=1e-9)
@@ -197,7 +198,7 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
         numbers.to_numpy(dtype=float)
     ).all()  # NaN only in a rate row's imposed stress
     # rim condition: in every dumped frame every suspension sphere is inside the cell
-    frames = cr.read_dump_atoms(out / "particles.dump")
+    frames = read_dump(out / "particles.dump")
     assert len(frames) >= 5
     n_atoms = summary["n_suspension"] + summary["n_plate"] + summary["n_cone"]
     for _step, atoms in frames:

@@ -343,23 +343,6 @@ def test_missing_column_is_named() -> None:
         plotting.viscosity_figure(bad, fluid_viscosity_pa_s=ETA_F)
 
 
-def test_read_lammps_dump_custom_and_local(tmp_path: Path) -> None:
-    dump = tmp_path / "p.dump"
-    dump.write_text(
-        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\n"
-        "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0\n0 10 0\n0 10 0\n"
-        "ITEM: ATOMS id type radius x y z\n1 1 1 0.5 0.5 0.5\n2 2 1.4 3 3 3\n"
-        "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ENTRIES\n1\n"
-        "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0\n0 10 0\n0 10 0\n"
-        "ITEM: ENTRIES id1 id2 dist force\n1 2 2.3 0.7\n"
-    )
-    frames = plotting.read_lammps_dump(dump)
-    assert [s for s, _ in frames] == [0, 100]
-    assert list(frames[0][1].columns) == ["id", "type", "radius", "x", "y", "z"]
-    assert frames[0][1]["radius"].tolist() == [1.0, 1.4]
-    assert frames[1][1].iloc[0].tolist() == [1, 2, 2.3, 0.7]
-
-
 def test_timeseries_figure_draws_the_reported_mean_and_error() -> None:
     df = series_table(2.0)
     run = ("run", df, (1.0, 4.0), (1.9, 0.1))

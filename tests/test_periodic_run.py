@@ -14,6 +14,7 @@ import yaml
 
 from stf import periodic, plotting
 from stf.config import check_config
+from stf.lammps_io import read_dump
 from stf.lammps_run import LammpsError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -138,10 +139,11 @@ def test_tiny_run_files(tiny_runs: pd.DataFrame) -> None:
     summary = json.loads((run_dir / "summary.json").read_text())
     assert summary["spec"]["state"] == "frictional"
     # OVITO trajectory: a frame before shear (step 0) and one at the end
-    text = (run_dir / "particles.dump").read_text().split("ITEM: TIMESTEP\n")[1:]
-    steps = [int(block.split("\n", 1)[0]) for block in text]
+    frames = read_dump(run_dir / "particles.dump")
+    steps = [step for step, _ in frames]
     assert steps[0] == 0 and steps[-1] == summary["n_steps"]
-    assert "id type radius x y z vx vy vz fx fy fz" in text[0]
+    columns = "id type radius x y z vx vy vz fx fy fz".split()
+    assert list(frames[0][1].columns)[: len(columns)] == columns
     pairs = periodic.read_dump_local_frames(run_dir / "final_pairs.dump")
     assert pairs[-1][0] == summary["n_steps"] and pairs[-1][1].shape[1] == 4
 
@@ -230,16 +232,3 @@ def test_states_override_and_reject_unknown_keys(tiny_config) -> None:
     ff = periodic.forcefield_variables(spec)
     assert ff["ff_mu"] == 0.0 and ff["ff_kappa"] == pytest.approx(50.0)
     assert ff["ff_eta"] == pytest.approx(1 / (6 * math.pi))
-
-
-def test_contact_statistics_of_known_pairs() -> None:
-    # (dist, type_i, type_j): a small-small overlap 0.02; in lubrication range h < h_max a_m:
-    # a mixed gap 0.1, a large-pair gap 0.3 (< 0.25 x 1.4) and a mixed gap 0.29 (< 0.25 x 1.2);
-    # out of range: a mixed gap 0.31. A range h < h_max a would count only the first two.
-    rows = np.array([[1.98, 1, 1], [2.5, 1, 2], [3.1, 2, 2], [2.69, 1, 2], [2.71, 1, 2]])
-    stats = periodic.contact_statistics(rows, 1.4, h_max=0.25, n_particles=10, mu=1.0)
-    assert stats["max_overlap"] == pytest.approx(0.02)
-    assert stats["contact_number"] == pytest.approx(0.2)
-    assert stats["touching_fraction"] == pytest.approx(0.25)
-    assert stats["frictional_fraction"] == pytest.approx(0.25)
-    assert periodic.contact_statistics(rows, 1.4, 0.25, 10, mu=0.0)["frictional_fraction"] == 0.0

@@ -18,6 +18,7 @@ from plugin_helpers import (
     write_sphere_data,
 )
 
+from stf import lammps_io
 from stf.lammps_run import LammpsError
 
 ETA = 1.0 / (6.0 * np.pi)  # reduced-unit fluid viscosity of the project
@@ -530,9 +531,7 @@ undump d
 """
     out = run_plugin_input(body, plugin_so, tmp_path, name="override")
     f, pos = out.vec("f"), out.vec("pos")
-    lines = (tmp_path / "pairs.txt").read_text().splitlines()
-    start = next(k for k, ln in enumerate(lines) if ln.startswith("ITEM: ENTRIES"))
-    loc = np.loadtxt(lines[start + 1 :], ndmin=2)
+    loc = lammps_io.read_dump(tmp_path / "pairs.txt")[-1][1].to_numpy(dtype=float)
     loc = loc[loc[:, 0].argsort()]
     for k, (ai, aj, h, eta, hmin) in enumerate(
         [(1.0, 1.4, 0.05, 0.6, 0.1), (1, 1, 0.05, 0.2, 0.01)]

@@ -18,7 +18,7 @@ CONE_RUN = "results/micro/cone_plate/runs/{state}/gd{rate}"
 CONE_STRESS_RUN = "results/micro/cone_plate/runs/{state}/tau{stress}"
 CONE_CODE = [
     str(ROOT / "workflow" / "stf" / f"{m}.py")
-    for m in ("cone_plate", "cone_plate_run", "periodic", "units", "analysis")
+    for m in ("cone_plate", "cone_plate_run", "periodic", "units", "analysis", "runs", "lammps_io")
 ]
 
 

@@ -89,7 +89,7 @@ if _fig_has("periodic_shear"):
         input:
             particles=_fig_periodic("final_particles", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
             pairs=_fig_periodic("final_pairs", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
-            code=_FIG_CODE,
+            code=[_FIG_CODE, str(ROOT / "workflow" / "stf" / "lammps_io.py")],
         output:
             **_fig_outputs("particles", "Micro-rheology"),
         params:

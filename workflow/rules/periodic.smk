@@ -53,7 +53,10 @@ rule periodic_shear:
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
-        code=[str(ROOT / "workflow" / "stf" / f"{m}.py") for m in ("periodic", "units", "analysis")],
+        code=[
+            str(ROOT / "workflow" / "stf" / f"{m}.py")
+            for m in ("periodic", "units", "analysis", "runs", "lammps_io")
+        ],
     output:
         summary=PER_RUN + "/summary.json",
         series=PER_RUN + "/series.csv",

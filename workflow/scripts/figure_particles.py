@@ -1,14 +1,15 @@
 """Rule figure_particles: one periodic run before shear and at steady shear, by contact force."""
 
 from stf import plotting
+from stf.lammps_io import read_dump
 from stf.lammps_run import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params
 
 with fail_cleanly(snakemake.log[0]):
-    atoms = plotting.read_lammps_dump(snakemake.input.particles)
-    pairs = dict(plotting.read_lammps_dump(snakemake.input.pairs))
+    atoms = read_dump(snakemake.input.particles)
+    pairs = dict(read_dump(snakemake.input.pairs))
     if len(atoms) < 2:
         raise ValueError(f"{snakemake.input.particles}: need a first and a last frame")
     panels = []

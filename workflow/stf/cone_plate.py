@@ -49,6 +49,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from stf.analysis import block_standard_error
+from stf.lammps_io import write_sphere_data
 
 # Atom types of the cone-plate data file.
 TYPE_SMALL = 1
@@ -505,24 +506,19 @@ def box_bounds(cell: ConePlateCell) -> tuple[np.ndarray, np.ndarray]:
 
 def write_data(path: str | Path, filled: FilledCell, positions: np.ndarray | None = None) -> None:
     """LAMMPS ``atom_style sphere`` data file (4 types: small, large, plate, cone; density 1)."""
-    pos = filled.positions if positions is None else positions
     lo, hi = box_bounds(filled.cell)
-    lines = [
-        "LAMMPS data file: scaled cone-plate cell (stf.cone_plate), units of the small radius a",
-        "",
-        f"{len(pos)} atoms",
-        "4 atom types",
-        "",
-        f"{lo[0]:.10g} {hi[0]:.10g} xlo xhi",
-        f"{lo[1]:.10g} {hi[1]:.10g} ylo yhi",
-        f"{lo[2]:.10g} {hi[2]:.10g} zlo zhi",
-        "",
-        "Atoms # sphere",
-        "",
-    ]
-    for i, (p, r, t) in enumerate(zip(pos, filled.radii, filled.types, strict=True), start=1):
-        lines.append(f"{i} {t} {2.0 * r:.10g} 1 {p[0]:.12g} {p[1]:.12g} {p[2]:.12g}")
-    Path(path).write_text("\n".join(lines) + "\n")
+    write_sphere_data(
+        path,
+        filled.positions if positions is None else positions,
+        filled.radii,
+        filled.types,
+        np.column_stack([lo, hi]).ravel(),
+        title="LAMMPS data file: scaled cone-plate cell (stf.cone_plate), "
+        "units of the small radius a",
+        n_types=4,
+        size_format="%.10g",
+        position_format="%.12g",
+    )
 
 
 def max_wall_overlap(positions: np.ndarray, radii: np.ndarray, types: np.ndarray) -> float:

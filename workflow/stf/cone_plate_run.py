@@ -18,7 +18,6 @@ import json
 import math
 import os
 import shutil
-import tempfile
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -27,8 +26,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from stf import analysis, periodic, units
+from stf import analysis, periodic, runs, units
 from stf import cone_plate as cp
+from stf.lammps_io import read_ave_time, read_dump, read_dump_local_frames, read_sphere_data
 from stf.lammps_run import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -235,8 +235,6 @@ def with_estimated_rate(spec: Mapping[str, Any], rate_rows: pd.DataFrame) -> dic
 # ---- the fill -------------------------------------------------------------------------------
 def _fill_once(spec, cell, phi_gap, radius_large, large_fraction, scratch, log_file):
     """Insert at ``phi_gap`` and grow with LAMMPS; (filled, grown data, max overlap)."""
-    from stf.packing import read_sphere_data
-
     filled = cp.fill_cell(
         cell,
         phi_gap,
@@ -283,8 +281,7 @@ def build_cell(
     data_out, json_out = Path(data_out), Path(json_out)
     target = spec["solid_fraction"]
     margin = 2.0 * radius_large
-    scratch = Path(tempfile.mkdtemp(prefix=".tmp_fill_", dir=data_out.parent))
-    try:
+    with runs.scratch_folder(data_out, prefix=".tmp_fill_") as scratch:
         # the gap fraction that puts the core at the target (secant steps; the walls and the rim
         # deplete their first layer, so the core is denser than the gap average)
         phi_gap = target
@@ -351,8 +348,6 @@ def build_cell(
             json.dump(summary, fh, indent=2, sort_keys=True)
             fh.write("\n")
         return summary
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
 
 
 def containment(
@@ -380,60 +375,12 @@ def containment(
     )
 
 
+#: columns of cone_plate.in's fix ave/time (series.txt): Omega, torques on cone, plate, drag
+#: (all, wall spheres), total kinetic energy, largest radius
+AVE_TIME_COLUMNS = ["step", "omega", "tcone", "tplate", "tdrag", "tdragw", "ketot", "rmax"]
+
+
 # ---- the run --------------------------------------------------------------------------------
-def contact_statistics(
-    rows: np.ndarray, radii_by_type: Mapping[int, float], h_max: float, n_susp: int, mu: float
-) -> dict[str, float]:
-    """Contacts of one frame from (dist, type_i, type_j) neighbour pairs (as the periodic cell).
-
-    Z = (2 N_ss + N_sw) / N_susp counts the contacts per suspension sphere, walls included;
-    touching fraction = touching / (pairs with h < h_max a_m, a_m = (a_i + a_j)/2, the
-    lubrication range of pair lubricate/stf); max overlap = max(-h, 0).
-    """
-    if rows.size == 0:
-        return {
-            "contact_number": 0.0,
-            "touching_fraction": 0.0,
-            "max_overlap": 0.0,
-            "frictional_fraction": 0.0,
-        }
-    ti, tj = rows[:, 1].astype(int), rows[:, 2].astype(int)
-    lookup = np.zeros(5)
-    for t, r in radii_by_type.items():
-        lookup[t] = r
-    h = rows[:, 0] - lookup[ti] - lookup[tj]
-    touch = h < 0.0
-    wall = (ti > cp.TYPE_LARGE) | (tj > cp.TYPE_LARGE)
-    n_touch = int(touch.sum())
-    n_near = int(np.count_nonzero(h < h_max * 0.5 * (lookup[ti] + lookup[tj])))
-    frac = n_touch / n_near if n_near else 0.0
-    return {
-        "contact_number": float(2 * np.sum(touch & ~wall) + np.sum(touch & wall)) / n_susp,
-        "touching_fraction": frac,
-        "frictional_fraction": frac if mu > 0 else 0.0,
-        "max_overlap": float(max(-h.min(), 0.0)),
-    }
-
-
-def read_dump_atoms(path: str | os.PathLike[str]) -> list[tuple[int, pd.DataFrame]]:
-    """(step, atoms) frames of a ``dump custom`` file."""
-    frames = []
-    lines = Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            cols = lines[i + 8].split()[2:]
-            block = lines[i + 9 : i + 9 + n]
-            data = np.array([ln.split() for ln in block], dtype=float).reshape(n, len(cols))
-            frames.append((step, pd.DataFrame(data, columns=cols)))
-            i += 9 + n
-        else:
-            i += 1
-    return frames
-
-
 def solvent_torque_coefficient(cell: cp.ConePlateCell, solid_fraction: float) -> float:
     """c with T_solvent = c Omega: the torque of the solvent and one-body stress
     eta_f (1 + 5 phi / 2) gd (:func:`stf.units.suspension_reduced_stress`) at gd = Omega / I."""
@@ -465,17 +412,7 @@ def template_variables(
     nm = periodic.numerics_for(spec)
     gd = nm.reduced_rate
     n_steps = nm.steps(run["strain"])
-    samples = max(1, int(round(run["samples_per_strain"] * run["strain"])))
-    nfreq = max(1, n_steps // samples)
-    nrepeat = min(10, nfreq)
-    nevery = max(1, nfreq // nrepeat)
-    nrepeat = nfreq // nevery
-    nfreq = nevery * nrepeat  # fix ave/time needs nfreq a multiple of nevery
-    dump_every = (
-        max(1, int(round(run["dump_interval_strain"] * nm.steps_per_strain)))
-        if run["dump_interval_strain"] > 0
-        else 0
-    )
+    every = runs.sampling(n_steps, run["strain"], run["samples_per_strain"])
     stress = spec.get("control", "rate") == "stress"
     variables: dict[str, object] = {
         "data_file": str(Path(cell_data).resolve()),
@@ -494,12 +431,12 @@ def template_variables(
         "backstop_k": nm.contact_stiffness,
         "dt": nm.timestep,
         "nsteps": n_steps,
-        "nevery": nevery,
-        "nrepeat": nrepeat,
-        "nfreq": nfreq,
+        "nevery": every.nevery,
+        "nrepeat": every.nrepeat,
+        "nfreq": every.nfreq,
         "series_file": str(folder / "series.txt"),
         "local_file": str(folder / "pairs.txt"),
-        "dump_every": dump_every,
+        "dump_every": runs.dump_interval(run["dump_interval_strain"], nm.steps_per_strain),
         "dump_file": str(folder / "particles.dump"),
         "final_particles": str(folder / "final_particles.dump"),
         "profile_every": max(1, int(round(run["profile_interval_strain"] * nm.steps_per_strain))),
@@ -545,10 +482,13 @@ def run_cone_plate(
         cell_info = json.load(fh)
     cell = cell_from_config(spec["cell"])
     out_dir = Path(out_dir)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    scratch = Path(tempfile.mkdtemp(prefix=".tmp_", dir=out_dir.parent))
-    log_path = Path(log_file) if log_file is not None else scratch / "lammps.log"
-    try:
+    failed_log = (
+        {}
+        if log_file is not None
+        else {"lammps.log": out_dir.with_name(out_dir.name + ".failed.log")}
+    )
+    with runs.scratch_output(out_dir, keep_on_failure=failed_log) as scratch:
+        log_path = Path(log_file) if log_file is not None else scratch / "lammps.log"
         phi = reference_solid_fraction(cell_info)
         variables, nm, n_steps = template_variables(spec, cell_data, scratch, forcefield, phi)
         if extra_include is not None:
@@ -575,15 +515,7 @@ def run_cone_plate(
             fh.write("\n")
         for tmp in ("series.txt", "pairs.txt", "profile.dump"):
             (scratch / tmp).unlink(missing_ok=True)
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        scratch.rename(out_dir)
-        return row
-    except BaseException:
-        if log_file is None and log_path.exists():
-            shutil.copy(log_path, out_dir.parent / f"{out_dir.name}.failed.log")
-        shutil.rmtree(scratch, ignore_errors=True)
-        raise
+    return row
 
 
 def reference_solid_fraction(cell_info: Mapping[str, Any]) -> float:
@@ -606,7 +538,7 @@ def profile_frames(
     """Per-frame (xi, w / Omega) of the suspension from the profile dump, frames at or after
     ``first_step``; Omega of each frame from its cone spheres."""
     out = []
-    for step, atoms in read_dump_atoms(path):
+    for step, atoms in read_dump(path):
         if step < first_step:
             continue
         cone = atoms[atoms["type"] == cp.TYPE_CONE]
@@ -641,20 +573,22 @@ def profile_table(profile: cp.SlipProfile) -> pd.DataFrame:
 def _series_frame(spec, folder, cell, cell_info, nm, u):
     """The run's time series (SERIES_COLUMNS) from series.txt and the pair dumps."""
     inter = spec["interactions"]
-    raw = periodic.read_ave_time(
-        folder / "series.txt",
-        ["step", "omega", "tcone", "tplate", "tdrag", "tdragw", "ketot", "rmax"],
-    )
+    raw = read_ave_time(folder / "series.txt", AVE_TIME_COLUMNS)
     if not np.all(np.isfinite(raw.to_numpy())):
         raise ValueError("time series contains NaN or inf")
     phi = reference_solid_fraction(cell_info)
     n_susp = int(cell_info["n_suspension"])
     radii = {1: 1.0, 2: float(cell_info["radius_large"]), 3: cell.wall_radius, 4: cell.wall_radius}
     frames = {
-        step: contact_statistics(
-            rows, radii, inter["lubrication_max_gap_a"], n_susp, inter["friction_coefficient"]
+        step: runs.contact_statistics(
+            rows,
+            radii,
+            inter["lubrication_max_gap_a"],
+            n_susp,
+            inter["friction_coefficient"],
+            wall_types=frozenset({cp.TYPE_PLATE, cp.TYPE_CONE}),
         )
-        for step, rows in periodic.read_dump_local_frames(folder / "pairs.txt")
+        for step, rows in read_dump_local_frames(folder / "pairs.txt")
     }
     contacts = pd.DataFrame([frames.get(int(s), {}) for s in raw["step"]])
     n_index = spec["run"]["truncation_flow_index"]
@@ -694,7 +628,7 @@ def _check_run(spec, folder, cell, max_overlap):
     bound = spec["numerics"]["max_overlap_bound"]
     if max_overlap > bound:
         raise ValueError(f"max overlap {max_overlap:.4g} a exceeds the bound {bound:.4g} a")
-    final = read_dump_atoms(folder / "final_particles.dump")[-1][1]
+    final = read_dump(folder / "final_particles.dump")[-1][1]
     where = containment(
         final[["x", "y", "z"]].to_numpy(),
         final["radius"].to_numpy(),

@@ -16,6 +16,8 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
+from stf.lammps_io import SphereData, read_sphere_data
+
 
 @dataclass(frozen=True)
 class PackingPlan:
@@ -65,53 +67,6 @@ def plan_packing(
         solid_fraction=solid_fraction,
         box_end=(volume / solid_fraction) ** (1.0 / 3.0),
         box_start=(volume / start) ** (1.0 / 3.0),
-    )
-
-
-@dataclass(frozen=True)
-class SphereData:
-    """Atoms of a LAMMPS ``atom_style sphere`` data file in an orthogonal periodic box."""
-
-    ids: np.ndarray
-    types: np.ndarray
-    radii: np.ndarray
-    positions: np.ndarray
-    box_lo: np.ndarray
-    box_hi: np.ndarray
-
-    @property
-    def box_lengths(self) -> np.ndarray:
-        return self.box_hi - self.box_lo
-
-
-def read_sphere_data(path: str | Path) -> SphereData:
-    """Read the Atoms section (``id type diameter density x y z ...``) of a data file."""
-    lines = Path(path).read_text().splitlines()
-    lo = np.zeros(3)
-    hi = np.zeros(3)
-    for line in lines[:40]:
-        for axis, tag in enumerate(("xlo xhi", "ylo yhi", "zlo zhi")):
-            if line.strip().endswith(tag):
-                lo[axis], hi[axis] = (float(v) for v in line.split()[:2])
-    try:
-        start = next(i for i, line in enumerate(lines) if line.startswith("Atoms"))
-    except StopIteration as exc:
-        raise ValueError(f"{path}: no Atoms section") from exc
-    rows = []
-    for line in lines[start + 2 :]:
-        if not line.strip():
-            break
-        rows.append([float(v) for v in line.split()[:7]])
-    table = np.asarray(rows)
-    order = np.argsort(table[:, 0])
-    table = table[order]
-    return SphereData(
-        ids=table[:, 0].astype(int),
-        types=table[:, 1].astype(int),
-        radii=0.5 * table[:, 2],
-        positions=table[:, 4:7],
-        box_lo=lo,
-        box_hi=hi,
     )
 
 

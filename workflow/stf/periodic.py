@@ -20,7 +20,6 @@ import math
 import os
 import re
 import shutil
-import tempfile
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -29,7 +28,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from stf import analysis, units
+from stf import analysis, runs, units
+from stf.lammps_io import read_ave_time, read_dump_local_frames, read_sphere_data
 from stf.lammps_run import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -275,76 +275,9 @@ def forcefield_variables(
     }
 
 
-# ---- LAMMPS output readers -------------------------------------------------------------
-def read_ave_time(path: str | os.PathLike[str], names: list[str]) -> pd.DataFrame:
-    """Rows of a ``fix ave/time`` file (comment lines skipped)."""
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    if data.size == 0:
-        raise ValueError(f"no samples in {path}")
-    if data.shape[1] != len(names):
-        raise ValueError(f"{path}: {data.shape[1]} columns, expected {len(names)}")
-    return pd.DataFrame(data, columns=names)
-
-
-def read_dump_local_frames(path: str | os.PathLike[str]) -> list[tuple[int, np.ndarray]]:
-    """(step, rows) of every frame of a ``dump local`` file."""
-    frames: list[tuple[int, np.ndarray]] = []
-    with open(path) as fh:
-        lines = fh.read().splitlines()
-    i = 0
-    while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            step = int(lines[i + 1])
-            n = int(lines[i + 3])
-            # ITEM: BOX BOUNDS + 3 lines, ITEM: ENTRIES
-            start = i + 9
-            block = lines[start : start + n]
-            rows = (
-                np.array([ln.split() for ln in block], dtype=float)
-                if n
-                else np.zeros((0, 0), dtype=float)
-            )
-            frames.append((step, rows))
-            i = start + n
-        else:
-            i += 1
-    return frames
-
-
-def contact_statistics(
-    rows: np.ndarray, radius_large: float, h_max: float, n_particles: int, mu: float
-) -> dict[str, float]:
-    """Contacts of one frame from (dist, type_i, type_j) rows of the neighbour pairs.
-
-    contact_number Z = 2 N_touch / N; touching_fraction = N_touch / N_near with N_near the
-    pairs in lubrication range (h < h_max a_m, h_max a fraction of the pair mean radius
-    a_m = (a_i + a_j)/2 as in lubricate/stf), i.e. the fraction of frictional contacts f of
-    Mari et al. (2014) when mu > 0 (frictional_fraction = 0 when mu = 0); max_overlap =
-    max(-h, 0) in units of a.
-    """
-    if rows.size == 0:
-        return {
-            "contact_number": 0.0,
-            "touching_fraction": 0.0,
-            "frictional_fraction": 0.0,
-            "max_overlap": 0.0,
-        }
-    rad = np.where(rows[:, 1:3] > 1.5, radius_large, 1.0)
-    h = rows[:, 0] - rad.sum(axis=1)
-    n_touch = int(np.count_nonzero(h < 0.0))
-    n_near = int(np.count_nonzero(h < h_max * 0.5 * rad.sum(axis=1)))
-    touching = n_touch / n_near if n_near else 0.0
-    return {
-        "contact_number": 2.0 * n_touch / n_particles,
-        "touching_fraction": touching,
-        "frictional_fraction": touching if mu > 0 else 0.0,
-        "max_overlap": max(float(-h.min()), 0.0) + 0.0,
-    }
-
-
 def packing_info(path: str | os.PathLike[str]) -> dict[str, float]:
     """Particle count, solid fraction and box of a packing data file."""
-    from stf.packing import read_sphere_data, solid_fraction
+    from stf.packing import solid_fraction
 
     data = read_sphere_data(path)
     return {
@@ -462,25 +395,14 @@ def run_periodic_shear(
             f"{run['transient_strain']:g} + minimum steady window {run['min_steady_strain']:g}"
         )
     out_dir = Path(out_dir)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
     pack = packing_info(packing_data)
     u = reduced_units(spec)
     nm = numerics_for(spec)
     gd = nm.reduced_rate
     n_steps = nm.steps(run["strain"])
-    samples = max(1, int(round(run["samples_per_strain"] * run["strain"])))
-    target = max(1, n_steps // samples)
-    nrepeat = min(10, target)
-    nevery = max(1, target // nrepeat)
-    nfreq = nevery * nrepeat
-    dump_every = (
-        max(1, int(round(run["dump_interval_strain"] * nm.steps_per_strain)))
-        if run["dump_interval_strain"] > 0
-        else 0
-    )
-    scratch = Path(tempfile.mkdtemp(prefix=".tmp_", dir=out_dir.parent))
+    every = runs.sampling(n_steps, run["strain"], run["samples_per_strain"])
     log_path = Path(log_file) if log_file is not None else out_dir.with_name(out_dir.name + ".log")
-    try:
+    with runs.scratch_output(out_dir) as scratch:
         # private copies: LAMMPS reads its input lazily, so edits during a run cannot leak in
         shutil.copy(template, scratch / "periodic_shear.in")
         shutil.copy(forcefield, scratch / "forcefield.in")
@@ -491,12 +413,12 @@ def run_periodic_shear(
             "gd": gd,
             "dt": nm.timestep,
             "nsteps": n_steps,
-            "nevery": nevery,
-            "nrepeat": nrepeat,
-            "nfreq": nfreq,
+            "nevery": every.nevery,
+            "nrepeat": every.nrepeat,
+            "nfreq": every.nfreq,
             "series_file": str(scratch / "series.txt"),
             "local_file": str(scratch / "pairs.txt"),
-            "dump_every": dump_every,
+            "dump_every": runs.dump_interval(run["dump_interval_strain"], nm.steps_per_strain),
             "dump_file": str(scratch / "particles.dump"),
             "final_particles": str(scratch / "final_particles.dump"),
             "final_local": str(scratch / "final_pairs.dump"),
@@ -529,13 +451,7 @@ def run_periodic_shear(
             fh.write("\n")
         for tmp in ("series.txt", "pairs.txt", "periodic_shear.in", "forcefield.in"):
             (scratch / tmp).unlink(missing_ok=True)
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        scratch.rename(out_dir)
-        return row
-    except BaseException:
-        shutil.rmtree(scratch, ignore_errors=True)
-        raise
+    return row
 
 
 def component_stress_pa(
@@ -588,13 +504,10 @@ def analyse_run(
     phi = float(pack["phi"])
     gd = nm.reduced_rate
     n = int(pack["n_particles"])
+    radii = {1: 1.0, 2: float(pack["radius_large"])}
     frames = {
-        step: contact_statistics(
-            rows,
-            pack["radius_large"],
-            inter["lubrication_max_gap_a"],
-            n,
-            inter["friction_coefficient"],
+        step: runs.contact_statistics(
+            rows, radii, inter["lubrication_max_gap_a"], n, inter["friction_coefficient"]
         )
         for step, rows in read_dump_local_frames(folder / "pairs.txt")
     }

@@ -263,41 +263,6 @@ def viscosity_figure(
 PARTICLE_COLUMNS = ("id", "type", "radius", "x", "y", "z")
 
 
-def read_lammps_dump(path: str | os.PathLike[str]) -> list[tuple[int, pd.DataFrame]]:
-    """Every frame of a LAMMPS text dump (``dump custom`` or ``dump local``): (step, table).
-
-    The box bounds of each frame are stored in ``table.attrs["box"]`` (the raw lines).
-    """
-    frames: list[tuple[int, pd.DataFrame]] = []
-    lines = Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        if not lines[i].startswith("ITEM: TIMESTEP"):
-            i += 1
-            continue
-        step = int(lines[i + 1].split()[0])
-        i += 2
-        box: list[str] = []
-        count = 0
-        while i < len(lines) and not lines[i].startswith(("ITEM: ATOMS", "ITEM: ENTRIES")):
-            if lines[i].startswith("ITEM: NUMBER OF"):
-                count = int(lines[i + 1])
-                i += 2
-                continue
-            if lines[i].startswith("ITEM: BOX BOUNDS"):
-                box = lines[i : i + 4]
-                i += 4
-                continue
-            i += 1
-        header = lines[i].split()[2:]
-        rows = [ln.split() for ln in lines[i + 1 : i + 1 + count]]
-        table = pd.DataFrame(rows, columns=header).apply(pd.to_numeric)
-        table.attrs["box"] = box
-        frames.append((step, table))
-        i += 1 + count
-    return frames
-
-
 def contact_force_per_particle(
     particles: pd.DataFrame, pairs: pd.DataFrame, *, contact_tolerance: float = 0.0
 ) -> np.ndarray:

@@ -1,0 +1,135 @@
+"""Run logic shared by the periodic (stf.periodic) and cone-plate (stf.cone_plate_run) shear runs.
+
+Contact statistics of a frame of neighbour pairs, the ``fix ave/time`` sampling intervals,
+and the scratch folder that becomes a run's output folder only when the run succeeds.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+#: samples averaged into each output of ``fix ave/time`` (at most)
+MAX_REPEAT = 10
+
+
+# ---- contacts -------------------------------------------------------------------------------
+def contact_statistics(
+    rows: np.ndarray,
+    radii_by_type: Mapping[int, float],
+    h_max: float,
+    n_particles: int,
+    mu: float,
+    wall_types: frozenset[int] = frozenset(),
+) -> dict[str, float]:
+    """Contacts of one frame from (dist, type_i, type_j) rows of the neighbour pairs.
+
+    Gap h = dist - a_i - a_j (units of a). contact_number Z = (2 N_touch + N_wall) /
+    ``n_particles``: N_touch touching pairs of two particles, N_wall touching particle-wall
+    pairs (a wall sphere has a type in ``wall_types``). touching_fraction = touching / near
+    pairs, near meaning h < h_max a_m with a_m = (a_i + a_j)/2 (the range of pair
+    lubricate/stf), i.e. the fraction of frictional contacts f of Mari et al. (2014) when
+    mu > 0 (frictional_fraction = 0 when mu = 0); max_overlap = max(-h, 0).
+    """
+    if rows.size == 0:
+        return {
+            "contact_number": 0.0,
+            "touching_fraction": 0.0,
+            "frictional_fraction": 0.0,
+            "max_overlap": 0.0,
+        }
+    ti, tj = rows[:, 1].astype(int), rows[:, 2].astype(int)
+    lookup = np.zeros(max(radii_by_type) + 1)
+    for t, r in radii_by_type.items():
+        lookup[t] = r
+    contact = lookup[ti] + lookup[tj]
+    h = rows[:, 0] - contact
+    touch = h < 0.0
+    wall = np.isin(ti, list(wall_types)) | np.isin(tj, list(wall_types))
+    n_touch = int(np.count_nonzero(touch))
+    n_near = int(np.count_nonzero(h < h_max * 0.5 * contact))
+    touching = n_touch / n_near if n_near else 0.0
+    n_ends = 2 * int(np.count_nonzero(touch & ~wall)) + int(np.count_nonzero(touch & wall))
+    return {
+        "contact_number": n_ends / n_particles,
+        "touching_fraction": touching,
+        "frictional_fraction": touching if mu > 0 else 0.0,
+        "max_overlap": max(float(-h.min()), 0.0) + 0.0,
+    }
+
+
+# ---- sampling -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Sampling:
+    """``fix ave/time`` intervals: average ``nrepeat`` values ``nevery`` steps apart, output
+    every ``nfreq`` = nevery nrepeat steps (LAMMPS requires nfreq a multiple of nevery)."""
+
+    nevery: int
+    nrepeat: int
+    nfreq: int
+
+
+def sampling(n_steps: int, strain: float, samples_per_strain: float) -> Sampling:
+    """Intervals for about ``samples_per_strain`` outputs per unit strain over ``n_steps``.
+
+    The output interval is the largest multiple of nevery = target // MAX_REPEAT that does
+    not exceed the target interval n_steps / samples (at least one step).
+    """
+    samples = max(1, int(round(samples_per_strain * strain)))
+    target = max(1, n_steps // samples)
+    nevery = max(1, target // min(MAX_REPEAT, target))
+    nrepeat = target // nevery
+    return Sampling(nevery=nevery, nrepeat=nrepeat, nfreq=nevery * nrepeat)
+
+
+def dump_interval(interval_strain: float, steps_per_strain: float) -> int:
+    """Steps between particle dumps for ``interval_strain`` (0 = first and last frame only)."""
+    if interval_strain <= 0:
+        return 0
+    return max(1, int(round(interval_strain * steps_per_strain)))
+
+
+# ---- output folders -------------------------------------------------------------------------
+@contextmanager
+def scratch_output(
+    out_dir: str | Path, keep_on_failure: Mapping[str, Path] | None = None
+) -> Iterator[Path]:
+    """A scratch folder beside ``out_dir`` that replaces ``out_dir`` when the block succeeds.
+
+    On any exception (including KeyboardInterrupt) the scratch folder is removed and
+    ``out_dir`` is left as it was, so a failed run leaves no output behind; only the scratch
+    files named in ``keep_on_failure`` (e.g. the log) are first copied to their paths there.
+    """
+    out_dir = Path(out_dir)
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=".tmp_", dir=out_dir.parent))
+    try:
+        yield scratch
+    except BaseException:
+        for name, dest in (keep_on_failure or {}).items():
+            if (scratch / name).exists():
+                shutil.copy(scratch / name, dest)
+        shutil.rmtree(scratch, ignore_errors=True)
+        raise
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    scratch.rename(out_dir)
+
+
+@contextmanager
+def scratch_folder(beside: str | Path, prefix: str = ".tmp_") -> Iterator[Path]:
+    """A scratch folder beside ``beside`` that is removed when the block ends (either way);
+    the block moves what it publishes out of it."""
+    beside = Path(beside)
+    beside.parent.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix=prefix, dir=beside.parent))
+    try:
+        yield scratch
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
