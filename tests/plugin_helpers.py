@@ -10,9 +10,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from stf import lammps_io
-from stf.lammps_run import run_lammps
+from stf.lammps_run import LammpsError, run_lammps
 
 DUMP_COLUMNS = ("id type radius x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz").split()
 
@@ -91,6 +92,15 @@ def run_plugin_input(
     )
     table = read_dump(dump_file) if dump else {}
     return AtomData(table, log)
+
+
+def input_error(commands: str, plugin_so: Path, workdir: Path) -> str:
+    """The one-line LammpsError of ``commands`` run in an empty box -5..5 (one atom type);
+    fails the test if the input runs."""
+    body = f"region box block -5 5 -5 5 -5 5\ncreate_box 1 box\n{commands}\nrun 0\n"
+    with pytest.raises(LammpsError, match="ERROR") as err:
+        run_plugin_input(body, plugin_so, workdir, dump=False)
+    return str(err.value)
 
 
 def squeeze_coefficient(

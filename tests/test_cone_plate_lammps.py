@@ -261,42 +261,47 @@ def test_tiny_stress_controlled_run(tiny_cell, tiny_config, plugin_so, tmp_path)
     assert row["shear_rate_1_per_s"] > 0
 
 
-def test_stress_run_off_its_stress_fails_with_one_line(tiny_cell, tiny_config, plugin_so, tmp_path):
-    folder, _ = tiny_cell
-    spec = cr.stress_run_spec(tiny_config, 30.0)
+def _stress_run_off_its_stress(config):
+    spec = cr.stress_run_spec(config, 30.0)
     spec["shear_rate_1_per_s"] = 100.0
     spec["run"]["stress_tolerance"] = 1e-6  # no run holds its stress that closely
-    out = tmp_path / "run"
-    with pytest.raises(
-        ValueError, match=r"stress control: measured .* off the imposed 30 Pa"
-    ) as err:
-        cr.run_cone_plate(
-            spec,
-            folder / "cell.data",
-            folder / "cell.json",
-            out,
-            plugin_so,
-            log_file=tmp_path / "log",
-        )
-    assert "\n" not in str(err.value) and "cone_plate.stress_tolerance" in str(err.value)
-    assert not out.exists() and (tmp_path / "log").exists()
+    return spec
 
 
-def test_failed_run_leaves_no_output(tiny_cell, tiny_config, plugin_so, tmp_path):
-    folder, _ = tiny_cell
-    spec = copy.deepcopy(cr.run_spec(tiny_config, 10.0))
+def _run_shorter_than_its_steady_window(config):
+    spec = copy.deepcopy(cr.run_spec(config, 10.0))
     spec["run"]["strain"] = 0.03
     spec["run"]["min_steady_strain"] = 10.0  # longer than the run: must fail
+    return spec
+
+
+@pytest.mark.parametrize(
+    ("make_spec", "match", "names"),
+    [
+        (
+            _stress_run_off_its_stress,
+            r"stress control: measured .* off the imposed 30 Pa",
+            "cone_plate.stress_tolerance",
+        ),
+        (_run_shorter_than_its_steady_window, "steady window too short", "+ 10 steady"),
+    ],
+    ids=["stress-off-target", "steady-window-too-short"],
+)
+def test_failed_run_fails_with_one_line_and_leaves_no_output(
+    make_spec, match, names, tiny_cell, tiny_config, plugin_so, tmp_path
+):
+    folder, _ = tiny_cell
     out = tmp_path / "run"
-    with pytest.raises(ValueError, match="steady window too short"):
+    with pytest.raises(ValueError, match=match) as err:
         cr.run_cone_plate(
-            spec,
+            make_spec(tiny_config),
             folder / "cell.data",
             folder / "cell.json",
             out,
             plugin_so,
             log_file=tmp_path / "log",
         )
+    assert "\n" not in str(err.value) and names in str(err.value)
     assert not out.exists()
     assert not any(p.name.startswith(".tmp_") for p in tmp_path.iterdir())
     assert (tmp_path / "log").exists()

@@ -18,6 +18,13 @@ from stf.law import load_law
 STF_FIT = Path(sys.executable).parent / "stf-fit"
 
 
+def stf_fit(*args: str) -> subprocess.CompletedProcess[str]:
+    """Run the ``stf-fit`` CLI with ``args`` and return the finished process."""
+    return subprocess.run(
+        [str(STF_FIT), *args], capture_output=True, text=True, check=False, timeout=120
+    )
+
+
 def _write(df: pd.DataFrame, tmp_path: Path, name: str = "viscosity.csv") -> Path:
     path = tmp_path / name
     df.to_csv(path, index=False)
@@ -70,23 +77,16 @@ def test_too_few_points_and_state_choice(tmp_path):
 def test_cli_end_to_end(tmp_path):
     table = _write(micro_table(), tmp_path)
     out, models = tmp_path / "law.json", tmp_path / "models.csv"
-    proc = subprocess.run(
-        [
-            str(STF_FIT),
-            str(table),
-            "--model",
-            "auto",
-            "--out",
-            str(out),
-            "--models-out",
-            str(models),
-            "--state",
-            "frictional",
-        ],
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=120,
+    proc = stf_fit(
+        str(table),
+        "--model",
+        "auto",
+        "--out",
+        str(out),
+        "--models-out",
+        str(models),
+        "--state",
+        "frictional",
     )
     assert proc.returncode == 0, proc.stderr
     law = json.loads(out.read_text())
@@ -105,35 +105,22 @@ def test_cli_end_to_end(tmp_path):
     assert set(laws) == set(tab.loc[tab["converged"], "model"])
     np.testing.assert_allclose(laws["wyart_cates"](gd), eta(gd), rtol=1e-9)
 
-    named = subprocess.run(
-        [
-            str(STF_FIT),
-            str(table),
-            "--model",
-            "quadratic",
-            "--out",
-            str(out),
-            "--state",
-            "frictional",
-            "--extrapolation",
-            "extrapolate",
-        ],
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=120,
+    named = stf_fit(
+        str(table),
+        "--model",
+        "quadratic",
+        "--out",
+        str(out),
+        "--state",
+        "frictional",
+        "--extrapolation",
+        "extrapolate",
     )
     assert named.returncode == 0, named.stderr
     law = json.loads(out.read_text())
     assert law["model"] == "quadratic" and law["extrapolation"] == "extrapolate"
 
-    bad = subprocess.run(
-        [str(STF_FIT), str(table), "--model", "auto", "--out", str(tmp_path / "x.json")],
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=120,
-    )
+    bad = stf_fit(str(table), "--model", "auto", "--out", str(tmp_path / "x.json"))
     assert bad.returncode == 1 and "several states" in bad.stderr
     assert not (tmp_path / "x.json").exists()
 

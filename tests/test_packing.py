@@ -7,17 +7,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from packing_helpers import small_packing
 
 from stf.packing import (
     SphereData,
-    make_packing,
     max_overlap,
     plan_packing,
     read_sphere_data,
     species_counts,
 )
-
-TEMPLATE = Path(__file__).resolve().parents[1] / "lammps_inputs" / "packing.in"
 
 
 def test_equal_volume_species_counts() -> None:
@@ -51,19 +49,7 @@ def packings(tmp_path_factory: pytest.TempPathFactory) -> list[tuple[Path, dict]
     out = []
     for run in range(2):
         folder = tmp_path_factory.mktemp(f"packing{run}")
-        data = folder / "packing.data"
-        summary = make_packing(
-            TEMPLATE,
-            data,
-            folder / "packing.log",
-            n_particles=200,
-            radius_ratio=1.4,
-            volume_ratio=1.0,
-            target_fraction=0.57,
-            seed=4242,
-            overlap_bound=0.01,
-            compress_steps=10000,
-        )
+        data, summary = small_packing(folder, 200, 4242, compress_steps=10000)
         out.append((data, summary))
     return out
 
@@ -86,17 +72,6 @@ def test_same_seed_gives_same_data_file(packings: list[tuple[Path, dict]]) -> No
 
 def test_jammed_target_is_refused(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="max overlap"):
-        make_packing(
-            TEMPLATE,
-            tmp_path / "jammed.data",
-            tmp_path / "jammed.log",
-            n_particles=100,
-            radius_ratio=1.4,
-            volume_ratio=1.0,
-            target_fraction=0.70,
-            seed=1,
-            overlap_bound=0.01,
-            compress_steps=2000,
-        )
+        small_packing(tmp_path, 100, 1, target_fraction=0.70, compress_steps=2000)
     assert not (tmp_path / "jammed.data").exists()
     assert not (tmp_path / "jammed.data.tmp").exists()

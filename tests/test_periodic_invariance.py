@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from packing_helpers import small_packing
 
 from stf import periodic
 from stf.config import check_config
@@ -23,23 +24,10 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def setup(tmp_path_factory, plugin_so):
-    from stf.packing import make_packing
-
     with open(ROOT / "tests" / "config" / "tiny.yaml") as fh:
         config = check_config(yaml.safe_load(fh), ROOT / "workflow/schemas/config.schema.yaml")
     folder = tmp_path_factory.mktemp("invariance")
-    data = folder / "packing.data"
-    make_packing(
-        ROOT / "lammps_inputs" / "packing.in",
-        data,
-        folder / "packing.log",
-        n_particles=100,
-        radius_ratio=1.4,
-        volume_ratio=1.0,
-        target_fraction=0.57,
-        seed=4711,
-        overlap_bound=0.01,
-    )
+    data, _ = small_packing(folder, 100, 4711)
     spec = periodic.run_spec(config, "frictional", 30.0)
     spec["numerics"]["stokes_number"] = 0.02  # the production value (tiny.yaml has 0.04)
     spec["run"].update(strain=1.5, transient_strain=0.5, min_steady_strain=0.8)

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from packing_helpers import small_packing
 
 from stf import periodic, plotting
 from stf.config import check_config
@@ -30,22 +31,16 @@ def tiny_config() -> dict:
 
 @pytest.fixture(scope="module")
 def tiny_packing(tmp_path_factory: pytest.TempPathFactory, tiny_config: dict) -> Path:
-    from stf.packing import make_packing
-
+    sus = tiny_config["suspension"]
     folder = tmp_path_factory.mktemp("periodic_packing")
-    data = folder / "packing.data"
-    make_packing(
-        ROOT / "lammps_inputs" / "packing.in",
-        data,
-        folder / "packing.log",
-        n_particles=N_TINY,
-        radius_ratio=tiny_config["suspension"]["radius_ratio"],
-        volume_ratio=tiny_config["suspension"]["volume_ratio"],
-        target_fraction=tiny_config["suspension"]["solid_fraction"],
-        seed=4711,
-        overlap_bound=0.01,
-    )
-    return data
+    return small_packing(
+        folder,
+        N_TINY,
+        4711,
+        target_fraction=sus["solid_fraction"],
+        radius_ratio=sus["radius_ratio"],
+        volume_ratio=sus["volume_ratio"],
+    )[0]
 
 
 @pytest.fixture(scope="module")

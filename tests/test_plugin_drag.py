@@ -13,7 +13,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from plugin_helpers import dump_command, read_dump, run_plugin_input, write_sphere_data
+from plugin_helpers import (
+    dump_command,
+    input_error,
+    read_dump,
+    run_plugin_input,
+    write_sphere_data,
+)
 
 from stf import periodic
 from stf.config import check_config
@@ -200,17 +206,8 @@ BAD_FIXES = [
 
 @pytest.mark.parametrize(("fix", "message"), BAD_FIXES)
 def test_bad_drag_input_gives_its_error(plugin_so, tmp_path, fix, message):
-    body = f"""
-region box block -5 5 -5 5 -5 5
-create_box 1 box
-create_atoms 1 single 0 0 0
-variable vec vector [1,2,3]
-{fix}
-run 0
-"""
-    with pytest.raises(LammpsError, match="ERROR") as err:
-        run_plugin_input(body, plugin_so, tmp_path, dump=False)
-    assert message in str(err.value)
+    commands = f"create_atoms 1 single 0 0 0\nvariable vec vector [1,2,3]\n{fix}"
+    assert message in input_error(commands, plugin_so, tmp_path)
 
 
 @pytest.mark.parametrize("fix", ["fix d all drag/stf 1.0 0 0 0 0 0 0", "compute c all overlap/stf"])

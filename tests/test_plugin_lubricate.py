@@ -12,6 +12,7 @@ import re
 import numpy as np
 import pytest
 from plugin_helpers import (
+    input_error,
     reference_pair,
     run_plugin_input,
     squeeze_coefficient,
@@ -463,17 +464,8 @@ BAD_INPUTS = [
 
 @pytest.mark.parametrize(("style", "message"), BAD_INPUTS)
 def test_bad_settings_give_errors(plugin_so, tmp_path, style, message):
-    body = f"""
-region box block -5 5 -5 5 -5 5
-create_box 1 box
-comm_modify vel yes
-{style}
-pair_coeff * *
-run 0
-"""
-    with pytest.raises(LammpsError, match="ERROR") as err:
-        run_plugin_input(body, plugin_so, tmp_path, dump=False)
-    assert message in str(err.value)
+    commands = f"comm_modify vel yes\n{style}\npair_coeff * *"
+    assert message in input_error(commands, plugin_so, tmp_path)
 
 
 @pytest.mark.parametrize(

@@ -87,15 +87,18 @@ def test_hertz_stiffness_gives_the_target_overlap() -> None:
     assert 4 / 3 * e_eff * math.sqrt(0.5) * 0.01**1.5 == pytest.approx(30.0, rel=1e-12)
 
 
+#: run_numerics settings of the time-step tests (St, overlap target, force floor and slope, h_min)
+NUMERICS = {
+    "stokes_number": 0.02,
+    "target_overlap": 0.01,
+    "force_floor": 10.0,
+    "force_per_rate": 50.0,
+    "h_min": 0.01,
+}
+
+
 def test_run_numerics_time_step_limits() -> None:
-    nm = units.run_numerics(
-        0.1,
-        stokes_number=0.02,
-        target_overlap=0.01,
-        force_floor=10.0,
-        force_per_rate=50.0,
-        h_min=0.01,
-    )
+    nm = units.run_numerics(0.1, **NUMERICS)
     m = 4 / 3 * math.pi * nm.density
     assert nm.reference_force == 10.0
     # h_min is a fraction of a_m: the small-large pair (a_m = 1.2, R* = 1.4/2.4, lighter mass
@@ -104,15 +107,7 @@ def test_run_numerics_time_step_limits() -> None:
     t_sl = m * 0.01 * 1.2 / (6 * math.pi * units.ETA_F_REDUCED * (1.4 / 2.4) ** 2)
     assert nm.lubrication_time == pytest.approx(t_sl, rel=1e-12)
     assert nm.lubrication_time / t_ss == pytest.approx(0.882, abs=1e-3)
-    same = units.run_numerics(
-        0.1,
-        stokes_number=0.02,
-        target_overlap=0.01,
-        force_floor=10.0,
-        force_per_rate=50.0,
-        h_min=0.01,
-        radius_ratio=1.0,
-    )
+    same = units.run_numerics(0.1, **NUMERICS, radius_ratio=1.0)
     assert same.lubrication_time == pytest.approx(t_ss, rel=1e-12)  # monodisperse: a_m = a
     assert nm.drag_time == pytest.approx(m / (6 * math.pi * units.ETA_F_REDUCED))
     assert nm.contact_time == pytest.approx(math.pi * math.sqrt(0.5 * m / nm.contact_stiffness))
@@ -121,15 +116,7 @@ def test_run_numerics_time_step_limits() -> None:
     )
     assert nm.steps_per_strain == math.ceil(1.0 / (0.1 * nm.timestep))
     # the reference force grows with the rate above the floor
-    fast = units.run_numerics(
-        2.0,
-        stokes_number=0.02,
-        target_overlap=0.01,
-        force_floor=10.0,
-        force_per_rate=50.0,
-        h_min=0.01,
-        contact_model="linear",
-    )
+    fast = units.run_numerics(2.0, **NUMERICS, contact_model="linear")
     assert fast.reference_force == pytest.approx(100.0)
     assert fast.contact_stiffness == pytest.approx(100.0 / 0.01)
     assert math.isnan(fast.youngs_modulus)

@@ -412,12 +412,10 @@ def template_variables(
     nm = periodic.numerics_for(spec)
     gd = nm.reduced_rate
     n_steps = nm.steps(run["strain"])
-    every = runs.sampling(n_steps, run["strain"], run["samples_per_strain"])
     stress = spec.get("control", "rate") == "stress"
     variables: dict[str, object] = {
         "data_file": str(Path(cell_data).resolve()),
         "forcefield": str(Path(forcefield).resolve()),
-        "density": nm.density,
         "control": "stress" if stress else "rate",
         "omega": cp.omega_from_shear_rate(gd, cell.cone_angle),
         "torque_imposed": imposed_torque(spec, cell) if stress else 0.0,
@@ -429,19 +427,9 @@ def template_variables(
         "wall_radius": cell.wall_radius,
         "rim_k": run["rim_stiffness_factor"] * nm.contact_stiffness,
         "backstop_k": nm.contact_stiffness,
-        "dt": nm.timestep,
-        "nsteps": n_steps,
-        "nevery": every.nevery,
-        "nrepeat": every.nrepeat,
-        "nfreq": every.nfreq,
-        "series_file": str(folder / "series.txt"),
-        "local_file": str(folder / "pairs.txt"),
-        "dump_every": runs.dump_interval(run["dump_interval_strain"], nm.steps_per_strain),
-        "dump_file": str(folder / "particles.dump"),
-        "final_particles": str(folder / "final_particles.dump"),
         "profile_every": max(1, int(round(run["profile_interval_strain"] * nm.steps_per_strain))),
         "profile_file": str(folder / "profile.dump"),
-        "skin": num["neighbor_skin_a"],
+        **runs.output_variables(nm, n_steps, run, folder, num["neighbor_skin_a"]),
     }
     variables.update(periodic.forcefield_variables(spec, nm))
     return variables, nm, n_steps

@@ -400,7 +400,6 @@ def run_periodic_shear(
     nm = numerics_for(spec)
     gd = nm.reduced_rate
     n_steps = nm.steps(run["strain"])
-    every = runs.sampling(n_steps, run["strain"], run["samples_per_strain"])
     log_path = Path(log_file) if log_file is not None else out_dir.with_name(out_dir.name + ".log")
     with runs.scratch_output(out_dir) as scratch:
         # private copies: LAMMPS reads its input lazily, so edits during a run cannot leak in
@@ -409,20 +408,9 @@ def run_periodic_shear(
         variables: dict[str, object] = {
             "data_file": str(Path(packing_data).resolve()),
             "forcefield": str(scratch / "forcefield.in"),
-            "density": nm.density,
             "gd": gd,
-            "dt": nm.timestep,
-            "nsteps": n_steps,
-            "nevery": every.nevery,
-            "nrepeat": every.nrepeat,
-            "nfreq": every.nfreq,
-            "series_file": str(scratch / "series.txt"),
-            "local_file": str(scratch / "pairs.txt"),
-            "dump_every": runs.dump_interval(run["dump_interval_strain"], nm.steps_per_strain),
-            "dump_file": str(scratch / "particles.dump"),
-            "final_particles": str(scratch / "final_particles.dump"),
             "final_local": str(scratch / "final_pairs.dump"),
-            "skin": num["neighbor_skin_a"],
+            **runs.output_variables(nm, n_steps, run, scratch, num["neighbor_skin_a"]),
             "ff_overlap_bound": float(num["max_overlap_bound"]),
         }
         variables.update(forcefield_variables(spec, nm))

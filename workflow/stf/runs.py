@@ -12,8 +12,11 @@ from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+
+from stf.units import RunNumerics
 
 #: samples averaged into each output of ``fix ave/time`` (at most)
 MAX_REPEAT = 10
@@ -93,6 +96,28 @@ def dump_interval(interval_strain: float, steps_per_strain: float) -> int:
     if interval_strain <= 0:
         return 0
     return max(1, int(round(interval_strain * steps_per_strain)))
+
+
+def output_variables(
+    nm: RunNumerics, n_steps: int, run: Mapping[str, Any], folder: Path, skin: float
+) -> dict[str, object]:
+    """Index variables both shear templates share: time step, run length, sampling, output
+    files in ``folder`` (series.txt, pairs.txt, particles.dump, final_particles.dump)."""
+    every = sampling(n_steps, run["strain"], run["samples_per_strain"])
+    return {
+        "density": nm.density,
+        "dt": nm.timestep,
+        "nsteps": n_steps,
+        "nevery": every.nevery,
+        "nrepeat": every.nrepeat,
+        "nfreq": every.nfreq,
+        "series_file": str(folder / "series.txt"),
+        "local_file": str(folder / "pairs.txt"),
+        "dump_every": dump_interval(run["dump_interval_strain"], nm.steps_per_strain),
+        "dump_file": str(folder / "particles.dump"),
+        "final_particles": str(folder / "final_particles.dump"),
+        "skin": skin,
+    }
 
 
 # ---- output folders -------------------------------------------------------------------------
