@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from fit_helpers import ETA_F, PHI, TRUTH, synthetic
 
-from stf.fit import FitData, choose, fit_all, fit_model, results_table
+from stf.fit import FitData, FitResult, choose, fit_all, fit_model, results_table
 from stf.viscosity_models import (
     SPECS,
     evaluate,
@@ -202,3 +202,9 @@ def test_auto_skips_an_implausible_law():
     loose = fit_all(data, ("quadratic",), plausibility_factor=None)
     assert loose[0].plausible
     assert choose(results, "quadratic") is quad
+
+
+def test_parameter_text_pairs_each_value_with_its_standard_error() -> None:
+    power = FitResult("power_law", {"K": 2.0, "n": 1.1}, np.diag([0.04, 0.0001]), 1.0, 5, True, "")
+    assert power.parameter_text() == "K=2±0.2, n=1.1±0.01"
+    assert power.parameter_text(".3f", "+-") == "K=2.000+-0.2, n=1.100+-0.01"

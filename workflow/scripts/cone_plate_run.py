@@ -3,10 +3,9 @@
 A stress-controlled run (rule cone_plate_stress) starts the cone at the rate the rate-controlled
 rows give for its imposed stress (``rate_runs`` input)."""
 
-from pathlib import Path
-
 from stf.cone_plate_run import combine_rows, run_cone_plate, with_estimated_rate
 from stf.lammps_run import fail_cleanly
+from stf.runs import rule_run_arguments
 
 snakemake = globals()["snakemake"]
 
@@ -15,12 +14,5 @@ with fail_cleanly(snakemake.log[0]):
     if hasattr(snakemake.input, "rate_runs"):
         spec = with_estimated_rate(spec, combine_rows(list(snakemake.input.rate_runs)))
     run_cone_plate(
-        spec,
-        snakemake.input.data,
-        snakemake.input.cell,
-        Path(snakemake.output.summary).parent,
-        snakemake.input.plugin,
-        nprocs=snakemake.resources.tasks,
-        launcher=snakemake.resources.mpi,
-        log_file=snakemake.log[0],
+        spec, snakemake.input.data, snakemake.input.cell, **rule_run_arguments(snakemake)
     )

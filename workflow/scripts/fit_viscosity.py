@@ -39,10 +39,7 @@ with fail_cleanly(snakemake.log[0]):
             extra={"geometry": p.geometry, "state": p.state},
         )
         for r in results:
-            params = ", ".join(
-                f"{k}={v:.6g}+-{e:.2g}"
-                for (k, v), e in zip(r.parameters.items(), r.errors.values(), strict=True)
-            )
+            params = r.parameter_text(".6g", "+-")
             status = "converged" if r.converged else "not converged"
             status += "" if r.plausible else ", implausible"
             status += f": {r.message}" if r.message else ""

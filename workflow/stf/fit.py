@@ -276,6 +276,13 @@ class FitResult:
     def chi2_reduced(self) -> float:
         return self.chi2 / self.dof if self.dof > 0 else float("nan")
 
+    def parameter_text(self, value_format: str = ".5g", plus_minus: str = "±") -> str:
+        """``name=value±error`` of every parameter, comma separated (for logs and the CLI)."""
+        return ", ".join(
+            f"{k}={v:{value_format}}{plus_minus}{e:.2g}"
+            for (k, v), e in zip(self.parameters.items(), self.errors.values(), strict=True)
+        )
+
     @property
     def errors(self) -> dict[str, float]:
         names = SPECS[self.model].parameter_names
@@ -991,10 +998,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     for r in results:
         flag = "*" if r is chosen else " "
-        p = ", ".join(
-            f"{k}={v:.5g}±{e:.2g}"
-            for (k, v), e in zip(r.parameters.items(), r.errors.values(), strict=True)
-        )
+        p = r.parameter_text()
         if r.converged:
             state = ("ok" if r.plausible else "IMPLAUSIBLE") + (
                 f" ({r.message})" if r.message else ""

@@ -120,6 +120,19 @@ def output_variables(
     }
 
 
+def rule_run_arguments(snakemake: Any) -> dict[str, Any]:
+    """Keyword arguments of a shear run from its Snakemake rule: the run folder (that of
+    ``output.summary``), ``input.plugin``, ranks and launcher (``resources.tasks``/``mpi``)
+    and the log (``log[0]``)."""
+    return {
+        "out_dir": Path(snakemake.output.summary).parent,
+        "plugin": snakemake.input.plugin,
+        "nprocs": snakemake.resources.tasks,
+        "launcher": snakemake.resources.mpi,
+        "log_file": snakemake.log[0],
+    }
+
+
 # ---- output folders -------------------------------------------------------------------------
 @contextmanager
 def scratch_output(
