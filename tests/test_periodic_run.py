@@ -148,12 +148,12 @@ def test_dumps_have_named_columns(tiny_runs: pd.DataFrame) -> None:
     per-atom stress, the contact count and the pair list are named, and the pair list gives
     a contact force to exactly the particles LAMMPS counts as touching."""
     run_dir = tiny_runs.attrs["folder"] / "frictional" / "gd1000"
-    atoms = plotting.read_lammps_dump(run_dir / "final_particles.dump")
+    atoms = read_dump(run_dir / "final_particles.dump")
     last = atoms[-1][1]
     for name in ("contacts", "stress_vol_xx", "stress_vol_xy", "stress_vol_yz"):
         assert name in last.columns, name
-    assert "contacts" in plotting.read_lammps_dump(run_dir / "particles.dump")[0][1].columns
-    pairs = dict(plotting.read_lammps_dump(run_dir / "final_pairs.dump"))
+    assert "contacts" in read_dump(run_dir / "particles.dump")[0][1].columns
+    pairs = dict(read_dump(run_dir / "final_pairs.dump"))
     assert list(pairs[atoms[-1][0]].columns) == ["id1", "id2", "dist", "force"]
     force = plotting.contact_force_per_particle(last, pairs[atoms[-1][0]])
     touching = last["contacts"].to_numpy() > 0
