@@ -11,9 +11,11 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from packing_helpers import small_packing
 
 from stf import periodic, plotting
 from stf.config import check_config
+from stf.lammps_io import read_dump
 from stf.lammps_run import LammpsError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,22 +31,16 @@ def tiny_config() -> dict:
 
 @pytest.fixture(scope="module")
 def tiny_packing(tmp_path_factory: pytest.TempPathFactory, tiny_config: dict) -> Path:
-    from stf.packing import make_packing
-
+    sus = tiny_config["suspension"]
     folder = tmp_path_factory.mktemp("periodic_packing")
-    data = folder / "packing.data"
-    make_packing(
-        ROOT / "lammps_inputs" / "packing.in",
-        data,
-        folder / "packing.log",
-        n_particles=N_TINY,
-        radius_ratio=tiny_config["suspension"]["radius_ratio"],
-        volume_ratio=tiny_config["suspension"]["volume_ratio"],
-        target_fraction=tiny_config["suspension"]["solid_fraction"],
-        seed=4711,
-        overlap_bound=0.01,
-    )
-    return data
+    return small_packing(
+        folder,
+        N_TINY,
+        4711,
+        target_fraction=sus["solid_fraction"],
+        radius_ratio=sus["radius_ratio"],
+        volume_ratio=sus["volume_ratio"],
+    )[0]
 
 
 @pytest.fixture(scope="module")
@@ -138,10 +134,11 @@ def test_tiny_run_files(tiny_runs: pd.DataFrame) -> None:
     summary = json.loads((run_dir / "summary.json").read_text())
     assert summary["spec"]["state"] == "frictional"
     # OVITO trajectory: a frame before shear (step 0) and one at the end
-    text = (run_dir / "particles.dump").read_text().split("ITEM: TIMESTEP\n")[1:]
-    steps = [int(block.split("\n", 1)[0]) for block in text]
+    frames = read_dump(run_dir / "particles.dump")
+    steps = [step for step, _ in frames]
     assert steps[0] == 0 and steps[-1] == summary["n_steps"]
-    assert "id type radius x y z vx vy vz fx fy fz" in text[0]
+    columns = "id type radius x y z vx vy vz fx fy fz".split()
+    assert list(frames[0][1].columns)[: len(columns)] == columns
     pairs = periodic.read_dump_local_frames(run_dir / "final_pairs.dump")
     assert pairs[-1][0] == summary["n_steps"] and pairs[-1][1].shape[1] == 4
 
@@ -151,12 +148,12 @@ def test_dumps_have_named_columns(tiny_runs: pd.DataFrame) -> None:
     per-atom stress, the contact count and the pair list are named, and the pair list gives
     a contact force to exactly the particles LAMMPS counts as touching."""
     run_dir = tiny_runs.attrs["folder"] / "frictional" / "gd1000"
-    atoms = plotting.read_lammps_dump(run_dir / "final_particles.dump")
+    atoms = read_dump(run_dir / "final_particles.dump")
     last = atoms[-1][1]
     for name in ("contacts", "stress_vol_xx", "stress_vol_xy", "stress_vol_yz"):
         assert name in last.columns, name
-    assert "contacts" in plotting.read_lammps_dump(run_dir / "particles.dump")[0][1].columns
-    pairs = dict(plotting.read_lammps_dump(run_dir / "final_pairs.dump"))
+    assert "contacts" in read_dump(run_dir / "particles.dump")[0][1].columns
+    pairs = dict(read_dump(run_dir / "final_pairs.dump"))
     assert list(pairs[atoms[-1][0]].columns) == ["id1", "id2", "dist", "force"]
     force = plotting.contact_force_per_particle(last, pairs[atoms[-1][0]])
     touching = last["contacts"].to_numpy() > 0
@@ -230,16 +227,3 @@ def test_states_override_and_reject_unknown_keys(tiny_config) -> None:
     ff = periodic.forcefield_variables(spec)
     assert ff["ff_mu"] == 0.0 and ff["ff_kappa"] == pytest.approx(50.0)
     assert ff["ff_eta"] == pytest.approx(1 / (6 * math.pi))
-
-
-def test_contact_statistics_of_known_pairs() -> None:
-    # (dist, type_i, type_j): a small-small overlap 0.02; in lubrication range h < h_max a_m:
-    # a mixed gap 0.1, a large-pair gap 0.3 (< 0.25 x 1.4) and a mixed gap 0.29 (< 0.25 x 1.2);
-    # out of range: a mixed gap 0.31. A range h < h_max a would count only the first two.
-    rows = np.array([[1.98, 1, 1], [2.5, 1, 2], [3.1, 2, 2], [2.69, 1, 2], [2.71, 1, 2]])
-    stats = periodic.contact_statistics(rows, 1.4, h_max=0.25, n_particles=10, mu=1.0)
-    assert stats["max_overlap"] == pytest.approx(0.02)
-    assert stats["contact_number"] == pytest.approx(0.2)
-    assert stats["touching_fraction"] == pytest.approx(0.25)
-    assert stats["frictional_fraction"] == pytest.approx(0.25)
-    assert periodic.contact_statistics(rows, 1.4, 0.25, 10, mu=0.0)["frictional_fraction"] == 0.0

@@ -12,12 +12,14 @@ import re
 import numpy as np
 import pytest
 from plugin_helpers import (
+    input_error,
     reference_pair,
     run_plugin_input,
     squeeze_coefficient,
     write_sphere_data,
 )
 
+from stf import lammps_io
 from stf.lammps_run import LammpsError
 
 ETA = 1.0 / (6.0 * np.pi)  # reduced-unit fluid viscosity of the project
@@ -462,17 +464,8 @@ BAD_INPUTS = [
 
 @pytest.mark.parametrize(("style", "message"), BAD_INPUTS)
 def test_bad_settings_give_errors(plugin_so, tmp_path, style, message):
-    body = f"""
-region box block -5 5 -5 5 -5 5
-create_box 1 box
-comm_modify vel yes
-{style}
-pair_coeff * *
-run 0
-"""
-    with pytest.raises(LammpsError, match="ERROR") as err:
-        run_plugin_input(body, plugin_so, tmp_path, dump=False)
-    assert message in str(err.value)
+    commands = f"comm_modify vel yes\n{style}\npair_coeff * *"
+    assert message in input_error(commands, plugin_so, tmp_path)
 
 
 @pytest.mark.parametrize(
@@ -530,9 +523,7 @@ undump d
 """
     out = run_plugin_input(body, plugin_so, tmp_path, name="override")
     f, pos = out.vec("f"), out.vec("pos")
-    lines = (tmp_path / "pairs.txt").read_text().splitlines()
-    start = next(k for k, ln in enumerate(lines) if ln.startswith("ITEM: ENTRIES"))
-    loc = np.loadtxt(lines[start + 1 :], ndmin=2)
+    loc = lammps_io.read_dump(tmp_path / "pairs.txt")[-1][1].to_numpy(dtype=float)
     loc = loc[loc[:, 0].argsort()]
     for k, (ai, aj, h, eta, hmin) in enumerate(
         [(1.0, 1.4, 0.05, 0.6, 0.1), (1, 1, 0.05, 0.2, 0.01)]
