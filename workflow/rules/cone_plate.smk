@@ -16,10 +16,6 @@ CONE_RATES = [cone_rate_label(r) for r in CONE["shear_rates_1_per_s"]]
 CONE_STRESSES = [cone_rate_label(s) for s in CONE["shear_stresses_pa"]]
 CONE_RUN = "results/micro/cone_plate/runs/{state}/gd{rate}"
 CONE_STRESS_RUN = "results/micro/cone_plate/runs/{state}/tau{stress}"
-CONE_CODE = [
-    str(ROOT / "workflow" / "stf" / f"{m}.py")
-    for m in ("cone_plate", "cone_plate_run", "periodic", "units", "analysis", "runs", "lammps_io")
-]
 
 
 rule cone_plate_build:
@@ -27,17 +23,17 @@ rule cone_plate_build:
     input:
         packing=rules.make_packing.output.summary,
         template=LMP_INPUTS / "cone_plate_fill.in",
-        code=CONE_CODE,
+        code=import_closure("workflow/scripts/cone_plate_build.py"),
     output:
         data="results/micro/cone_plate/cell.data",
         summary="results/micro/cone_plate/cell.json",
-    params:
-        spec=cone_cell_spec(config),
-    threads: 1
     log:
         "logs/cone_plate/build.log",
     benchmark:
         "benchmarks/cone_plate/build.tsv"
+    threads: 1
+    params:
+        spec=cone_cell_spec(config),
     script:
         "../scripts/cone_plate_build.py"
 
@@ -49,25 +45,25 @@ rule cone_plate_shear:
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "cone_plate.in",
         forcefield=LMP_INPUTS / "forcefield.in",
-        code=CONE_CODE,
+        code=import_closure("workflow/scripts/cone_plate_run.py"),
     output:
         summary=f"{CONE_RUN}/summary.json",
         series=f"{CONE_RUN}/series.csv",
         profile=f"{CONE_RUN}/profile.csv",
         particles=f"{CONE_RUN}/particles.dump",
         final_particles=f"{CONE_RUN}/final_particles.dump",
-    wildcard_constraints:
-        state=r"[A-Za-z][A-Za-z0-9_-]*",
-        rate=r"[0-9.e+-]+",
-    params:
-        spec=lambda w: cone_run_spec(config, float(w.rate)),
-    resources:
-        tasks=CONE["mpi_tasks"],
-    threads: CONE["mpi_tasks"]
     log:
         "logs/cone_plate/{state}_gd{rate}.log",
     benchmark:
         "benchmarks/cone_plate/{state}_gd{rate}.tsv"
+    wildcard_constraints:
+        state=r"[A-Za-z][A-Za-z0-9_-]*",
+        rate=r"[0-9.e+-]+",
+    threads: CONE["mpi_tasks"]
+    resources:
+        tasks=CONE["mpi_tasks"],
+    params:
+        spec=lambda w: cone_run_spec(config, float(w.rate)),
     script:
         "../scripts/cone_plate_run.py"
 
@@ -77,37 +73,46 @@ rule cone_plate_stress:
     input:
         data=rules.cone_plate_build.output.data,
         cell=rules.cone_plate_build.output.summary,
-        rate_runs=expand(f"{CONE_RUN}/summary.json", state=[CONE["state"]], rate=CONE_RATES),
+        rate_runs=expand(
+            f"{CONE_RUN}/summary.json", state=[CONE["state"]], rate=CONE_RATES
+        ),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "cone_plate.in",
         forcefield=LMP_INPUTS / "forcefield.in",
-        code=CONE_CODE,
+        code=import_closure("workflow/scripts/cone_plate_run.py"),
     output:
         summary=f"{CONE_STRESS_RUN}/summary.json",
         series=f"{CONE_STRESS_RUN}/series.csv",
         profile=f"{CONE_STRESS_RUN}/profile.csv",
         particles=f"{CONE_STRESS_RUN}/particles.dump",
         final_particles=f"{CONE_STRESS_RUN}/final_particles.dump",
-    wildcard_constraints:
-        state=r"[A-Za-z][A-Za-z0-9_-]*",
-        stress=r"[0-9.e+-]+",
-    params:
-        spec=lambda w: cone_stress_run_spec(config, float(w.stress)),
-    resources:
-        tasks=CONE["mpi_tasks"],
-    threads: CONE["mpi_tasks"]
     log:
         "logs/cone_plate/{state}_tau{stress}.log",
     benchmark:
         "benchmarks/cone_plate/{state}_tau{stress}.tsv"
+    wildcard_constraints:
+        state=r"[A-Za-z][A-Za-z0-9_-]*",
+        stress=r"[0-9.e+-]+",
+    threads: CONE["mpi_tasks"]
+    resources:
+        tasks=CONE["mpi_tasks"],
+    params:
+        spec=lambda w: cone_stress_run_spec(config, float(w.stress)),
     script:
         "../scripts/cone_plate_run.py"
 
 
 rule cone_plate_table:
     input:
-        summaries=expand(f"{CONE_RUN}/summary.json", state=[CONE["state"]], rate=CONE_RATES)
-        + expand(f"{CONE_STRESS_RUN}/summary.json", state=[CONE["state"]], stress=CONE_STRESSES),
+        code=import_closure("workflow/scripts/cone_plate_table.py"),
+        summaries=expand(
+            f"{CONE_RUN}/summary.json", state=[CONE["state"]], rate=CONE_RATES
+        )
+        + expand(
+            f"{CONE_STRESS_RUN}/summary.json",
+            state=[CONE["state"]],
+            stress=CONE_STRESSES,
+        ),
     output:
         table="results/micro/cone_plate/viscosity.csv",
     log:
@@ -118,6 +123,7 @@ rule cone_plate_table:
 
 rule cone_plate_consistency:
     input:
+        code=import_closure("workflow/scripts/cone_plate_consistency.py"),
         cone=rules.cone_plate_table.output.table,
         periodic="results/micro/periodic/viscosity.csv",
     output:

@@ -11,19 +11,26 @@ _XC_PACK_OF = {
     s: XC.packing_label(XC.state_solid_fraction(config, s)) for s in _XC_STATES
 }
 _XC_PACKINGS = {
-    XC.packing_label(XC.state_solid_fraction(config, s)): XC.state_solid_fraction(config, s)
+    XC.packing_label(XC.state_solid_fraction(config, s)): XC.state_solid_fraction(
+        config, s
+    )
     for s in _XC_STATES
 }
-_XC_RATES_OF = {s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES}
-_XC_PRODUCTION = {m: p for m, p in _XC["production_states"].items() if m in _XC["states"]}
+_XC_RATES_OF = {
+    s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES
+}
+_XC_PRODUCTION = {
+    m: p for m, p in _XC["production_states"].items() if m in _XC["states"]
+}
 _XC_DIR = "results/crosscheck"
-_XC_CODE = str(ROOT / "workflow" / "stf" / "crosscheck.py")
 
 
 def _xc_matched_runs(kind):
     """Summary files of every matched state and rate of one engine ('lammps_matched', 'yade')."""
     return [
-        f"{_XC_DIR}/{kind}/{s}/rate_{r}/summary.json" for s in _XC_STATES for r in _XC_RATES_OF[s]
+        f"{_XC_DIR}/{kind}/{s}/rate_{r}/summary.json"
+        for s in _XC_STATES
+        for r in _XC_RATES_OF[s]
     ]
 
 
@@ -50,11 +57,18 @@ wildcard_constraints:
 rule crosscheck_packing:
     input:
         template=LMP_INPUTS / "packing.in",
-        code=_XC_CODE,
+        code=import_closure("workflow/scripts/crosscheck_packing.py"),
     output:
         data=f"{_XC_DIR}/packing/{{xc_pack}}.data",
         csv=f"{_XC_DIR}/packing/{{xc_pack}}.csv",
         summary=f"{_XC_DIR}/packing/{{xc_pack}}.json",
+    log:
+        "logs/crosscheck/packing_{xc_pack}.log",
+    benchmark:
+        "benchmarks/crosscheck/packing_{xc_pack}.tsv"
+    threads: 1
+    resources:
+        tasks=1,
     params:
         n_particles=_XC["n_particles"],
         seed=_XC["seed"],
@@ -63,13 +77,6 @@ rule crosscheck_packing:
         radius_ratio=config["suspension"]["radius_ratio"],
         volume_ratio=config["suspension"]["volume_ratio"],
         solid_fraction=lambda w: _XC_PACKINGS[w.xc_pack],
-    threads: 1
-    resources:
-        tasks=1,
-    log:
-        "logs/crosscheck/packing_{xc_pack}.log",
-    benchmark:
-        "benchmarks/crosscheck/packing_{xc_pack}.tsv"
     script:
         "../scripts/crosscheck_packing.py"
 
@@ -81,20 +88,20 @@ rule crosscheck_lammps_matched:
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
         contacts=LMP_INPUTS / "crosscheck_contacts.in",
-        code=_XC_CODE,
+        code=import_closure("workflow/scripts/crosscheck_lammps.py"),
     output:
         summary=f"{_XC_DIR}/lammps_matched/{{xc_state}}/rate_{{xc_rate}}/summary.json",
         series=f"{_XC_DIR}/lammps_matched/{{xc_state}}/rate_{{xc_rate}}/series.csv",
-    params:
-        spec=lambda w: XC.matched_spec(config, w.xc_state, float(w.xc_rate)),
-        coulomb_tolerance=_XC["coulomb_tolerance"],
-    threads: _XC["mpi_tasks"]
-    resources:
-        tasks=_XC["mpi_tasks"],
     log:
         "logs/crosscheck/lammps_matched_{xc_state}_{xc_rate}.log",
     benchmark:
         "benchmarks/crosscheck/lammps_matched_{xc_state}_{xc_rate}.tsv"
+    threads: _XC["mpi_tasks"]
+    resources:
+        tasks=_XC["mpi_tasks"],
+    params:
+        spec=lambda w: XC.matched_spec(config, w.xc_state, float(w.xc_rate)),
+        coulomb_tolerance=_XC["coulomb_tolerance"],
     script:
         "../scripts/crosscheck_lammps.py"
 
@@ -105,20 +112,20 @@ rule crosscheck_lammps_production:
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
-        code=_XC_CODE,
+        code=import_closure("workflow/scripts/crosscheck_lammps.py"),
     output:
         summary=f"{_XC_DIR}/lammps_production/{{xc_pack}}/{{xc_state}}/rate_{{xc_rate}}/summary.json",
         series=f"{_XC_DIR}/lammps_production/{{xc_pack}}/{{xc_state}}/rate_{{xc_rate}}/series.csv",
-    params:
-        spec=lambda w: XC.production_spec(config, w.xc_state, float(w.xc_rate)),
-        coulomb_tolerance=None,
-    threads: _XC["mpi_tasks"]
-    resources:
-        tasks=_XC["mpi_tasks"],
     log:
         "logs/crosscheck/lammps_production_{xc_pack}_{xc_state}_{xc_rate}.log",
     benchmark:
         "benchmarks/crosscheck/lammps_production_{xc_pack}_{xc_state}_{xc_rate}.tsv"
+    threads: _XC["mpi_tasks"]
+    resources:
+        tasks=_XC["mpi_tasks"],
+    params:
+        spec=lambda w: XC.production_spec(config, w.xc_state, float(w.xc_rate)),
+        coulomb_tolerance=None,
     script:
         "../scripts/crosscheck_lammps.py"
 
@@ -129,24 +136,24 @@ rule crosscheck_yade:
         packing_summary=lambda w: _xc_packing(w, "json"),
         script=str(ROOT / "workflow" / "yade" / "shear_periodic.py"),
         stats=str(ROOT / "workflow" / "yade" / "contact_stats.py"),
-        code=_XC_CODE,
+        code=import_closure("workflow/scripts/crosscheck_yade.py"),
     output:
         params=f"{_XC_DIR}/yade/{{xc_state}}/rate_{{xc_rate}}/params.json",
         series=f"{_XC_DIR}/yade/{{xc_state}}/rate_{{xc_rate}}/series.csv",
         summary=f"{_XC_DIR}/yade/{{xc_state}}/rate_{{xc_rate}}/summary.json",
+    log:
+        "logs/crosscheck/yade_{xc_state}_{xc_rate}.log",
+    benchmark:
+        "benchmarks/crosscheck/yade_{xc_state}_{xc_rate}.tsv"
+    threads: _XC["yade_threads"]
+    resources:
+        tasks=1,
+        runtime=int(_XC["yade_timeout_s"] / 60) + 5,
     params:
         spec=lambda w: XC.matched_spec(config, w.xc_state, float(w.xc_rate)),
         yade=lambda w: XC.yade_parameters(
             XC.matched_spec(config, w.xc_state, float(w.xc_rate)), config["crosscheck"]
         ),
-    threads: _XC["yade_threads"]
-    resources:
-        tasks=1,
-        runtime=int(_XC["yade_timeout_s"] / 60) + 5,
-    log:
-        "logs/crosscheck/yade_{xc_state}_{xc_rate}.log",
-    benchmark:
-        "benchmarks/crosscheck/yade_{xc_state}_{xc_rate}.tsv"
     script:
         "../scripts/crosscheck_yade.py"
 
@@ -155,10 +162,15 @@ rule crosscheck_table:
     input:
         lammps=_xc_matched_runs("lammps_matched"),
         yade=_xc_matched_runs("yade"),
-        lammps_series=[f.replace("summary.json", "series.csv") for f in _xc_matched_runs("lammps_matched")],
-        yade_series=[f.replace("summary.json", "series.csv") for f in _xc_matched_runs("yade")],
+        lammps_series=[
+            f.replace("summary.json", "series.csv")
+            for f in _xc_matched_runs("lammps_matched")
+        ],
+        yade_series=[
+            f.replace("summary.json", "series.csv") for f in _xc_matched_runs("yade")
+        ],
         production=_xc_production_runs(),
-        code=_XC_CODE,
+        code=import_closure("workflow/scripts/crosscheck_table.py"),
     output:
         table=f"{_XC_DIR}/crosscheck.csv",
         png=report(
@@ -168,13 +180,13 @@ rule crosscheck_table:
         ),
         svg="results/figures/crosscheck_parity.svg",
         timings="benchmarks/crosscheck/timings.csv",
+    log:
+        "logs/crosscheck/table.log",
+    threads: 1
     params:
         production_states=_XC_PRODUCTION,
         tolerance=_XC["agreement_tolerance"],
         network=_XC["network"],
-    threads: 1
-    log:
-        "logs/crosscheck/table.log",
     script:
         "../scripts/crosscheck_table.py"
 

@@ -6,13 +6,13 @@ from stf.periodic import rate_label as _fig_rate_label
 
 _FIG = config["figures"]
 _FIG_DIR = "results/figures"
-_FIG_CODE = str(ROOT / "workflow" / "stf" / "plotting.py")
 _FIG_PHI = f"{(config['periodic']['solid_fractions'] or [config['suspension']['solid_fraction']])[0]:.4f}"
 _FIG_SEED = str((config["periodic"]["seeds"] or [config["packing"]["seed"]])[0])
 _FIG_STATE = _FIG["state"] or config["fit"]["state"]
 _FIG_RATES = [_fig_rate_label(r) for r in config["periodic"]["shear_rates_1_per_s"]]
 _FIG_PARTICLE_RATE = _fig_rate_label(
-    _FIG["particles_shear_rate_1_per_s"] or max(config["periodic"]["shear_rates_1_per_s"])
+    _FIG["particles_shear_rate_1_per_s"]
+    or max(config["periodic"]["shear_rates_1_per_s"])
 )
 
 
@@ -45,7 +45,7 @@ def _fig_outputs(name, category, subcategory=None):
 
 # ---- eta(gd): LAMMPS periodic + cone-plate, YADE, the fitted laws, the original quadratic -------
 def _fig_viscosity_inputs(wildcards):
-    inputs = {"code": _FIG_CODE}
+    inputs = {}
     if _fig_has("periodic_table"):
         inputs["periodic"] = rules.periodic_table.output.table
     if _fig_has("cone_plate_table"):
@@ -65,17 +65,18 @@ if _fig_has("periodic_table"):
     rule figure_viscosity:
         input:
             unpack(_fig_viscosity_inputs),
+            code=import_closure("workflow/scripts/figure_viscosity.py"),
         output:
             **_fig_outputs("viscosity", "Micro-rheology"),
-        params:
-            fluid_viscosity=config["suspension"]["fluid_viscosity_pa_s"],
-            fit=config["fit"],
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/viscosity.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            fluid_viscosity=config["suspension"]["fluid_viscosity_pa_s"],
+            fit=config["fit"],
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_viscosity.py"
 
@@ -87,21 +88,23 @@ if _fig_has("periodic_shear"):
 
     rule figure_particles:
         input:
-            particles=_fig_periodic("final_particles", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
+            particles=_fig_periodic("final_particles", _FIG_STATE, _FIG_PARTICLE_RATE)[
+                0
+            ],
             pairs=_fig_periodic("final_pairs", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
-            code=[_FIG_CODE, str(ROOT / "workflow" / "stf" / "lammps_io.py")],
+            code=import_closure("workflow/scripts/figure_particles.py"),
         output:
             **_fig_outputs("particles", "Micro-rheology"),
-        params:
-            state=_FIG_STATE,
-            shear_rate=float(_FIG_PARTICLE_RATE),
-            slab_half_width=_FIG["slab_half_width_a"],
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/particles.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            state=_FIG_STATE,
+            shear_rate=float(_FIG_PARTICLE_RATE),
+            slab_half_width=_FIG["slab_half_width_a"],
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_particles.py"
 
@@ -110,15 +113,19 @@ if _fig_has("periodic_shear"):
 
 # ---- stress (periodic) and torque (cone-plate) time series with the averaging window ------------
 def _fig_timeseries_inputs(wildcards):
-    inputs = {"code": _FIG_CODE}
+    inputs = {}
     inputs["periodic_series"] = _fig_periodic("series", _FIG_STATE, _FIG_RATES)
     inputs["periodic_summaries"] = _fig_periodic("summary", _FIG_STATE, _FIG_RATES)
     if _fig_has("cone_plate_shear", "cone_plate_table"):
         cone = config["cone_plate"]
         rates = [_fig_rate_label(r) for r in cone["shear_rates_1_per_s"]]
         out = rules.cone_plate_shear.output
-        inputs["cone_plate_series"] = expand(out.series, state=cone["state"], rate=rates)
-        inputs["cone_plate_summaries"] = expand(out.summary, state=cone["state"], rate=rates)
+        inputs["cone_plate_series"] = expand(
+            out.series, state=cone["state"], rate=rates
+        )
+        inputs["cone_plate_summaries"] = expand(
+            out.summary, state=cone["state"], rate=rates
+        )
     return inputs
 
 
@@ -127,16 +134,17 @@ if _fig_has("periodic_shear"):
     rule figure_timeseries:
         input:
             unpack(_fig_timeseries_inputs),
+            code=import_closure("workflow/scripts/figure_timeseries.py"),
         output:
             **_fig_outputs("timeseries", "Micro-rheology"),
-        params:
-            state=_FIG_STATE,
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/timeseries.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            state=_FIG_STATE,
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_timeseries.py"
 
@@ -145,7 +153,11 @@ if _fig_has("periodic_shear"):
 
 # ---- plate model: response per input power, blast, dispersion (rmm stage) ----------------------
 _FIG_RESPONSE = {  # panel -> case -> label (cases of rmm.workflow.RESPONSE_CASES)
-    "unit": {"bonded": "bonded", "stf_unit": "STF film", "newtonian_unit": "Newtonian film"},
+    "unit": {
+        "bonded": "bonded",
+        "stf_unit": "STF film",
+        "newtonian_unit": "Newtonian film",
+    },
     "thick": {
         "bonded": "bonded",
         "stf_thick": "STF film",
@@ -165,22 +177,25 @@ if _fig_has("rmm_response"):
                 rules.rmm_response.output.table,
                 case=sorted({c for cases in _FIG_RESPONSE.values() for c in cases}),
             ),
-            code=_FIG_CODE,
+            code=import_closure("workflow/scripts/figure_plate_response.py"),
         output:
             **_fig_outputs("plate_response", "Plate model"),
-        params:
-            panels=_FIG_RESPONSE,
-            rmm=_FIG_RMM,
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/plate_response.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            panels=_FIG_RESPONSE,
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_plate_response.py"
 
-    FINAL_TARGETS.extend([f"{_FIG_DIR}/plate_response.png", f"{_FIG_DIR}/plate_response.svg"])
+    FINAL_TARGETS.extend(
+        [f"{_FIG_DIR}/plate_response.png", f"{_FIG_DIR}/plate_response.svg"]
+    )
+
 
 if _fig_has("rmm_blast"):
 
@@ -188,22 +203,23 @@ if _fig_has("rmm_blast"):
         input:
             tables=expand(rules.rmm_blast.output.table, case=list(_FIG_BLAST)),
             summaries=expand(rules.rmm_blast.output.summary, case=list(_FIG_BLAST)),
-            code=_FIG_CODE,
+            code=import_closure("workflow/scripts/figure_blast.py"),
         output:
             **_fig_outputs("blast", "Plate model"),
-        params:
-            labels=list(_FIG_BLAST.values()),
-            rmm=_FIG_RMM,
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/blast.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            labels=list(_FIG_BLAST.values()),
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_blast.py"
 
     FINAL_TARGETS.extend([f"{_FIG_DIR}/blast.png", f"{_FIG_DIR}/blast.svg"])
+
 
 if _fig_has("rmm_design_map"):
 
@@ -211,38 +227,39 @@ if _fig_has("rmm_design_map"):
         input:
             table=rules.rmm_design_map.output.table,
             sweep=rules.rmm_design_map.output.sweep,
-            code=_FIG_CODE,
+            code=import_closure("workflow/scripts/figure_design_map.py"),
         output:
             **_fig_outputs("design_map", "Plate model"),
-        params:
-            rmm=_FIG_RMM,
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/design_map.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_design_map.py"
 
     FINAL_TARGETS.extend([f"{_FIG_DIR}/design_map.png", f"{_FIG_DIR}/design_map.svg"])
+
 
 if _fig_has("rmm_dispersion"):
 
     rule figure_dispersion:
         input:
             table=rules.rmm_dispersion.output.table,
-            code=_FIG_CODE,
+            code=import_closure("workflow/scripts/figure_dispersion.py"),
         output:
             **_fig_outputs("dispersion", "Plate model", "Validation"),
-        params:
-            rmm=_FIG_RMM,
-            dpi=_FIG["dpi"],
         log:
             "logs/figures/dispersion.log",
         threads: 1
         resources:
             tasks=1,
+        params:
+            rmm=_FIG_RMM,
+            dpi=_FIG["dpi"],
         script:
             "../scripts/figure_dispersion.py"
 

@@ -4,9 +4,6 @@
 #   fit_reference: the user's reference_data CSV (optional) -> reference_models.csv
 _FIT = config["fit"]
 _FIT_DIR = "results/fit"
-_FIT_CODE = [
-    str(ROOT / "workflow" / "stf" / name) for name in ("fit.py", "viscosity_models.py", "law.py")
-]
 _FIT_PHI = (
     _FIT["solid_fraction"]
     if _FIT["solid_fraction"] is not None
@@ -17,10 +14,15 @@ _FIT_PHI = (
 rule fit_viscosity:
     input:
         table=f"results/micro/{_FIT['geometry']}/viscosity.csv",
-        code=_FIT_CODE,
+        code=import_closure("workflow/scripts/fit_viscosity.py"),
     output:
         law=f"{_FIT_DIR}/law.json",
         models=f"{_FIT_DIR}/models.csv",
+    log:
+        "logs/fit/fit_viscosity.log",
+    threads: 1
+    resources:
+        tasks=1,
     params:
         geometry=_FIT["geometry"],
         state=_FIT["state"],
@@ -30,11 +32,6 @@ rule fit_viscosity:
         criterion=_FIT["criterion"],
         plausibility_factor=_FIT["plausibility_factor"],
         extrapolation=_FIT["extrapolation"],
-    threads: 1
-    resources:
-        tasks=1,
-    log:
-        "logs/fit/fit_viscosity.log",
     script:
         "../scripts/fit_viscosity.py"
 
@@ -47,20 +44,20 @@ if _FIT["reference_data"]:
     rule fit_reference:
         input:
             table=_FIT["reference_data"],
-            code=_FIT_CODE,
+            code=import_closure("workflow/scripts/fit_viscosity.py"),
         output:
             models=f"{_FIT_DIR}/reference_models.csv",
+        log:
+            "logs/fit/fit_reference.log",
+        threads: 1
+        resources:
+            tasks=1,
         params:
             phi=_FIT_PHI,
             fluid_viscosity=config["suspension"]["fluid_viscosity_pa_s"],
             criterion=_FIT["criterion"],
             plausibility_factor=_FIT["plausibility_factor"],
             relative_error=_FIT["reference_relative_error"],
-        threads: 1
-        resources:
-            tasks=1,
-        log:
-            "logs/fit/fit_reference.log",
         script:
             "../scripts/fit_viscosity.py"
 

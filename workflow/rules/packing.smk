@@ -3,10 +3,18 @@
 
 rule make_packing:
     input:
+        code=import_closure("workflow/scripts/packing_make.py"),
         template=LMP_INPUTS / "packing.in",
     output:
         data="results/packing/packing.data",
         summary="results/packing/packing.json",
+    log:
+        "logs/packing/make_packing.log",
+    benchmark:
+        "benchmarks/packing/make_packing.tsv"
+    threads: config["packing"]["mpi_tasks"]
+    resources:
+        tasks=config["packing"]["mpi_tasks"],
     params:
         n_particles=config["packing"]["n_particles"],
         seed=config["packing"]["seed"],
@@ -14,13 +22,6 @@ rule make_packing:
         radius_ratio=config["suspension"]["radius_ratio"],
         volume_ratio=config["suspension"]["volume_ratio"],
         solid_fraction=config["suspension"]["solid_fraction"],
-    resources:
-        tasks=config["packing"]["mpi_tasks"],
-    threads: config["packing"]["mpi_tasks"]
-    log:
-        "logs/packing/make_packing.log",
-    benchmark:
-        "benchmarks/packing/make_packing.tsv"
     script:
         "../scripts/packing_make.py"
 

@@ -6,10 +6,10 @@ import glob
 
 rule build_plugin:
     input:
+        code=import_closure("workflow/scripts/plugin_build.py"),
         sources=["plugins/lubricate_stf/CMakeLists.txt"]
         + sorted(glob.glob("plugins/lubricate_stf/*.cpp"))
         + sorted(glob.glob("plugins/lubricate_stf/*.h")),
-        helper="workflow/stf/plugin_build.py",
     output:
         so=PLUGIN_SO,
     log:

@@ -16,28 +16,27 @@ from rmm.workflow import RESPONSE_CASES as _RMM_RESPONSE_CASES
 
 _RMM = _rmm_validate(config["rmm"], suspension=config["suspension"])
 _RMM_LAWS = _rmm_law_files(_RMM)
-_RMM_CODE = sorted(str(p) for p in (ROOT / "rmm").glob("*.py"))
 _RMM_DIR = "results/rmm"
 
 
 rule rmm_response:
     input:
         laws=_RMM_LAWS,
-        code=_RMM_CODE,
+        code=import_closure("workflow/scripts/rmm_response.py"),
     output:
         table=f"{_RMM_DIR}/response_{{case}}.csv",
-    params:
-        cfg=_RMM,
-        case="{case}",
+    log:
+        "logs/rmm/response_{case}.log",
+    benchmark:
+        "benchmarks/rmm/response_{case}.tsv"
     wildcard_constraints:
         case="|".join(_RMM_RESPONSE_CASES),
     threads: 1
     resources:
         tasks=1,
-    log:
-        "logs/rmm/response_{case}.log",
-    benchmark:
-        "benchmarks/rmm/response_{case}.tsv"
+    params:
+        cfg=_RMM,
+        case="{case}",
     script:
         "../scripts/rmm_response.py"
 
@@ -45,38 +44,38 @@ rule rmm_response:
 rule rmm_blast:
     input:
         laws=_RMM_LAWS,
-        code=_RMM_CODE,
+        code=import_closure("workflow/scripts/rmm_blast.py"),
     output:
         table=f"{_RMM_DIR}/blast_{{case}}.csv",
         summary=f"{_RMM_DIR}/blast_{{case}}.json",
-    params:
-        cfg=_RMM,
-        case="{case}",
+    log:
+        "logs/rmm/blast_{case}.log",
+    benchmark:
+        "benchmarks/rmm/blast_{case}.tsv"
     wildcard_constraints:
         case="|".join(_RMM_BLAST_CASES),
     threads: 1
     resources:
         tasks=1,
-    log:
-        "logs/rmm/blast_{case}.log",
-    benchmark:
-        "benchmarks/rmm/blast_{case}.tsv"
+    params:
+        cfg=_RMM,
+        case="{case}",
     script:
         "../scripts/rmm_blast.py"
 
 
 rule rmm_dispersion:
     input:
-        code=_RMM_CODE,
+        code=import_closure("workflow/scripts/rmm_dispersion.py"),
     output:
         table=f"{_RMM_DIR}/dispersion.csv",
-    params:
-        cfg=_RMM,
+    log:
+        "logs/rmm/dispersion.log",
     threads: 1
     resources:
         tasks=1,
-    log:
-        "logs/rmm/dispersion.log",
+    params:
+        cfg=_RMM,
     script:
         "../scripts/rmm_dispersion.py"
 
@@ -84,19 +83,19 @@ rule rmm_dispersion:
 rule rmm_design_map:
     input:
         laws=_RMM_LAWS,
-        code=_RMM_CODE,
+        code=import_closure("workflow/scripts/rmm_design_map.py"),
     output:
         table=f"{_RMM_DIR}/design_map.csv",
         sweep=f"{_RMM_DIR}/design_map_c_sweep.csv",
-    params:
-        cfg=_RMM,
-    threads: 1
-    resources:
-        tasks=1,
     log:
         "logs/rmm/design_map.log",
     benchmark:
         "benchmarks/rmm/design_map.tsv"
+    threads: 1
+    resources:
+        tasks=1,
+    params:
+        cfg=_RMM,
     script:
         "../scripts/rmm_design_map.py"
 
@@ -106,25 +105,27 @@ rule rmm_summary:
         responses=expand(f"{_RMM_DIR}/response_{{case}}.csv", case=_RMM_RESPONSE_CASES),
         blasts=expand(f"{_RMM_DIR}/blast_{{case}}.json", case=_RMM_BLAST_CASES),
         laws=_RMM_LAWS,
-        code=_RMM_CODE,
+        code=import_closure("workflow/scripts/rmm_summary.py"),
     output:
         summary=f"{_RMM_DIR}/summary.json",
+    log:
+        "logs/rmm/summary.log",
+    threads: 1
+    resources:
+        tasks=1,
     params:
         cfg=_RMM,
         cases=list(_RMM_RESPONSE_CASES),
         blast_cases=list(_RMM_BLAST_CASES),
-    threads: 1
-    resources:
-        tasks=1,
-    log:
-        "logs/rmm/summary.log",
     script:
         "../scripts/rmm_summary.py"
 
 
 FINAL_TARGETS.extend(
     expand(f"{_RMM_DIR}/response_{{case}}.csv", case=_RMM_RESPONSE_CASES)
-    + expand(f"{_RMM_DIR}/blast_{{case}}.{{ext}}", case=_RMM_BLAST_CASES, ext=["csv", "json"])
+    + expand(
+        f"{_RMM_DIR}/blast_{{case}}.{{ext}}", case=_RMM_BLAST_CASES, ext=["csv", "json"]
+    )
     + [f"{_RMM_DIR}/dispersion.csv", f"{_RMM_DIR}/summary.json"]
     + [f"{_RMM_DIR}/design_map.csv", f"{_RMM_DIR}/design_map_c_sweep.csv"]
 )
