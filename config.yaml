@@ -211,7 +211,7 @@ rmm:
     chunk_systems: 4096           # (w, k) systems per batched solve (memory ~ 60 MB)
     dip_node_factor: 0.65         # dip nodes >= 0.65 (K1 H)(K1/delta): grow with frequency (320 up to ~20 kHz)
     max_dip_growth: 2.0           # delta * observation_half_width_m <= 2 (dip amplifies errors like e^(delta X))
-    solver: recursion             # recursion: O(N) layer recursion; dense: batched dense LU (reference)
+    solver: compiled              # compiled: O(N) layer recursion, numba kernel; recursion: the same in numpy; dense: batched dense LU (reference)
     memory_limit_bytes: 2.0e+9    # refuse a run estimated above 2 GB (bytes) before solving
   stf_iteration:                  # equivalent-linear iteration of the STF films
     # energy_equivalent: eta_eq = <eta(gd) gd^2> / <gd^2> over the cycle (gd_a |cos wt|) and |x| <= X,

@@ -18,7 +18,7 @@ Keys (SI units; defaults are the original study's plate):
 - ``frequencies_hz``: list, or {start, stop, count, spacing: log|linear}.
 - ``observation_half_width_m``: half-width X of the plate section over which dissipation
   and slip-rate statistics are taken.
-- ``numerics``: contour, batching, solver (``recursion`` O(N) or the ``dense`` reference)
+- ``numerics``: contour, batching, solver (``compiled`` or ``recursion`` O(N), ``dense`` reference)
   and the memory bound of a run (bytes); ``stf_iteration``: equivalent-linear iteration
   (film viscosity statistic, optional threshold strain); ``blast``: Friedlander pulse and
   synthesis window; ``workflow``: case parameters used only by the Snakemake rules (ignored
@@ -70,7 +70,7 @@ DEFAULTS: dict[str, Any] = {
         "chunk_systems": 4096,
         "dip_node_factor": 0.65,
         "max_dip_growth": 2.0,
-        "solver": "recursion",
+        "solver": "compiled",
         "memory_limit_bytes": 2.0e9,
     },
     "stf_iteration": {
@@ -129,7 +129,7 @@ _NUMERICS = {
     "chunk_systems": ("int", 1, 10000000),
     "dip_node_factor": ("half", 0.0, 100.0),
     "max_dip_growth": ("lclosed", 0.0, 20.0),
-    "solver": ("enum", "recursion", "dense"),
+    "solver": ("enum", "compiled", "recursion", "dense"),
     "memory_limit_bytes": ("lclosed", 0.0, 1.0e13),
 }
 _STF = {

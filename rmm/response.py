@@ -109,14 +109,14 @@ class StfOptions:
 
 @dataclass(frozen=True)
 class Numerics:
-    """Contour, synthesis grid, batching, solver (``recursion`` O(N), default, or the
-    ``dense`` reference) and the memory bound of a sweep (bytes)."""
+    """Contour, synthesis grid, batching, solver (O(N) ``compiled``, default, or
+    ``recursion``, or the ``dense`` reference) and the memory bound of a sweep (bytes)."""
 
     contour: ContourSpec = field(default_factory=ContourSpec)
     observation_half_width_m: float = 0.5
     x_points: int = 201
     chunk: int = DEFAULT_CHUNK
-    solver: str = "recursion"
+    solver: str = "compiled"
     memory_limit_bytes: float = 2.0e9
 
     def __post_init__(self) -> None:
@@ -146,7 +146,7 @@ class Numerics:
             self.chunk,
             self.memory_limit_bytes,
         )
-        cache = reuse and fits and self.solver == "recursion"
+        cache = reuse and fits and self.solver != "dense"
         return SweepPlan.build(plate, omega, self.contour, self.observation_half_width_m, cache)
 
 

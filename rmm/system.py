@@ -498,7 +498,47 @@ def recursion_fields(
     return out
 
 
-SOLVERS = ("recursion", "dense")
+SOLVERS = ("compiled", "recursion", "dense")
+
+
+def _stacked(mats: LayerMatrices) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(bot, top, lid): the distinct layer matrices stacked (U, 4, 4, S), C-contiguous, and
+    the distinct layer of every layer (N,), as the compiled kernels take them."""
+    ids: dict = {}
+    first: list[int] = []
+    lid = np.empty(len(mats.bot), dtype=np.int64)
+    for j, b in enumerate(mats.bot):  # identical layers share their arrays (bot and top)
+        if id(b) not in ids:
+            ids[id(b)] = len(first)
+            first.append(j)
+        lid[j] = ids[id(b)]
+    bot = np.stack([mats.bot[j] for j in first])
+    top = np.stack([mats.top[j] for j in first])
+    return bot, top, lid
+
+
+def _compiled_args(plate: Plate, mats: LayerMatrices, omega, c, pz, px, face: str) -> tuple:
+    """Arguments of the ``rmm._kernels`` solvers for S systems (omega, pz, px (S,), c (N-1, S))."""
+    if face not in ("bottom", "top"):
+        raise ValueError(f"face must be 'bottom' or 'top', got {face!r}")
+    bot, top, lid = _stacked(mats)
+    s_n = mats.size
+    c2 = np.ascontiguousarray(np.broadcast_to(np.asarray(c, dtype=complex), (lid.size - 1, s_n)))
+    vec = [np.ascontiguousarray(np.broadcast_to(np.asarray(v, dtype=complex), (s_n,)))
+           for v in (omega, pz, px)]  # fmt: skip
+    return bot, top, lid, vec[0], c2, vec[1], vec[2], face == "top", _stress_scale(plate)
+
+
+def compiled_amplitudes(
+    plate: Plate, mats: LayerMatrices, omega, c, pz, px, face: str
+) -> np.ndarray:
+    """Amplitudes (4, N, S) by the compiled recursion (``rmm._kernels``); arguments as
+    ``recursion_amplitudes``."""
+    from rmm import _kernels
+
+    out = np.empty((4, plate.n_layers, mats.size), dtype=complex)
+    _kernels.amplitudes(*_compiled_args(plate, mats, omega, c, pz, px, face), out)
+    return out
 
 
 def solve_fields(
@@ -510,15 +550,17 @@ def solve_fields(
     face: str = "bottom",
     px: np.ndarray | float = 0.0,
     chunk: int = DEFAULT_CHUNK,
-    solver: str = "recursion",
+    solver: str = "compiled",
     mats: LayerMatrices | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Solve S = len(k) systems in chunks; returns (w_bot, w_top) (S, N, 4).
 
     omega, pz, px broadcast against k (1-D); c has shape (N-1, S) or (N-1,).
-    ``solver``: ``recursion`` (O(N) layer recursion, default) or ``dense`` (batched dense
-    LU of the row-equilibrated node matrix, the reference). ``mats``: layer matrices of
-    these S systems, prepared once (``LayerMatrices``) and reused (recursion only).
+    ``solver``: ``compiled`` (the O(N) layer recursion as a numba kernel, default),
+    ``recursion`` (the same recursion vectorised with numpy, the fallback and reference) or
+    ``dense`` (batched dense LU of the row-equilibrated node matrix, the reference).
+    ``mats``: layer matrices of these S systems, prepared once (``LayerMatrices``) and
+    reused (compiled and recursion).
     """
     if solver not in SOLVERS:
         raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
@@ -536,6 +578,14 @@ def solve_fields(
     work = Workspace(n, min(chunk, s_total)) if solver == "recursion" else None
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
+        if solver == "compiled":
+            from rmm import _kernels
+
+            sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+            args = _compiled_args(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
+            out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
+            _kernels.fields(*args, *out)
+            continue
         if solver == "recursion":
             sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
             out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
@@ -563,7 +613,7 @@ def solve_displacements(
     pz: np.ndarray,
     face: str = "bottom",
     chunk: int = DEFAULT_CHUNK,
-    solver: str = "recursion",
+    solver: str = "compiled",
     mats: LayerMatrices | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """What the harmonic response needs of S systems: u_z at the bottom face (S,), u_z at
@@ -587,10 +637,16 @@ def solve_displacements(
     uz_bot = np.empty(s_total, dtype=complex)
     uz_top = np.empty(s_total, dtype=complex)
     slip = np.empty((n - 1, s_total), dtype=complex)
-    work = Workspace(n, min(chunk, s_total))
+    work = Workspace(n, min(chunk, s_total)) if solver == "recursion" else None
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
         sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+        if solver == "compiled":
+            from rmm import _kernels
+
+            args = _compiled_args(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
+            _kernels.displacements(*args, uz_bot[sl], uz_top[sl], slip[:, sl])
+            continue
         a = recursion_amplitudes(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work)
         uz_bot[sl] = _dot4(sub.bot[0][1], a[:, 0])
         uz_top[sl] = _dot4(sub.top[n - 1][1], a[:, n - 1])

@@ -904,7 +904,7 @@ properties:
           chunk_systems: {description: "(w, k) systems per batched solve (bounds memory)", type: integer, minimum: 1, default: 4096}
           dip_node_factor: {description: "dip nodes >= this x (K1 H)(K1/delta): the count grows with the number of propagating modes and the panels per contour depth (dimensionless)", type: number, minimum: 0, exclusiveMaximum: 100, default: 0.65}
           max_dip_growth: {description: "bound on delta X (X = observation_half_width_m): the dip amplifies the quadrature error of the x-synthesis like exp(delta X); delta is lowered to this / X (and the dip nodes grow)", type: number, exclusiveMinimum: 0, maximum: 20, default: 2.0}
-          solver: {description: "recursion (O(N) layer recursion, banded LU with partial pivoting) or dense (batched dense LU, the reference)", enum: [recursion, dense], default: recursion}
+          solver: {description: "compiled (O(N) layer recursion, banded LU with partial pivoting, as a numba kernel; default), recursion (the same vectorised with numpy, fallback) or dense (batched dense LU, the reference)", enum: [compiled, recursion, dense], default: compiled}
           memory_limit_bytes: {description: "a run whose estimated memory (bytes) exceeds this is refused before any solve", type: number, exclusiveMinimum: 0, maximum: 1.0e+13, default: 2.0e+9}
       stf_iteration:
         description: equivalent-linear iteration of the STF films
