@@ -1,13 +1,16 @@
 """Benchmark of the RMM solver (not a test): ``python tests/benchmarks/bench_rmm.py``.
 
-1. The same (w, k) grid solved by the O(N) layer recursion (rmm.system.solve_fields,
-   the default; also with the layer matrices prepared once, as in the STF iteration), by
-   the batched dense LU (solver="dense") and by a per-(w, k) Python loop (assemble one
-   20x20 system, numpy.linalg.solve): systems per second and ratios, all in one process,
+1. The same (w, k) grid solved by the O(N) layer recursion (rmm.system.solve_fields) as
+   the compiled numba kernel (solver="compiled", the default) and vectorised with numpy
+   (solver="recursion"), each also with the layer matrices prepared once (as in the STF
+   iteration), by the batched dense LU (solver="dense") and by a per-(w, k) Python loop
+   (assemble one 20x20 system, numpy.linalg.solve): systems per second and ratios, all in
+   one process,
    every method timed once per round (the loop on a slice of the grid), ratios per round.
 2. Time of the default frequency sweep (config.yaml rmm section, 40 frequencies, bonded
-   and STF with the study's quadratic law at the unit load; recursion and dense) and of one
-   blast run (STF).
+   and STF with the study's quadratic law at the unit load; compiled, recursion and dense)
+   and of one blast run (STF, default solver). The first call of the compiled kernel in the
+   process (loading the on-disk cache, or compiling without one) is timed apart.
 Wall times are the best of ``--repeat`` runs (the solver runs interleaved); CPU seconds of
 this process are shown too (less sensitive to other processes on a shared machine). Prints
 the machine load.
@@ -101,9 +104,18 @@ def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
     n = k_flat.size
     out: dict = {"systems": n, "size": 4 * plate.n_layers}
     mats = LayerMatrices(plate, om_flat, k_flat)
+    t0 = time.perf_counter()
+    solve_fields(plate, om_flat[:1], k_flat[:1], c, 1.0, solver="compiled")
+    out["first_call"] = time.perf_counter() - t0
     runs = {
-        "recursion": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0),
-        "recursion_reused": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, mats=mats),
+        "compiled": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="compiled"),
+        "compiled_reused": lambda: solve_fields(
+            plate, om_flat, k_flat, c, 1.0, solver="compiled", mats=mats
+        ),
+        "recursion": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="recursion"),
+        "recursion_reused": lambda: solve_fields(
+            plate, om_flat, k_flat, c, 1.0, solver="recursion", mats=mats
+        ),
         "dense": lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="dense"),
     }
     res = {name: fn()[1][:, -1, 1] for name, fn in runs.items()}
@@ -128,6 +140,7 @@ def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
         out[f"x_dense {name}"] = t["dense"] / v
     scale = np.max(np.abs(res["dense"]))
     out["diff_rec_dense"] = np.max(np.abs(res["recursion"] - res["dense"])) / scale
+    out["diff_comp_dense"] = np.max(np.abs(res["compiled"] - res["dense"])) / scale
     idx = np.concatenate(loop_idx)
     out["diff_loop_dense"] = np.max(np.abs(np.concatenate(loop_uz) - res["dense"][idx])) / scale
     out["loop_systems"] = idx.size
@@ -169,7 +182,7 @@ def bench_bounds(n_freq: int, repeat: int) -> dict:
         for _ in range(repeat):
             for name, elim in variants.items():
                 rmm.system._eliminate = elim
-                t = _timed(lambda: solve_fields(plate, om_flat, k_flat, c, 1.0))
+                t = _timed(lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="recursion"))
                 rmm.system._eliminate = shipped
                 d = _timed(lambda: solve_fields(plate, om_flat, k_flat, c, 1.0, solver="dense"))
                 ratios[name].append(np.array(d) / np.array(t))
@@ -186,7 +199,7 @@ def _ratio(r: np.ndarray) -> str:
 def bench_sweep(repeat: int) -> dict:
     cfg = _default_cfg(STUDY_QUADRATIC_LAW)
     out = {}
-    for solver in ("recursion", "dense"):
+    for solver in ("compiled", "recursion", "dense"):
         for name, itf in (("bonded", {"type": "bonded"}), ("stf_unit", None)):
             c = dict(cfg)
             if itf is not None:
@@ -205,7 +218,7 @@ def bench_sweep(repeat: int) -> dict:
     m = build_model(cfg)
     t0, c0 = time.perf_counter(), time.process_time()
     b = blast_response(m["plate"], m["blast"], m["numerics"], m["stf"])
-    out["blast_stf (recursion)"] = (
+    out[f"blast_stf ({m['numerics'].solver})"] = (
         time.perf_counter() - t0,
         time.process_time() - c0,
         m["blast"].time_samples // 2 + 1,
@@ -231,18 +244,20 @@ def main() -> None:
     print(f"grid: {n} systems of {g['size']}x{g['size']} (same grid for every method)")
     print("best of the rounds; ratios: median [min-max] over the rounds (wall, then CPU)")
     head = f"{'method':<18}{'wall s':>8}{'cpu s':>8}{'systems/s':>11}"
-    print(f"{head}{'x loop wall':>19}{'x loop cpu':>19}{'x dense wall':>16}{'x dense cpu':>16}")
-    for name in ("recursion", "recursion_reused", "dense", "loop"):
+    print(f"{head}{'x loop wall':>21}{'x loop cpu':>21}{'x dense wall':>18}{'x dense cpu':>18}")
+    for name in ("compiled", "compiled_reused", "recursion", "recursion_reused", "dense", "loop"):
         wall, cpu = g[name]
         xl, xd = g[f"x_loop {name}"], g[f"x_dense {name}"]
         print(
-            f"{name:<18}{wall:>8.3f}{cpu:>8.3f}{n / wall:>11.0f}{_ratio(xl[:, 0]):>19}"
-            f"{_ratio(xl[:, 1]):>19}{_ratio(xd[:, 0]):>16}{_ratio(xd[:, 1]):>16}"
+            f"{name:<18}{wall:>8.3f}{cpu:>8.3f}{n / wall:>11.0f}{_ratio(xl[:, 0]):>21}"
+            f"{_ratio(xl[:, 1]):>21}{_ratio(xd[:, 0]):>18}{_ratio(xd[:, 1]):>18}"
         )
     print(
-        f"max |u_z| difference / max |u_z|: recursion vs dense {g['diff_rec_dense']:.1e}, "
+        f"max |u_z| difference / max |u_z|: compiled vs dense {g['diff_comp_dense']:.1e}, "
+        f"recursion vs dense {g['diff_rec_dense']:.1e}, "
         f"loop vs dense {g['diff_loop_dense']:.1e} (loop timed on {g['loop_systems']} systems)"
     )
+    print(f"first compiled call in this process (cache load or compile): {g['first_call']:.2f} s")
     if args.bounds:
         print("recursion variants (timing bounds, wrong answers)   x dense wall      x dense cpu")
         for name, r in bench_bounds(args.freqs, args.repeat).items():
