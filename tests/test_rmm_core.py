@@ -287,13 +287,20 @@ def _random_plate(rng) -> Plate:
 
 
 def test_recursion_equals_dense_solve_on_random_plates():
-    """O(N) recursion vs batched dense LU: 2-10 layers of 5 materials, bonded/slip/viscous
-    interfaces with C = 1e-3..1e12 Pa s/m, 20 Hz - 80 kHz, loads on either face, contour
-    nodes and real k. Both are backward stable (residual < 1e-14 of the same equilibrated
-    system); their fields agree to 1e-8 + 1e-14 cond(M): 1e-8 for most systems, looser
-    only below ~100 Hz where P and SV potentials become degenerate (cond ~1e10) and the
-    fields of both solvers are uncertain at that level."""
-    from rmm.system import LayerMatrices, assemble, equilibrate, load_vector, recursion_amplitudes
+    """O(N) recursion (numpy and compiled) vs batched dense LU: 2-10 layers of 5 materials,
+    bonded/slip/viscous interfaces with C = 1e-3..1e12 Pa s/m, 20 Hz - 80 kHz, loads on
+    either face, contour nodes and real k. All are backward stable (residual < 1e-14 of the
+    same equilibrated system); their fields agree to 1e-8 + 1e-14 cond(M): 1e-8 for most
+    systems, looser only below ~100 Hz where P and SV potentials become degenerate (cond
+    ~1e10) and the fields of all solvers are uncertain at that level."""
+    from rmm.system import (
+        LayerMatrices,
+        assemble,
+        compiled_amplitudes,
+        equilibrate,
+        load_vector,
+        recursion_amplitudes,
+    )
 
     rng = np.random.default_rng(7)
     freqs = np.concatenate([[20.0, 8.0e4], 10 ** rng.uniform(np.log10(20.0), np.log10(8e4), 22)])
@@ -308,25 +315,29 @@ def test_recursion_equals_dense_solve_on_random_plates():
         face = str(rng.choice(["bottom", "top"]))
         c = plate.interface_c()
         dense = solve_fields(plate, om, k, c, 1.0, face=face, solver="dense")
-        rec = solve_fields(plate, om, k, c, 1.0, face=face)
         m, f = equilibrate(
             assemble(plate, om, k, c), load_vector(plate.n_layers, k * 0 + 1, 0, face)
         )
         s = k.size
-        amps = recursion_amplitudes(
-            plate, LayerMatrices(plate, np.full(s, om), k), np.full(s, om),
-            np.repeat(c[:, None], s, axis=1), np.ones(s, complex), np.zeros(s, complex), face,
-        ).transpose(2, 1, 0).reshape(s, -1)  # fmt: skip
-        resid = np.linalg.norm(np.einsum("sij,sj->si", m, amps) - f, axis=1)
-        scale = np.linalg.norm(m, ord=2, axis=(1, 2)) * np.linalg.norm(amps, axis=1)
-        assert np.all(resid / scale < 1e-14)
+        mats = LayerMatrices(plate, np.full(s, om), k)
+        args = (np.full(s, om), np.repeat(c[:, None], s, axis=1), np.ones(s, complex))
+        extra = (np.zeros(s, complex), face)
         cond = np.linalg.cond(m)
         tol = 1e-8 + 1e-14 * cond
-        for a, b in zip(dense, rec, strict=True):
-            for part in (slice(0, 2), slice(2, 4)):  # displacements, stresses
-                ref = np.abs(a[:, :, part]).max(axis=(1, 2))
-                err = np.abs(a[:, :, part] - b[:, :, part]).max(axis=(1, 2))
-                assert np.all(err <= tol * ref), (f_hz, np.max(err / (tol * ref)))
+        for solver, amp_fn in (
+            ("recursion", recursion_amplitudes),
+            ("compiled", compiled_amplitudes),
+        ):
+            rec = solve_fields(plate, om, k, c, 1.0, face=face, solver=solver)
+            amps = amp_fn(plate, mats, *args, *extra).transpose(2, 1, 0).reshape(s, -1)
+            resid = np.linalg.norm(np.einsum("sij,sj->si", m, amps) - f, axis=1)
+            scale = np.linalg.norm(m, ord=2, axis=(1, 2)) * np.linalg.norm(amps, axis=1)
+            assert np.all(resid / scale < 1e-14), solver
+            for a, b in zip(dense, rec, strict=True):
+                for part in (slice(0, 2), slice(2, 4)):  # displacements, stresses
+                    ref = np.abs(a[:, :, part]).max(axis=(1, 2))
+                    err = np.abs(a[:, :, part] - b[:, :, part]).max(axis=(1, 2))
+                    assert np.all(err <= tol * ref), (solver, f_hz, np.max(err / (tol * ref)))
         n_well += int(np.sum(cond < 1e6))
     assert n_well > 0.6 * 24 * 48  # most systems (cond < 1e6) are held to ~1e-8 itself
 
@@ -365,6 +376,53 @@ def test_recursion_reuses_rows_of_repeated_interfaces_exactly(face):
     resid = np.linalg.norm(np.einsum("sij,sj->si", m, amps) - f, axis=1)
     scale = np.linalg.norm(m, ord=2, axis=(1, 2)) * np.linalg.norm(amps, axis=1)
     assert np.all(resid / scale < 1e-14)
+
+
+@pytest.mark.parametrize("face", ["bottom", "top"])
+def test_compiled_solver_with_complex_c_matches_recursion_and_dense(face):
+    """Inertial films make C complex (Im C != 0): the compiled recursion, the numpy recursion
+    and the dense LU agree on the fields and on the displacements the response uses (u_z at
+    both faces, interface slips), with bonded (C = inf) and slip (C = 0) interfaces in the
+    same stack, on the contour nodes and real k of 3 kHz; also for a single layer (no
+    interface rows at all). Conjugating C in one solver changes the results by ~2 %."""
+    from rmm.system import solve_displacements
+
+    layers = [STEEL, Layer(0.01, 70e9, 0.33, 2700.0, 0.01), THICK, STEEL]
+    plate = Plate.from_lists(
+        layers, [Interface("viscous", c_eq_pa_s_per_m=1.0), Interface("bonded"), Interface("slip")]
+    )
+    om = 2 * np.pi * 3000.0
+    k, _ = contour(plate, np.array([om]), ContourSpec(dip_nodes=32, tail_nodes=32))
+    k = np.concatenate([k[0], np.linspace(0.05, 3.0, 16) * om / STEEL.cs])
+    s = k.size
+    c = np.empty((3, s), dtype=complex)
+    c[0] = 2.0e4 * (1.0 - 0.7j) * (1.0 + np.linspace(0.0, 1.0, s))  # viscous + inertial film
+    c[1] = np.inf
+    c[2] = 0.0
+    ref = solve_fields(plate, om, k, c, 1.0, face=face, px=0.3, solver="dense")
+    for solver in ("recursion", "compiled"):
+        got = solve_fields(plate, om, k, c, 1.0, face=face, px=0.3, solver=solver)
+        for a, b in zip(ref, got, strict=True):
+            for part in (slice(0, 2), slice(2, 4)):  # displacements, stresses
+                scale = np.abs(a[..., part]).max()
+                np.testing.assert_allclose(b[..., part], a[..., part], rtol=0, atol=1e-8 * scale)
+    disp = [
+        solve_displacements(plate, om, k, c, 1.0, face=face, solver=v)
+        for v in ("recursion", "compiled", "dense")
+    ]
+    for d in disp[1:]:
+        for a, b in zip(disp[0], d, strict=True):
+            np.testing.assert_allclose(b, a, rtol=0, atol=1e-8 * np.abs(a).max())
+    assert np.abs(disp[0][2][:, 0]).max() > 1e-3 * np.abs(disp[0][1]).max()  # the film slips
+    single = Plate.from_lists([THICK], [])
+    one = [
+        solve_fields(single, om, k, np.empty((0, s)), 1.0, face=face, solver=v)
+        for v in ("dense", "compiled")
+    ]
+    for part in (slice(0, 2), slice(2, 4)):  # displacements, stresses (scale: both faces)
+        ref = max(np.abs(a[..., part]).max() for a in one[0])
+        for a, b in zip(*one, strict=True):
+            np.testing.assert_allclose(b[..., part], a[..., part], rtol=0, atol=1e-8 * ref)
 
 
 @pytest.mark.parametrize("kind", ["bonded", "slip"])
