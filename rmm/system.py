@@ -502,8 +502,8 @@ SOLVERS = ("compiled", "recursion", "dense")
 
 
 def _stacked(mats: LayerMatrices) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(bot, top, lid): the distinct layer matrices stacked (U, 4, 4, S), C-contiguous, and
-    the distinct layer of every layer (N,), as the compiled kernels take them."""
+    """(bot, top, lid): the distinct layer matrices stacked (U, 4, 4, S) and the distinct
+    layer of every layer (N,), as the compiled kernels take them."""
     ids: dict = {}
     first: list[int] = []
     lid = np.empty(len(mats.bot), dtype=np.int64)
@@ -512,6 +512,8 @@ def _stacked(mats: LayerMatrices) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             ids[id(b)] = len(first)
             first.append(j)
         lid[j] = ids[id(b)]
+    if len(first) == 1:  # one distinct layer (a stack of equal layers): views, no copy
+        return mats.bot[0][None], mats.top[0][None], lid
     bot = np.stack([mats.bot[j] for j in first])
     top = np.stack([mats.top[j] for j in first])
     return bot, top, lid
