@@ -9,8 +9,9 @@ same index range, so M_d (departing part) is block diagonal (2x2 faces, 4x4 inte
 and M_a P U (arriving part) holds the phase factors. The direct solve uses the full
 (un-inverted) matrix, which is regular at the free-surface Rayleigh pole where the local
 scattering matrix -M_d^-1 M_a is singular: by default with the O(N) layer recursion (band
-LU with partial pivoting, ``recursion_amplitudes``), or as the reference with a batched
-dense LU (``solver="dense"``); docs/plate-numerics.md.
+LU with partial pivoting) as a compiled numba kernel (``rmm._kernels``), or the same
+recursion vectorised with numpy (``solver="recursion"``, ``recursion_amplitudes``), or as
+the reference with a batched dense LU (``solver="dense"``); docs/plate-numerics.md.
 
 Potentials: u = grad(phi) + curl(psi e_y), so u_x = d_x phi - d_z psi, u_z = d_z phi + d_x psi.
 State vector w = (u_x, u_z, sigma_zz, sigma_xz).
@@ -251,7 +252,7 @@ def fields_from_amplitudes(waves: list, amps: np.ndarray) -> tuple[np.ndarray, n
     return w_bot, w_top
 
 
-# ---- O(N) layer recursion (the default solver) --------------------------------------------
+# ---- O(N) layer recursion (numpy; rmm._kernels compiles the same) ----------------------------
 #
 # The node system is banded: the 2 rows of the bottom face act on layer 1's amplitudes only,
 # the 4 rows of interface j on layers j and j+1, the 2 rows of the top face on layer N. The
