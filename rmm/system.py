@@ -502,6 +502,18 @@ def recursion_fields(
 SOLVERS = ("compiled", "recursion", "dense")
 
 
+def _compiled_kernels():
+    """The numba kernels (``rmm._kernels``), imported on first use of the compiled solver."""
+    try:
+        from rmm import _kernels
+    except ImportError as err:
+        raise ImportError(
+            f"rmm.numerics.solver = compiled needs numba ({err}); install requirements.lock "
+            "or use solver: recursion"
+        ) from err
+    return _kernels
+
+
 def _stacked(mats: LayerMatrices) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(bot, top, lid): the distinct layer matrices stacked (U, 4, 4, S) and the distinct
     layer of every layer (N,), as the compiled kernels take them."""
@@ -537,10 +549,8 @@ def compiled_amplitudes(
 ) -> np.ndarray:
     """Amplitudes (4, N, S) by the compiled recursion (``rmm._kernels``); arguments as
     ``recursion_amplitudes``."""
-    from rmm import _kernels
-
     out = np.empty((4, plate.n_layers, mats.size), dtype=complex)
-    _kernels.amplitudes(*_compiled_args(plate, mats, omega, c, pz, px, face), out)
+    _compiled_kernels().amplitudes(*_compiled_args(plate, mats, omega, c, pz, px, face), out)
     return out
 
 
@@ -582,8 +592,7 @@ def solve_fields(
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
         if solver == "compiled":
-            from rmm import _kernels
-
+            _kernels = _compiled_kernels()
             sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
             args = _compiled_args(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
             out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
@@ -645,8 +654,7 @@ def solve_displacements(
         sl = slice(start, min(start + chunk, s_total))
         sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
         if solver == "compiled":
-            from rmm import _kernels
-
+            _kernels = _compiled_kernels()
             args = _compiled_args(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
             _kernels.displacements(*args, uz_bot[sl], uz_top[sl], slip[:, sl])
             continue
