@@ -286,8 +286,12 @@ class LayerMatrices:
             key = layer.key()
             if key not in cache:
                 e_up, e_dn, ph = layer_waves_t(layer, omega, k)
-                bot = np.concatenate([e_up, e_dn * ph[None]], axis=1)
-                top = np.concatenate([e_up * ph[None], e_dn], axis=1)
+                bot = np.empty((4, 4) + ph.shape[1:], dtype=complex)
+                top = np.empty_like(bot)
+                bot[:, :2] = e_up  # written in place: no temporaries of the batch size
+                np.multiply(e_dn, ph[None], out=bot[:, 2:])
+                np.multiply(e_up, ph[None], out=top[:, :2])
+                top[:, 2:] = e_dn
                 cache[key] = (bot, top)
             self.bot.append(cache[key][0])
             self.top.append(cache[key][1])
