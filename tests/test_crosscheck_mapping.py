@@ -182,6 +182,27 @@ def test_state_settings_override_the_stage_values(config):
         cc.state_rates(xc, "nope")
 
 
+def test_state_particle_count_gets_its_own_packing(config):
+    """A state's own n_particles names its own packing file; the stage's count keeps the
+    short label, so the default states' files are unchanged."""
+    from stf import crosscheck as cc
+
+    xc = dict(config["crosscheck"])
+    n = int(xc["n_particles"])
+    xc["states"] = {
+        "plain": {},
+        "same_n": {"solid_fraction": 0.58, "n_particles": n},
+        "big": {"solid_fraction": 0.58, "n_particles": 3 * n},
+    }
+    cfg = {**config, "crosscheck": xc}
+    phi0 = float(config["suspension"]["solid_fraction"])
+    assert cc.state_packing(cfg, "plain") == (cc.packing_label(phi0), phi0, n)
+    assert cc.state_packing(cfg, "same_n") == ("phi0.58", 0.58, n)
+    assert cc.state_packing(cfg, "big") == (f"phi0.58_n{3 * n}", 0.58, 3 * n)
+    spec = cc.matched_spec(cfg, "big", 1000.0)
+    assert "n_particles" not in spec["interactions"] and "n_particles" not in spec["numerics"]
+
+
 def _series(strain, burst, eta, eta_burst, z_burst):
     in_burst = (strain >= burst[0]) & (strain < burst[1])
     return pd.DataFrame(

@@ -7,13 +7,9 @@ from stf.periodic import rate_label as _xc_rate_label
 
 _XC = config["crosscheck"]
 _XC_STATES = list(_XC["states"])
-_XC_PACK_OF = {
-    s: XC.packing_label(XC.state_solid_fraction(config, s)) for s in _XC_STATES
-}
-_XC_PACKINGS = {
-    XC.packing_label(XC.state_solid_fraction(config, s)): XC.state_solid_fraction(config, s)
-    for s in _XC_STATES
-}
+_XC_PACK_OF = {s: XC.state_packing(config, s)[0] for s in _XC_STATES}
+# packing label -> (solid fraction, particle count)
+_XC_PACKINGS = {XC.state_packing(config, s)[0]: XC.state_packing(config, s)[1:] for s in _XC_STATES}
 _XC_RATES_OF = {s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES}
 _XC_PRODUCTION = {m: p for m, p in _XC["production_states"].items() if m in _XC["states"]}
 _XC_DIR = "results/crosscheck"
@@ -44,7 +40,7 @@ def _xc_packing(w, ext):
 wildcard_constraints:
     xc_state="[A-Za-z][A-Za-z0-9_-]*",
     xc_rate="[0-9][0-9.eE+-]*",
-    xc_pack="phi[0-9.]+",
+    xc_pack="phi[0-9.]+(_n[0-9]+)?",
 
 
 rule crosscheck_packing:
@@ -56,13 +52,13 @@ rule crosscheck_packing:
         csv=f"{_XC_DIR}/packing/{{xc_pack}}.csv",
         summary=f"{_XC_DIR}/packing/{{xc_pack}}.json",
     params:
-        n_particles=_XC["n_particles"],
+        n_particles=lambda w: _XC_PACKINGS[w.xc_pack][1],
         seed=_XC["seed"],
         relax_gap=_XC["relax_gap_a"],
         max_overlap=config["packing"]["max_overlap"],
         radius_ratio=config["suspension"]["radius_ratio"],
         volume_ratio=config["suspension"]["volume_ratio"],
-        solid_fraction=lambda w: _XC_PACKINGS[w.xc_pack],
+        solid_fraction=lambda w: _XC_PACKINGS[w.xc_pack][0],
     threads: 1
     resources:
         tasks=1,

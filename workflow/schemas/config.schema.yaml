@@ -584,6 +584,11 @@ properties:
               type: number
               exclusiveMinimum: 0
               maximum: 0.64
+            n_particles:
+              description: particle count of the state's own packing (same seed, relax_gap_a; absent = crosscheck.n_particles)
+              type: integer
+              minimum: 10
+              maximum: 2000
             roughness_a:
               description: this state's YADE roughness eps (absent = crosscheck.roughness_a)
               type: number

@@ -219,7 +219,7 @@ def surface_scale(roughness: float) -> float:
 
 
 #: state keys that are cross-check settings, not force-field or numerics overrides
-STATE_SETTINGS = ("roughness_a", "solid_fraction", "shear_rates_1_per_s")
+STATE_SETTINGS = ("roughness_a", "solid_fraction", "n_particles", "shear_rates_1_per_s")
 
 
 def state_setting(crosscheck: dict, state: str, key: str):
@@ -239,9 +239,26 @@ def state_rates(crosscheck: dict, state: str) -> list[float]:
     return [float(r) for r in state_setting(crosscheck, state, "shear_rates_1_per_s")]
 
 
-def packing_label(solid_fraction: float) -> str:
-    """File label of the cross-check packing at one solid fraction, e.g. 'phi0.585'."""
-    return f"phi{float(solid_fraction):.4g}"
+def packing_label(solid_fraction: float, n_particles: int | None = None) -> str:
+    """File label of a cross-check packing, e.g. 'phi0.585' or 'phi0.58_n300'.
+
+    ``n_particles`` None (the stage's ``crosscheck.n_particles``) keeps the short label.
+    """
+    label = f"phi{float(solid_fraction):.4g}"
+    return label if n_particles is None else f"{label}_n{int(n_particles)}"
+
+
+def state_packing(config: dict, state: str) -> tuple[str, float, int]:
+    """(label, solid fraction, particle count) of the packing a matched state runs on.
+
+    A state's own ``n_particles`` (different from ``crosscheck.n_particles``) gets its own
+    packing file; the seed and relaxation gap are the stage's.
+    """
+    cc = config["crosscheck"]
+    phi = state_solid_fraction(config, state)
+    n = int(state_setting(cc, state, "n_particles"))
+    own_n = n if n != int(cc["n_particles"]) else None
+    return packing_label(phi, own_n), phi, n
 
 
 def state_solid_fraction(config: dict, state: str) -> float:
