@@ -120,7 +120,8 @@ crosscheck:
   relax_gap_a: 0.02              # both engines start from this smallest surface gap (fraction of a)
   shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s); a state may set its own
   states:                        # matched states (normal lubrication only, docs/crosscheck.md): overrides of
-                                 # friction, numerics, roughness_a, solid_fraction (own packing), shear_rates_1_per_s
+                                 # friction, numerics, roughness_a, solid_fraction and n_particles (own
+                                 # packing), shear_rates_1_per_s; profiles/study/crosscheck.yaml adds an N = 300 state
     matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [100.0]}  # lubrication branch
     matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
     matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)

@@ -12,6 +12,6 @@ crosscheck:
       contact_force_per_rate: 1000.0
       max_overlap_bound: 0.045
       shear_rates_1_per_s: [1000.0]
-  production_states:
-    matched_network: frictional  # production state on the same packing and rate
+  # no production_states entry: the production frictional state jams on this packing at
+  # 1000 1/s (overlap bound 0.05 a at strain 0.59); docs/crosscheck.md
   yade_timeout_s: 3000           # the N = 300 YADE run takes ~30 min of wall time on a loaded machine

@@ -1,5 +1,6 @@
 # Rules of the crosscheck stage: YADE vs LAMMPS with YADE's laws ("matched") on the same small
-# relaxed packing (one per solid fraction the states use), plus the production LAMMPS states on it.
+# relaxed packing (one per solid fraction and particle count of the states), plus the production
+# LAMMPS states on it.
 #   crosscheck_packing -> crosscheck_lammps_matched / crosscheck_lammps_production /
 #   crosscheck_yade (one job per state and shear rate) -> crosscheck_table
 from stf import crosscheck as XC
@@ -9,7 +10,9 @@ _XC = config["crosscheck"]
 _XC_STATES = list(_XC["states"])
 _XC_PACK_OF = {s: XC.state_packing(config, s)[0] for s in _XC_STATES}
 # packing label -> (solid fraction, particle count)
-_XC_PACKINGS = {XC.state_packing(config, s)[0]: XC.state_packing(config, s)[1:] for s in _XC_STATES}
+_XC_PACKINGS = {
+    XC.state_packing(config, s)[0]: XC.state_packing(config, s)[1:] for s in _XC_STATES
+}
 _XC_RATES_OF = {s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES}
 _XC_PRODUCTION = {m: p for m, p in _XC["production_states"].items() if m in _XC["states"]}
 _XC_DIR = "results/crosscheck"
