@@ -238,3 +238,33 @@ def test_same_window_and_network_window_comparison():
     out = cc.window_comparison(lam, yade_flowing, 0.75, 5.0, 0.5, net, 0.15)
     assert out["network_strain"] == 0.0 and not out["network_agree"]
     assert math.isnan(out["pair_eta_r_yade_network"])
+
+
+def test_study_overlay_adds_its_state_on_its_own_packing(config):
+    """profiles/study/crosscheck.yaml, merged as snakemake --configfile merges it, validates,
+    keeps the default states and packings and puts its state on an N = 300 packing; an
+    out-of-range per-state n_particles is rejected naming the key."""
+    import copy
+
+    from snakemake.utils import update_config
+
+    from stf import crosscheck as cc
+    from stf.config import check_config
+
+    schema = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+    raw = yaml.safe_load((ROOT / "config.yaml").read_text())
+    overlay = yaml.safe_load((ROOT / "profiles" / "study" / "crosscheck.yaml").read_text())
+    assert set(overlay) == {"crosscheck"}
+    merged = copy.deepcopy(raw)
+    update_config(merged, overlay)
+    cfg = check_config(merged, schema)
+    assert set(config["crosscheck"]["states"]) < set(cfg["crosscheck"]["states"])
+    for state in config["crosscheck"]["states"]:
+        assert cc.state_packing(cfg, state) == cc.state_packing(config, state)
+    assert cc.state_packing(cfg, "matched_network") == ("phi0.585_n300", 0.585, 300)
+    bad = copy.deepcopy(merged)
+    bad["crosscheck"]["states"]["matched_network"]["n_particles"] = 5
+    with pytest.raises(
+        ValueError, match=r"crosscheck.states.matched_network.n_particles = 5 .*\[10, 2000\]"
+    ):
+        check_config(bad, schema)
