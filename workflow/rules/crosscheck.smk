@@ -1,5 +1,6 @@
 # Rules of the crosscheck stage: YADE vs LAMMPS with YADE's laws ("matched") on the same small
-# relaxed packing (one per solid fraction the states use), plus the production LAMMPS states on it.
+# relaxed packing (one per solid fraction and particle count of the states), plus the production
+# LAMMPS states on it.
 #   crosscheck_packing -> crosscheck_lammps_matched / crosscheck_lammps_production /
 #   crosscheck_yade (one job per state and shear rate) -> crosscheck_table
 from stf import crosscheck as XC
@@ -7,14 +8,10 @@ from stf.periodic import rate_label as _xc_rate_label
 
 _XC = config["crosscheck"]
 _XC_STATES = list(_XC["states"])
-_XC_PACK_OF = {
-    s: XC.packing_label(XC.state_solid_fraction(config, s)) for s in _XC_STATES
-}
+_XC_PACK_OF = {s: XC.state_packing(config, s)[0] for s in _XC_STATES}
+# packing label -> (solid fraction, particle count)
 _XC_PACKINGS = {
-    XC.packing_label(XC.state_solid_fraction(config, s)): XC.state_solid_fraction(
-        config, s
-    )
-    for s in _XC_STATES
+    XC.state_packing(config, s)[0]: XC.state_packing(config, s)[1:] for s in _XC_STATES
 }
 _XC_RATES_OF = {
     s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES
@@ -51,7 +48,7 @@ def _xc_packing(w, ext):
 wildcard_constraints:
     xc_state="[A-Za-z][A-Za-z0-9_-]*",
     xc_rate="[0-9][0-9.eE+-]*",
-    xc_pack="phi[0-9.]+",
+    xc_pack="phi[0-9.]+(_n[0-9]+)?",
 
 
 rule crosscheck_packing:
@@ -70,13 +67,13 @@ rule crosscheck_packing:
     resources:
         tasks=1,
     params:
-        n_particles=_XC["n_particles"],
+        n_particles=lambda w: _XC_PACKINGS[w.xc_pack][1],
         seed=_XC["seed"],
         relax_gap=_XC["relax_gap_a"],
         max_overlap=config["packing"]["max_overlap"],
         radius_ratio=config["suspension"]["radius_ratio"],
         volume_ratio=config["suspension"]["volume_ratio"],
-        solid_fraction=lambda w: _XC_PACKINGS[w.xc_pack],
+        solid_fraction=lambda w: _XC_PACKINGS[w.xc_pack][0],
     script:
         "../scripts/crosscheck_packing.py"
 
