@@ -4,10 +4,10 @@
 #   snakemake -n --profile profiles/paper                        # dry run (= --configfile profiles/paper/paper.yaml)
 #   snakemake --profile profiles/paper --workflow-profile profiles/slurm   # SLURM
 #
-# Periodic stage: 4000 particles, h_min = 1e-3 a, 20 strain units (10 averaged), three seeds,
+# Periodic stage: 4000 particles, h_min = 1e-3 a_m, 20 strain units (10 averaged), three seeds,
 # a phi sweep 0.50-0.58 over 8 shear rates, 16 MPI ranks per run:
-# 3 states x 6 phi x 3 seeds x 8 rates = 432 runs. Cost estimate (see README, periodic): with
-# h_min = 1e-3 a the lubrication time step is 10x shorter (~3e5 steps per strain unit at
+# 3 states x 6 phi x 3 seeds x 8 rates = 432 runs. Cost estimate (docs/periodic-cell.md): with
+# h_min = 1e-3 a_m the lubrication time step is 10x shorter (~3e5 steps per strain unit at
 # St = 0.02), so one run is 4000 x 20 x 3e5 = 2.4e10 atom-steps ~ 1-2 h on 16 cores.
 # Other stages may add their paper settings (cone-plate radius, YADE size) below.
 
@@ -15,7 +15,7 @@ packing:
   n_particles: 4000              # suspension particles per periodic cell
 
 interactions:
-  lubrication_min_gap_a: 1.0e-3  # h_min = 1e-3 a (the default 1e-2 a is a speed compromise)
+  lubrication_min_gap_a: 1.0e-3  # h_min = 1e-3 a_m (fraction of the pair mean radius a_m; the default 1e-2 is a speed compromise)
 
 numerics:
   stokes_number: 0.01            # closer to the overdamped limit than the default 0.02
@@ -45,13 +45,14 @@ cone_plate:
   cone_angle_rad: 0.3
   truncation_gap_a: 12.0
   strain: 6.0
+  strains: []                    # one strain (above) for every rate
   transient_strain: 2.0
   min_steady_strain: 3.0
   samples_per_strain: 50
   dump_interval_strain: 1.0
   mpi_tasks: 16
 
-# YADE cross-check (README, crosscheck): 1000 particles, 4 rates through the onset, 10 strain
+# YADE cross-check (docs/yade-crosscheck.md): 1000 particles, 4 rates through the onset, 10 strain
 # units (6 averaged), both matched states, St = 0.05. YADE at ~1e5 atom-steps/s per core and
 # ~3e4 steps per strain unit: 1000 x 10 x 3e4 = 3e8 atom-steps ~ 0.5-1 h per run on 4 threads.
 crosscheck:

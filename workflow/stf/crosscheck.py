@@ -497,6 +497,7 @@ def add_lammps_contacts(out_dir: str | Path, spec: dict, tolerance: float) -> di
     with open(out_dir / "summary.json", "w") as fh:
         json.dump(summary, fh, indent=2, sort_keys=True)
         fh.write("\n")
+    (out_dir / CONTACT_FILE).unlink()  # read: a scratch file of the run
     return summary
 
 
@@ -509,17 +510,23 @@ def run_matched_lammps(
     **kwargs,
 ) -> dict:
     """A matched LAMMPS run (stf.periodic.run_periodic_shear with the contact block) and its
-    contact statistics (:func:`add_lammps_contacts`); returns the row."""
+    contact statistics (:func:`add_lammps_contacts`, inside the run's scratch folder, so an
+    interrupted run leaves no half-updated output); returns the row."""
     import tempfile
 
     from stf import periodic
 
     with tempfile.TemporaryDirectory() as tmp:
         template = contact_template(Path(tmp) / "crosscheck_shear.in")
-        periodic.run_periodic_shear(
-            spec, packing_data, out_dir, plugin, template=template, **kwargs
+        return periodic.run_periodic_shear(
+            spec,
+            packing_data,
+            out_dir,
+            plugin,
+            template=template,
+            postprocess=lambda folder: add_lammps_contacts(folder, spec, tolerance),
+            **kwargs,
         )
-    return add_lammps_contacts(out_dir, spec, tolerance)
 
 
 # ---- running YADE ------------------------------------------------------------------------

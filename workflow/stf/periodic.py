@@ -21,7 +21,7 @@ import os
 import re
 import shutil
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -374,8 +374,12 @@ def run_periodic_shear(
     log_file: str | os.PathLike[str] | None = None,
     template: str | os.PathLike[str] = TEMPLATE,
     forcefield: str | os.PathLike[str] = FORCEFIELD,
+    postprocess: Callable[[Path], dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
     """Shear ``packing_data`` at the spec's rate; write the run's files into ``out_dir``.
+
+    ``postprocess(folder)``, if given, runs on the finished files in the scratch folder (before
+    it replaces ``out_dir``) and returns the row (e.g. the cross-check's contact statistics).
 
     Files: ``series.csv`` (time series, reduced and SI stress), ``summary.json`` (the row),
     ``particles.dump`` (OVITO trajectory: first frame before shear, last at steady shear, and
@@ -437,6 +441,8 @@ def run_periodic_shear(
         with open(scratch / "summary.json", "w") as fh:
             json.dump({**row, "spec": spec}, fh, indent=2, sort_keys=True)
             fh.write("\n")
+        if postprocess is not None:
+            row = postprocess(scratch)
         for tmp in ("series.txt", "pairs.txt", "periodic_shear.in", "forcefield.in"):
             (scratch / tmp).unlink(missing_ok=True)
     return row
