@@ -174,7 +174,8 @@ def _records(mat, h, fluid, f, res, tag, numerics, blast) -> list[dict]:
         "film_thickness_m": h,
         "fluid": fluid,
         "blast_window_half_width_m": numerics.observation_half_width_m,
-        "blast_window_s": blast.window_s,
+        # energies are totals over 0 <= t <= t_e = energy_window_fraction x synthesis window
+        "blast_window_s": blast.window_s * blast.energy_window_fraction,
     }
     out = []
     for j, fj in enumerate(f):

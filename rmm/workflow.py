@@ -228,7 +228,8 @@ def blast_summary(cfg: Mapping[str, Any], case: str, res) -> dict[str, Any]:
     m = case_model(cfg, case, blast=True)
     spec = m["blast"]
     x = m["numerics"].observation_half_width_m
-    tag = f"{window_tag(x)}_t{f'{spec.window_s:g}'.replace('.', 'p')}s"
+    # the totals are taken at energy_time_s (= energy_window_fraction x window_s)
+    tag = f"{window_tag(x)}_t{f'{res.energy_time_s:g}'.replace('.', 'p')}s"
     out = {"case": case, **res.summary()}
     out["window_half_width_m"] = x
     out["window_s"] = spec.window_s
