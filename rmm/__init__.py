@@ -3,7 +3,7 @@
 Plane strain, time factor exp(-i w t), spatial factor exp(i k x), z up, layers bottom to
 top (Pao, Su & Tian, J. Sound Vib. 230, 743 (2000)). Interfaces: bonded, frictionless
 slip, viscous (sigma_xz = C d(Delta u_x)/dt, Delta = above - below) and STF
-(C = eta(gd_eff) / h_f, equivalent-linear iteration). See README section "Plate model".
+(C = eta(gd_eff) / h_f, equivalent-linear iteration). See docs/plate-model.md.
 
 Public API::
 

@@ -1,4 +1,4 @@
-# Rules of the rmm stage (issue 8): the reverberation-matrix model of the layered plate.
+# Rules of the rmm stage: the reverberation-matrix model of the layered plate.
 #   rmm_response:   results/rmm/response_{case}.csv   (bonded, stf_unit, newtonian_unit,
 #                   stf_thick, newtonian_thick, quadratic_thick; see rmm/workflow.py)
 #   rmm_blast:      results/rmm/blast_{case}.csv + blast_{case}.json  (bonded, stf, newtonian)

@@ -83,7 +83,7 @@ properties:
         minimum: 1
         maximum: 4096
         default: 1
-  # The sections below are owned by their stages (see README): interactions, numerics,
+  # The sections below are owned by their stages (see docs/): interactions, numerics,
   # periodic, cone_plate, crosscheck, fit, rmm, figures.
   interactions:
     description: the micro-scale force field (lammps_inputs/forcefield.in); every term switchable
