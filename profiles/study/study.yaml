@@ -4,6 +4,8 @@
 # model (4 layer materials x 9 film thicknesses from 0.1 um to 1 mm x 3 frequencies; measured
 # cost in docs/plate-physics.md). Other stages' study settings are to be added here.
 rmm:
+  numerics:
+    x_points: 301                   # slip synthesis: the map's 10 kHz needs dx <= pi/(4 K1) over |x| <= 0.5 m
   workflow:
     design_map:
       materials: [steel, aluminium, pmma, polyurea]
