@@ -43,6 +43,7 @@ def main():
         fail(2, f"friction = {mu!r} must be > 0 (a frictionless pair cannot slide)")
     sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
     from contact_stats import contact_counts
+    from potential import repulsion_potential
     from yade import (
         Bo1_Sphere_Aabb,
         ForceResetter,
@@ -52,7 +53,6 @@ def main():
         InteractionLoop,
         Ip2_FrictMat_FrictMat_LubricationPhys,
         Law2_ScGeom_PotentialLubricationPhys,
-        LinExponentialPotential,
         NewtonIntegrator,
         O,
         Vector3,
@@ -70,10 +70,7 @@ def main():
             frictionAngle=math.atan(mu),
         )
     )
-    pot = LinExponentialPotential()
-    big_x, lam = 1.0e5, p["repulsion_length"]
-    pot.setParameters(-big_x, lam - big_x, p["repulsion_amplitude"] * (big_x - lam) / (lam * big_x))
-    pot.alpha = p["contact_alpha"]
+    pot = repulsion_potential(p["repulsion_amplitude"], p["repulsion_length"], p["contact_alpha"])
     law = Law2_ScGeom_PotentialLubricationPhys(
         activateTangencialLubrication=True,
         activateTwistLubrication=False,

@@ -33,6 +33,8 @@ def main():
     except (OSError, ValueError) as exc:
         fail(2, str(exc))
     out_path = sys.argv[4]
+    sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+    from potential import repulsion_potential
     from yade import (
         Bo1_Sphere_Aabb,
         ForceResetter,
@@ -42,7 +44,6 @@ def main():
         InteractionLoop,
         Ip2_FrictMat_FrictMat_LubricationPhys,
         Law2_ScGeom_PotentialLubricationPhys,
-        LinExponentialPotential,
         NewtonIntegrator,
         O,
         Vector3,
@@ -53,10 +54,7 @@ def main():
     mat = O.materials.append(
         FrictMat(young=p["kn"] / s, poisson=p["ks_over_kn"], density=1.0, frictionAngle=0.0)
     )
-    pot = LinExponentialPotential()
-    big_x, lam = 1.0e5, p["repulsion_length"]
-    pot.setParameters(-big_x, lam - big_x, p["repulsion_amplitude"] * (big_x - lam) / (lam * big_x))
-    pot.alpha = p["contact_alpha"]
+    pot = repulsion_potential(p["repulsion_amplitude"], p["repulsion_length"], p["contact_alpha"])
     law = Law2_ScGeom_PotentialLubricationPhys(
         activateTangencialLubrication=False,
         activateTwistLubrication=False,

@@ -189,6 +189,7 @@ def main():
 
     sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
     from contact_stats import contact_counts
+    from potential import repulsion_potential
     from yade import (
         Bo1_Sphere_Aabb,
         ForceResetter,
@@ -198,7 +199,6 @@ def main():
         InteractionLoop,
         Ip2_FrictMat_FrictMat_LubricationPhys,
         Law2_ScGeom_PotentialLubricationPhys,
-        LinExponentialPotential,
         Matrix3,
         NewtonIntegrator,
         O,
@@ -233,20 +233,10 @@ def main():
         b = utils.sphere(Vector3(x, y, z), rad * scale, material=mat)
         ids.append(O.bodies.append(b))
 
-    # Near-pure exponential repulsion: LinExp(x) = k (xe-x0)/xe (x-x0) exp(-x/(xe-x0)), x = u/a_m.
-    # With x0 = -X, xe = L - X and k = F0 (X - L)/(L X): LinExp(x) = -F0 (1 + x/X) exp(-x/L)
-    # (negative = repulsive in YADE's sign convention).
-    big_x = 1.0e5
-    lam = p["repulsion_length"]
-    pot = LinExponentialPotential()
-    f0 = p["repulsion_amplitude"]
-    if f0 > 0:
-        pot.setParameters(-big_x, lam - big_x, f0 * (big_x - lam) / (lam * big_x))
-    else:
-        pot.setParameters(-big_x, lam - big_x, 0.0)
-    # roughness contact: alpha kn (eps a_m - u), acting on the film gap u (in parallel with the
-    # lubrication), the whole in series with the elastic spring kn
-    pot.alpha = p["contact_alpha"]
+    # near-pure exponential repulsion F0 exp(-h/lambda) plus the roughness contact
+    # alpha kn (eps a_m - u) on the film gap u (in parallel with the lubrication), the whole in
+    # series with the elastic spring kn (potential.py)
+    pot = repulsion_potential(p["repulsion_amplitude"], p["repulsion_length"], p["contact_alpha"])
 
     law = Law2_ScGeom_PotentialLubricationPhys(
         # YADE computes Coulomb friction inside its tangential-lubrication routine; with the
