@@ -56,8 +56,16 @@ numerics:
 
 # ---- Periodic Lees-Edwards shear cell (the bulk reference) -----------------------------------
 periodic:
-  shear_rates_1_per_s: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]  # one LAMMPS job per rate and state
-  states:                        # named variants; each key overrides interactions/numerics
+  shear_rates_1_per_s: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]  # rate control: one LAMMPS job per rate and state ([] = none)
+  shear_stresses_pa: []          # stress control: imposed total shear stress (Pa), one job each ([] = none)
+  stress_control:                # the feedback loop of the stress-controlled runs (docs/periodic-cell.md)
+    relaxation_strain: 0.1       # d ln gd/d strain = -(sigma - tau)/(tau x 0.1): a stress error relaxes over 0.1 strain
+    interval_steps: 10           # controller update every 10 time steps
+    tolerance: 0.05              # fail if the steady-window mean stress is off the imposed one by > 5 %
+    relative_viscosity_guess: 50.0  # initial rate tau/(eta_f x 50) when the state has no rate runs (else interpolated from them)
+    max_step_factor: 4.0         # fail if the strain needs more than 4x the steps of the initial rate
+  states:                        # named variants; each key overrides interactions/numerics (or sets its own
+                                 # shear_rates_1_per_s / shear_stresses_pa)
     frictional: {}               # production: the settings above
     frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0}  # control: no friction (40x lower stress, softer contacts)
   solid_fractions: []            # phi values to run; [] = suspension.solid_fraction

@@ -10,7 +10,7 @@ import pytest
 
 from stf import cone_plate as cp
 from stf import cone_plate_run as cr
-from stf import units
+from stf import runs, units
 
 
 def test_ideal_cone_formula_in_the_no_truncation_limit():
@@ -188,7 +188,7 @@ def test_rate_estimate_of_a_stress_run_interpolates_log_log():
         }
     )
     for gd in (3.0, 30.0, 500.0, 4000.0):  # power law tau = 10 gd^1.5, inside and outside
-        assert cr.estimate_rate(10.0 * gd**1.5, rows.iloc[:3]) == pytest.approx(gd, rel=1e-9)
+        assert runs.estimate_rate(10.0 * gd**1.5, rows.iloc[:3]) == pytest.approx(gd, rel=1e-9)
     spec = cr.with_estimated_rate({"imposed_shear_stress_pa": 10.0 * 30.0**1.5}, rows)
     assert spec["shear_rate_1_per_s"] == pytest.approx(30.0)
     with pytest.raises(ValueError, match="rate-controlled"):

@@ -62,8 +62,12 @@ def tiny_runs(tmp_path_factory, tiny_config, tiny_packing, plugin_so) -> pd.Data
 def test_tiny_table_has_the_columns_and_finite_values(tiny_runs: pd.DataFrame, tiny_config) -> None:
     assert list(tiny_runs.columns) == periodic.ROW_COLUMNS
     assert len(tiny_runs) == 4
-    numeric = tiny_runs.select_dtypes("number")
+    numeric = tiny_runs.select_dtypes("number").drop(columns="imposed_shear_stress_pa")
     assert np.all(np.isfinite(numeric.to_numpy()))
+    # rate-controlled: no imposed stress, the rate is exact
+    assert set(tiny_runs["control"]) == {"rate"}
+    assert tiny_runs["imposed_shear_stress_pa"].isna().all()
+    assert (tiny_runs["shear_rate_err_1_per_s"] == 0).all()
     assert set(tiny_runs["engine"]) == {"lammps"} and set(tiny_runs["geometry"]) == {"periodic"}
     assert (tiny_runs["n_particles"] == N_TINY).all()
     assert tiny_runs["phi"].to_numpy() == pytest.approx(0.57, abs=1e-6)
@@ -227,3 +231,107 @@ def test_states_override_and_reject_unknown_keys(tiny_config) -> None:
     ff = periodic.forcefield_variables(spec)
     assert ff["ff_mu"] == 0.0 and ff["ff_kappa"] == pytest.approx(50.0)
     assert ff["ff_eta"] == pytest.approx(1 / (6 * math.pi))
+
+
+# ---- stress control -------------------------------------------------------------------------
+def tiny_stress_spec(config: dict, stress_pa: float, rate_rows: pd.DataFrame) -> dict:
+    spec = periodic.stress_run_spec(config, "frictionless", stress_pa)
+    return periodic.with_estimated_rate(spec, rate_rows)
+
+
+@pytest.mark.slow
+def test_stress_control_reproduces_the_rate_controlled_viscosity(
+    tmp_path, tiny_config, tiny_packing, plugin_so, tiny_runs
+) -> None:
+    """On the low-stress (frictionless, 10 1/s) branch a run imposing the stress the
+    rate-controlled run measured gives back its rate and viscosity within the combined errors,
+    holds the stress within the tolerance, and reports the measured rate; the initial rate came
+    from the rate runs, off by 30 % on purpose so that the controller has to find it."""
+    rate_row = tiny_runs.set_index(["state", "shear_rate_1_per_s"]).loc[("frictionless", 10.0)]
+    tau = float(rate_row["shear_stress_pa"])
+    rows = tiny_runs[tiny_runs["state"] == "frictionless"].copy()
+    rows["shear_rate_1_per_s"] *= 1.3
+    spec = tiny_stress_spec(tiny_config, tau, rows)
+    assert spec["shear_rate_1_per_s"] == pytest.approx(13.0, rel=1e-6)
+    row = periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+    assert row["control"] == "stress" and row["imposed_shear_stress_pa"] == tau
+    assert abs(row["shear_stress_pa"] / tau - 1.0) <= spec["stress_control"]["tolerance"]
+    err = math.hypot(row["viscosity_err_pa_s"], rate_row["viscosity_err_pa_s"])
+    assert abs(row["viscosity_pa_s"] - rate_row["viscosity_pa_s"]) < 2.5 * err
+    rel = rate_row["viscosity_err_pa_s"] / rate_row["viscosity_pa_s"]
+    rate_err = math.hypot(row["shear_rate_err_1_per_s"], 10.0 * rel)
+    assert abs(row["shear_rate_1_per_s"] - 10.0) < 2.5 * rate_err
+    assert row["shear_rate_err_1_per_s"] > 0
+    eta = row["shear_stress_pa"] / row["shear_rate_1_per_s"]
+    assert row["viscosity_pa_s"] == pytest.approx(eta)
+    # the rate is measured, not imposed: it moved away from the initial 13 1/s
+    series = pd.read_csv(tmp_path / "run" / "series.csv")
+    assert series["reduced_shear_rate"].std() > 0
+    assert series["strain"].iloc[-1] == pytest.approx(tiny_config["periodic"]["strain"], rel=0.03)
+    # the last frames were written after the run stopped at its strain
+    steps = [step for step, _ in read_dump(tmp_path / "run" / "final_particles.dump")]
+    assert steps[0] == 0 and 0 < steps[-1] < row["n_steps"]
+    assert "stress_vol_xy" in read_dump(tmp_path / "run" / "final_particles.dump")[-1][1].columns
+
+
+def test_stress_control_failures_are_one_line(tmp_path, tiny_config, tiny_packing, plugin_so):
+    """A controller that cannot hold its stress within the tolerance fails with one line and
+    leaves no output; so does a run whose rate falls so far that the strain is not reached."""
+    rows = pd.DataFrame(
+        {"shear_stress_pa": [20.0], "shear_rate_1_per_s": [10.0], "viscosity_pa_s": [2.0]}
+    )
+    spec = tiny_stress_spec(tiny_config, 20.0, rows)
+    spec["run"].update(strain=0.4, transient_strain=0.1, min_steady_strain=0.2)
+    spec["stress_control"]["tolerance"] = 1e-5
+    with pytest.raises(ValueError, match=r"stress control did not hold 20 Pa.*tolerance") as err:
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+    assert "\n" not in str(err.value) and not (tmp_path / "run").exists()
+    spec = tiny_stress_spec(tiny_config, 20.0, rows.assign(shear_rate_1_per_s=[200.0]))
+    spec["run"].update(strain=0.4, transient_strain=0.1, min_steady_strain=0.2)
+    spec["stress_control"]["max_step_factor"] = 1.0
+    with pytest.raises(ValueError, match="did not reach strain 0.4 .*max_step_factor"):
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run2", plugin_so)
+    assert not (tmp_path / "run2").exists()
+    with pytest.raises(ValueError, match="shear_stresses_pa: -1.0 must be > 0 Pa"):
+        periodic.stress_run_spec(tiny_config, "frictionless", -1.0)
+
+
+def test_initial_rate_without_rate_runs(tiny_config) -> None:
+    spec = periodic.stress_run_spec(tiny_config, "frictional", 100.0)
+    spec = periodic.with_estimated_rate(spec, pd.DataFrame())
+    guess = spec["stress_control"]["relative_viscosity_guess"]
+    assert spec["shear_rate_1_per_s"] == pytest.approx(100.0 / (0.05 * guess))
+
+
+# ---- seed averages --------------------------------------------------------------------------
+def test_combined_error_takes_the_larger_of_scatter_and_blocking() -> None:
+    means = np.array([1.0, 2.0, 3.0])
+    assert periodic.combined_error(means, np.full(3, 0.1)) == pytest.approx(1.0 / math.sqrt(3))
+    assert periodic.combined_error(np.ones(3), np.full(3, 0.3)) == pytest.approx(
+        math.sqrt(3 * 0.09) / 3
+    )
+    assert periodic.combined_error(np.array([5.0]), np.array([0.2])) == pytest.approx(0.2)
+
+
+def test_seed_average_groups_points_and_counts_seeds(tiny_runs: pd.DataFrame) -> None:
+    """Three copies of the tiny runs as seeds 1, 2, 3 with the viscosity scaled by 0.9, 1, 1.1:
+    one row per point, n_seeds = 3, the mean viscosity kept, the error = the seeds' scatter."""
+    copies = []
+    for seed, factor in ((1, 0.9), (2, 1.0), (3, 1.1)):
+        c = tiny_runs.copy()
+        c["seed"] = seed
+        c["viscosity_pa_s"] *= factor
+        copies.append(c)
+    runs = pd.concat(copies, ignore_index=True)
+    table = periodic.seed_average(runs, "rate")
+    assert list(table.columns) == periodic.TABLE_COLUMNS
+    assert len(table) == len(tiny_runs) and set(table["n_seeds"]) == {3}
+    assert set(table["seeds"]) == {"1;2;3"}
+    merged = table.set_index(["state", "shear_rate_1_per_s"])
+    base = tiny_runs.set_index(["state", "shear_rate_1_per_s"])
+    np.testing.assert_allclose(merged["viscosity_pa_s"], base["viscosity_pa_s"], rtol=1e-12)
+    scatter = 0.1 * base["viscosity_pa_s"] / math.sqrt(3)
+    np.testing.assert_allclose(
+        merged["viscosity_err_pa_s"], np.maximum(scatter, base["viscosity_err_pa_s"] / math.sqrt(3))
+    )
+    assert periodic.seed_average(runs, "stress").empty

@@ -1,27 +1,19 @@
 # Rules of the periodic stage: Lees-Edwards shear of the periodic cell (the bulk reference).
-# One LAMMPS job per (state, solid fraction, seed, shear rate); the combined table
-# results/micro/periodic/viscosity.csv is what the fit, cone-plate, YADE and figures stages read.
-from stf.periodic import rate_label, run_spec
+# One LAMMPS job per (state, solid fraction, seed, shear rate) under rate control and per
+# (state, solid fraction, seed, shear stress) under stress control (stf.periodic_plan). The
+# seed-averaged tables results/micro/periodic/viscosity.csv (rate control) and
+# flow_curve_stress.csv (stress control) are what the fit, cone-plate, YADE and figures
+# stages read; viscosity_runs.csv holds every run's own row.
+from stf import periodic_plan
+from stf.periodic import run_spec, stress_run_spec
 
 PER = config["periodic"]
-PER_STATES = list(PER["states"])
-PER_RATES = [rate_label(r) for r in PER["shear_rates_1_per_s"]]
-PER_PHIS = [
-    f"{p:.4f}"
-    for p in (PER["solid_fractions"] or [config["suspension"]["solid_fraction"]])
+PER_RUN = periodic_plan.RATE_RUN
+PER_STRESS_RUN = periodic_plan.STRESS_RUN
+PER_CONTROL_INPUTS = [
+    LMP_INPUTS / "stress_control.in",
+    LMP_INPUTS / "stress_control_final.in",
 ]
-PER_SEEDS = [str(s) for s in (PER["seeds"] or [config["packing"]["seed"]])]
-PER_RUN = "results/micro/periodic/runs/{state}/phi{phi}_seed{seed}/gd{rate}"
-
-
-def periodic_packing(wildcards):
-    """The lead's packing for the default (phi, seed); otherwise this stage's own."""
-    same_phi = abs(float(wildcards.phi) - config["suspension"]["solid_fraction"]) < 5e-5
-    if same_phi and int(wildcards.seed) == config["packing"]["seed"]:
-        return rules.make_packing.output.data
-    return (
-        f"results/micro/periodic/packings/phi{wildcards.phi}_seed{wildcards.seed}.data"
-    )
 
 
 rule periodic_packing:
@@ -55,10 +47,13 @@ rule periodic_packing:
 
 rule periodic_shear:
     input:
-        packing=periodic_packing,
+        packing=lambda w: periodic_plan.packing_file(
+            config, w.phi, w.seed, rules.make_packing.output.data
+        ),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
+        controls=PER_CONTROL_INPUTS,
         code=import_closure("workflow/scripts/periodic_shear.py"),
     output:
         summary=f"{PER_RUN}/summary.json",
@@ -86,18 +81,59 @@ rule periodic_shear:
         "../scripts/periodic_shear.py"
 
 
+rule periodic_shear_stress:
+    # The initial rate (numerics) comes from the rate-controlled runs of the same state,
+    # phi and seed (stf.periodic.with_estimated_rate).
+    input:
+        packing=lambda w: periodic_plan.packing_file(
+            config, w.phi, w.seed, rules.make_packing.output.data
+        ),
+        rate_runs=lambda w: [
+            f"{run}/summary.json"
+            for run in periodic_plan.rate_runs(config, w.state, w.phi, w.seed)
+        ],
+        plugin=PLUGIN_SO,
+        template=LMP_INPUTS / "periodic_shear.in",
+        forcefield=LMP_INPUTS / "forcefield.in",
+        controls=PER_CONTROL_INPUTS,
+        code=import_closure("workflow/scripts/periodic_shear.py"),
+    output:
+        summary=f"{PER_STRESS_RUN}/summary.json",
+        series=f"{PER_STRESS_RUN}/series.csv",
+        particles=f"{PER_STRESS_RUN}/particles.dump",
+        final_particles=f"{PER_STRESS_RUN}/final_particles.dump",
+        final_pairs=f"{PER_STRESS_RUN}/final_pairs.dump",
+    log:
+        "logs/periodic/{state}_phi{phi}_seed{seed}_tau{stress}.log",
+    benchmark:
+        "benchmarks/periodic/{state}_phi{phi}_seed{seed}_tau{stress}.tsv"
+    wildcard_constraints:
+        state=r"[A-Za-z][A-Za-z0-9_-]*",
+        phi=r"[0-9.]+",
+        seed=r"\d+",
+        stress=r"[0-9.e+-]+",
+    threads: PER["mpi_tasks"]
+    resources:
+        tasks=PER["mpi_tasks"],
+    params:
+        spec=lambda w: stress_run_spec(
+            config, w.state, float(w.stress), phi=float(w.phi), seed=int(w.seed)
+        ),
+    script:
+        "../scripts/periodic_shear.py"
+
+
 rule periodic_table:
     input:
         code=import_closure("workflow/scripts/periodic_table.py"),
-        summaries=expand(
-            f"{PER_RUN}/summary.json",
-            state=PER_STATES,
-            phi=PER_PHIS,
-            seed=PER_SEEDS,
-            rate=PER_RATES,
-        ),
+        summaries=[f"{run}/summary.json" for run in periodic_plan.rate_runs(config)],
+        stress_summaries=[
+            f"{run}/summary.json" for run in periodic_plan.stress_runs(config)
+        ],
     output:
         table="results/micro/periodic/viscosity.csv",
+        stress_table="results/micro/periodic/flow_curve_stress.csv",
+        runs="results/micro/periodic/viscosity_runs.csv",
     log:
         "logs/periodic/periodic_table.log",
     script:

@@ -248,13 +248,53 @@ properties:
     default: {}
     properties:
       shear_rates_1_per_s:
-        description: physical shear rates in 1/s
+        description: physical shear rates in 1/s of the rate-controlled runs ([] = none)
         type: array
-        minItems: 1
         items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
         default: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+      shear_stresses_pa:
+        description: imposed total shear stresses in Pa of the stress-controlled runs ([] = none)
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+        default: []
+      stress_control:
+        description: feedback loop of the stress-controlled runs (lammps_inputs/stress_control.in)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          relaxation_strain:
+            description: "strain over which a stress deviation relaxes: d ln gd / d strain = -(sigma - tau) / (tau x this)"
+            type: number
+            minimum: 0.005
+            maximum: 10
+            default: 0.1
+          interval_steps:
+            description: time steps between controller updates
+            type: integer
+            minimum: 1
+            maximum: 10000
+            default: 10
+          tolerance:
+            description: a run fails if its steady-window mean stress is off the imposed one by more than this fraction
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.05
+          relative_viscosity_guess:
+            description: "initial rate sigma / (eta_f x this) when the state has no rate-controlled runs at that phi and seed"
+            type: number
+            minimum: 1
+            maximum: 1.0e+7
+            default: 50.0
+          max_step_factor:
+            description: a run fails if it needs more than this many times the steps of its initial rate to reach its strain
+            type: number
+            minimum: 1
+            maximum: 100
+            default: 4.0
       states:
-        description: named variants of the force field; each maps interactions/numerics keys to override values
+        description: named variants of the force field; each maps interactions/numerics keys to override values (and may set its own shear_rates_1_per_s / shear_stresses_pa)
         type: object
         minProperties: 1
         propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}
@@ -262,6 +302,12 @@ properties:
           type: [object, "null"]
           additionalProperties: false
           properties:
+            shear_rates_1_per_s:
+              type: array
+              items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+            shear_stresses_pa:
+              type: array
+              items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
             contact_model: {enum: [hertz_mindlin, linear]}
             friction_coefficient: {type: number, minimum: 0, maximum: 10}
             youngs_modulus_pa: {type: number, exclusiveMinimum: 0}

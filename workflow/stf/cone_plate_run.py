@@ -207,28 +207,14 @@ def stress_run_spec(config: Mapping[str, Any], shear_stress_pa: float) -> dict[s
     return spec
 
 
-def estimate_rate(stress_pa: float, rate_rows: pd.DataFrame) -> float:
-    """gd(sigma) of the rate-controlled rows, log-log interpolated (linear extrapolation in
-    log-log beyond them; one row: its viscosity)."""
-    rows = rate_rows.sort_values("shear_stress_pa")
-    sig = np.log(rows["shear_stress_pa"].to_numpy(dtype=float))
-    gd = np.log(rows["shear_rate_1_per_s"].to_numpy(dtype=float))
-    if len(rows) == 1:
-        return float(stress_pa / rows["viscosity_pa_s"].iloc[0])
-    x = math.log(stress_pa)
-    i = int(np.clip(np.searchsorted(sig, x), 1, len(sig) - 1))
-    slope = (gd[i] - gd[i - 1]) / (sig[i] - sig[i - 1])
-    return float(math.exp(gd[i - 1] + slope * (x - sig[i - 1])))
-
-
 def with_estimated_rate(spec: Mapping[str, Any], rate_rows: pd.DataFrame) -> dict[str, Any]:
-    """The stress run's spec with ``shear_rate_1_per_s`` = :func:`estimate_rate` (it sets the
+    """The stress run's spec with ``shear_rate_1_per_s`` = ``stf.runs.estimate_rate`` (it sets the
     numerics, the initial Omega and the step count; the row reports the measured rate)."""
     out = copy.deepcopy(dict(spec))
     rows = rate_rows[rate_rows["control"] == "rate"]
     if rows.empty:
         raise ValueError("stress-controlled cone-plate runs need at least one rate-controlled run")
-    out["shear_rate_1_per_s"] = estimate_rate(out["imposed_shear_stress_pa"], rows)
+    out["shear_rate_1_per_s"] = runs.estimate_rate(out["imposed_shear_stress_pa"], rows)
     return out
 
 

@@ -4,17 +4,22 @@ Public interface (used by the periodic rules, the YADE cross-check and the cone-
 
 * :func:`run_spec` merges the config sections (suspension, interactions, numerics, periodic)
   and a named *state* (a set of overrides, e.g. ``frictionless: {friction_coefficient: 0}``)
-  into one JSON-able dict for one shear rate;
+  into one JSON-able dict for one shear rate; :func:`stress_run_spec` does the same for one
+  imposed shear stress and :func:`with_estimated_rate` sets its initial rate;
 * :func:`forcefield_variables` turns a spec into the index variables of
   ``lammps_inputs/forcefield.in`` (every micro run uses it);
 * :func:`run_periodic_shear` runs LAMMPS and writes ``series.csv`` (time series),
   ``summary.json`` (the row), the particle dumps, and returns the row;
-* :data:`ROW_COLUMNS` are the columns of ``results/micro/periodic/viscosity.csv``.
+* :func:`seed_average` turns the runs' rows into the tables' rows (one per state, phi and rate or
+  stress, averaged over seeds); :data:`TABLE_COLUMNS` are the columns of
+  ``results/micro/periodic/viscosity.csv`` (rate control) and, with ``imposed_shear_stress_pa``,
+  of ``flow_curve_stress.csv`` (stress control).
 """
 
 from __future__ import annotations
 
 import copy
+import dataclasses
 import json
 import math
 import os
@@ -34,6 +39,8 @@ from stf.lammps_run import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "lammps_inputs" / "periodic_shear.in"
+#: included by the template when control = stress (looked up beside the template)
+STRESS_CONTROL_INPUTS = ("stress_control.in", "stress_control_final.in")
 FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
 
 #: keys of the interactions section a state may override
@@ -56,6 +63,8 @@ INTERACTION_KEYS = (
     "lubrication_max_gap_a",
     "drag",
 )
+#: the run lists a state may set for itself (read by the rules)
+STATE_RUN_KEYS = ("shear_rates_1_per_s", "shear_stresses_pa")
 #: keys of the numerics section a state may override
 NUMERICS_KEYS = (
     "stokes_number",
@@ -100,8 +109,11 @@ CORE_COLUMNS = [
     "torque_err_n_m",
 ]
 
-#: columns of the combined periodic table
+#: columns of one run's row (summary.json) and of results/micro/periodic/viscosity_runs.csv
 ROW_COLUMNS = CORE_COLUMNS + [
+    "control",
+    "imposed_shear_stress_pa",
+    "shear_rate_err_1_per_s",
     "normal_stress_difference_1_pa",
     "normal_stress_difference_2_pa",
     "particle_pressure_pa",
@@ -128,6 +140,13 @@ ROW_COLUMNS = CORE_COLUMNS + [
     "spin_ratio",
     "spin_ratio_err",
 ]
+#: columns of the seed-averaged tables (seed -> seeds, n_seeds); flow_curve_stress.csv keeps
+#: imposed_shear_stress_pa, viscosity.csv (rate control) drops it
+TABLE_COLUMNS = [c for c in ROW_COLUMNS if c not in ("seed", "imposed_shear_stress_pa")] + [
+    "seeds",
+    "n_seeds",
+    "steady_strain",
+]
 # Timings (wall_time_s, atom_steps_per_s) stay in each run's summary.json, not in the
 # table, so that the same config gives the same table.
 
@@ -152,6 +171,7 @@ SERIES_COLUMNS = [
     "kinetic_energy_total",
     "rotational_energy",
     "spin_ratio",
+    "reduced_shear_rate",
     "shear_stress_pa",
 ]
 
@@ -183,6 +203,8 @@ def run_spec(
     inter = copy.deepcopy(dict(config["interactions"]))
     numer = copy.deepcopy(dict(config["numerics"]))
     for key, value in overrides.items():
+        if key in STATE_RUN_KEYS:
+            continue
         if key in INTERACTION_KEYS:
             inter[key] = value
         elif key in NUMERICS_KEYS:
@@ -194,6 +216,7 @@ def run_spec(
         sus["solid_fraction"] = float(phi)
     return {
         "state": state,
+        "control": "rate",
         "shear_rate_1_per_s": float(shear_rate_1_per_s),
         "seed": int(seed if seed is not None else config["packing"]["seed"]),
         "suspension": sus,
@@ -213,6 +236,43 @@ def run_spec(
             )
         },
     }
+
+
+def stress_run_spec(
+    config: Mapping[str, Any],
+    state: str,
+    shear_stress_pa: float,
+    *,
+    phi: float | None = None,
+    seed: int | None = None,
+) -> dict[str, Any]:
+    """One stress-controlled run imposing ``shear_stress_pa`` (total shear stress, Pa).
+
+    Its initial rate (which sets the numerics: mass, stiffness, time step) comes from
+    :func:`with_estimated_rate`; the row reports the measured rate.
+    """
+    if not shear_stress_pa > 0:
+        raise ValueError(f"periodic.shear_stresses_pa: {shear_stress_pa} must be > 0 Pa")
+    spec = run_spec(config, state, float("nan"), phi=phi, seed=seed)
+    spec["control"] = "stress"
+    spec["imposed_shear_stress_pa"] = float(shear_stress_pa)
+    spec["stress_control"] = copy.deepcopy(dict(config["periodic"]["stress_control"]))
+    return spec
+
+
+def with_estimated_rate(spec: Mapping[str, Any], rate_rows: pd.DataFrame) -> dict[str, Any]:
+    """The stress run's spec with its initial ``shear_rate_1_per_s``: gd(sigma) of the
+    rate-controlled runs of the same state, phi and seed (``stf.runs.estimate_rate``), or
+    sigma / (eta_f x ``stress_control.relative_viscosity_guess``) if there are none."""
+    out = copy.deepcopy(dict(spec))
+    tau = out["imposed_shear_stress_pa"]
+    if len(rate_rows):
+        out["shear_rate_1_per_s"] = runs.estimate_rate(tau, rate_rows)
+    else:
+        eta = out["suspension"]["fluid_viscosity_pa_s"]
+        guess = out["stress_control"]["relative_viscosity_guess"]
+        out["shear_rate_1_per_s"] = tau / (eta * guess)
+    return out
 
 
 def reduced_units(spec: Mapping[str, Any]) -> units.ReducedUnits:
@@ -339,6 +399,8 @@ def flow_row(
     }
 
 
+#: printed by LAMMPS when the stress-controlled run reaches its strain (fix halt ctl_stop)
+STRESS_STOP = "fix-id ctl_stop met"
 OVERLAP_HALT = re.compile(r"fix-id ff_overlap_halt met on step (\d+) with value (\S+)")
 MAX_OVERLAP_LINE = re.compile(r"^MAX_OVERLAP = (\S+)$", re.MULTILINE)
 
@@ -404,19 +466,31 @@ def run_periodic_shear(
     nm = numerics_for(spec)
     gd = nm.reduced_rate
     n_steps = nm.steps(run["strain"])
+    stress = spec["control"] == "stress"
+    if stress:
+        # the run ends at its strain; at most max_step_factor x the steps at the initial rate
+        n_steps = int(math.ceil(spec["stress_control"]["max_step_factor"] * n_steps))
     log_path = Path(log_file) if log_file is not None else out_dir.with_name(out_dir.name + ".log")
     with runs.scratch_output(out_dir) as scratch:
         # private copies: LAMMPS reads its input lazily, so edits during a run cannot leak in
         shutil.copy(template, scratch / "periodic_shear.in")
         shutil.copy(forcefield, scratch / "forcefield.in")
+        for name in STRESS_CONTROL_INPUTS:
+            shutil.copy(Path(template).parent / name, scratch / name)
+        sampled = dict(run, strain=run["strain"] * n_steps / nm.steps(run["strain"]))
         variables: dict[str, object] = {
             "data_file": str(Path(packing_data).resolve()),
             "forcefield": str(scratch / "forcefield.in"),
+            "control": spec["control"],
             "gd": gd,
             "final_local": str(scratch / "final_pairs.dump"),
-            **runs.output_variables(nm, n_steps, run, scratch, num["neighbor_skin_a"]),
+            **runs.output_variables(nm, n_steps, sampled, scratch, num["neighbor_skin_a"]),
             "ff_overlap_bound": float(num["max_overlap_bound"]),
+            "stress_control": str(scratch / STRESS_CONTROL_INPUTS[0]),
+            "stress_control_final": str(scratch / STRESS_CONTROL_INPUTS[1]),
         }
+        if stress:
+            variables.update(stress_control_variables(spec, u, pack["phi"]))
         variables.update(forcefield_variables(spec, nm))
         t0 = time.perf_counter()
         try:
@@ -434,6 +508,11 @@ def run_periodic_shear(
                 raise
             raise overlap from exc
         wall = time.perf_counter() - t0
+        if stress and STRESS_STOP not in log:
+            raise ValueError(
+                f"stress control did not reach strain {run['strain']:g} in {n_steps} steps: the "
+                "rate fell far below its initial estimate (periodic.stress_control.max_step_factor)"
+            )
         series, row = analyse_run(
             spec, scratch, pack, u, nm, n_steps, wall, nprocs, logged_max_overlap(log)
         )
@@ -445,18 +524,74 @@ def run_periodic_shear(
             row = postprocess(scratch)
         for tmp in ("series.txt", "pairs.txt", "periodic_shear.in", "forcefield.in"):
             (scratch / tmp).unlink(missing_ok=True)
+        for tmp in STRESS_CONTROL_INPUTS:
+            (scratch / tmp).unlink()
     return row
 
 
+def stress_control_variables(
+    spec: Mapping[str, Any], u: units.ReducedUnits, phi: float
+) -> dict[str, object]:
+    """Index variables of lammps_inputs/stress_control.in for a stress-controlled spec."""
+    ctl = spec["stress_control"]
+    return {
+        "tau": u.stress_to_reduced(spec["imposed_shear_stress_pa"]),
+        "ctl_every": int(ctl["interval_steps"]),
+        "ctl_alpha": 1.0 / float(ctl["relaxation_strain"]),
+        # eta_f (1 + 5/2 phi): solvent + Einstein terms of units.suspension_reduced_stress
+        "ctl_solvent": units.suspension_reduced_stress(0.0, 1.0, phi),
+        "strain_target": float(spec["run"]["strain"]),
+    }
+
+
 def component_stress_pa(
-    pair_stress: np.ndarray, gd: float, phi: float, u: units.ReducedUnits
+    pair_stress: np.ndarray, gd: np.ndarray, phi: float, u: units.ReducedUnits
 ) -> tuple[float, float]:
     """Mean total shear stress (Pa) and its blocking error for one off-diagonal component
-    of the reduced pair stress over the steady window (solvent and Einstein terms added)."""
-    total = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair_stress])
+    of the reduced pair stress over the steady window (solvent and Einstein terms added at
+    each sample's rate ``gd``)."""
+    total = units.suspension_reduced_stress(pair_stress, gd, phi)
     return u.stress_to_pa(float(total.mean())), u.stress_to_pa(
         float(analysis.block_standard_error(total)[0])
     )
+
+
+def stress_window(
+    spec: Mapping[str, Any],
+    series: pd.DataFrame,
+    rate_stats: analysis.SteadyStats,
+    u: units.ReducedUnits,
+) -> tuple[dict[str, Any], analysis.SteadyStats]:
+    """A stress-controlled run over its steady window: the spec with the measured rate (and
+    its blocking error) in place of the initial one and the viscosity's relative error, and
+    the window's stress statistics.
+
+    eta = <sigma> / <gd> (time averages over the window); the row's viscosity error
+    combines the relative blocking errors of both in quadrature. Raises ValueError if the
+    window's mean stress is off the imposed one by more than ``stress_control.tolerance``.
+    """
+    out = copy.deepcopy(dict(spec))
+    stress = analysis.steady_state(
+        series["strain"].to_numpy(),
+        series["shear_stress_reduced"].to_numpy(),
+        start_index=rate_stats.start_index,
+        min_window=0.0,
+    )
+    tau = out["imposed_shear_stress_pa"]
+    held = u.stress_to_pa(stress.mean)
+    tolerance = out["stress_control"]["tolerance"]
+    if abs(held / tau - 1.0) > tolerance:
+        raise ValueError(
+            f"stress control did not hold {tau:g} Pa: steady-window mean {held:.4g} Pa is off by "
+            f"more than periodic.stress_control.tolerance = {tolerance:g}"
+        )
+    rate = u.physical_rate(rate_stats.mean)
+    out["shear_rate_1_per_s"] = rate
+    out["shear_rate_err_1_per_s"] = u.physical_rate(rate_stats.stderr)
+    out["viscosity_relative_err"] = math.hypot(
+        stress.stderr / stress.mean, rate_stats.stderr / rate_stats.mean
+    )
+    return out, dataclasses.replace(stress, stationary=rate_stats.stationary)
 
 
 def analyse_run(
@@ -491,12 +626,15 @@ def analyse_run(
             "ketot",
             "erot",
             "spin",
+            "gd",
         ],
     )
     if not np.all(np.isfinite(raw.to_numpy())):
         raise ValueError("time series contains NaN or inf")
     phi = float(pack["phi"])
-    gd = nm.reduced_rate
+    stress = spec["control"] == "stress"
+    # the imposed rate, or the controlled rate of each sample (its interval's time average)
+    gd_t = raw["gd"].to_numpy() if stress else np.full(len(raw), nm.reduced_rate)
     n = int(pack["n_particles"])
     radii = {1: 1.0, 2: float(pack["radius_large"])}
     frames = {
@@ -511,7 +649,7 @@ def analyse_run(
     pair_xy = -raw["pxy"].to_numpy()
     pair_yx = -raw["pyx"].to_numpy()
     pair_sigma = 0.5 * (pair_xy + pair_yx)
-    total = np.array([units.suspension_reduced_stress(s, gd, phi) for s in pair_sigma])
+    total = units.suspension_reduced_stress(pair_sigma, gd_t, phi)
     series = pd.DataFrame(
         {
             "step": raw["step"].astype(int),
@@ -534,27 +672,37 @@ def analyse_run(
             "kinetic_energy_total": raw["ketot"] / n,
             "rotational_energy": raw["erot"] / n,
             # mean spin over that of the fluid, W_inf = -gd/2 e_z
-            "spin_ratio": raw["spin"] / (-0.5 * gd),
+            "spin_ratio": raw["spin"] / (-0.5 * gd_t),
+            "reduced_shear_rate": gd_t,
         }
     )
     series["shear_stress_pa"] = [u.stress_to_pa(s) for s in series["shear_stress_reduced"]]
     strain = series["strain"].to_numpy()
+    # steady window: of the stress under rate control, of the rate under stress control
     stats = analysis.steady_state(
         strain,
-        total,
+        gd_t if stress else total,
         min_start=run["transient_strain"],
         min_window=run["min_steady_strain"],
     )
     sl = slice(stats.start_index, None)
+    gd = float(gd_t[sl].mean())
+    if stress:
+        spec, stats = stress_window(spec, series, stats, u)
 
     def window_mean(col: str) -> tuple[float, float]:
         vals = series[col].to_numpy()[sl]
         return float(vals.mean()), float(analysis.block_standard_error(vals)[0])
 
-    rate = spec["shear_rate_1_per_s"]
     row: dict[str, Any] = flow_row(
         spec, stats, u, nm, engine="lammps", geometry="periodic", phi=phi, n_particles=n
     )
+    if stress:
+        rel = spec["viscosity_relative_err"]
+        row["reduced_shear_rate"] = gd
+        row["stokes_number"] = nm.stokes_number * gd / nm.reduced_rate  # St ~ gd at fixed mass
+        row["viscosity_err_pa_s"] = row["viscosity_pa_s"] * rel
+        row["relative_viscosity_err"] = row["relative_viscosity"] * rel
     tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
     z, z_err = window_mean("contact_number")
     frict, _ = window_mean("frictional_fraction")
@@ -567,9 +715,12 @@ def analyse_run(
     spin, spin_err = window_mean("spin_ratio")
     component = {}
     for name, pair in (("xy", pair_xy), ("yx", pair_yx)):
-        mean, err = component_stress_pa(pair[sl], gd, phi, u)
+        mean, err = component_stress_pa(pair[sl], gd_t[sl], phi, u)
         component |= {f"shear_stress_{name}_pa": mean, f"shear_stress_{name}_err_pa": err}
     row |= {
+        "control": spec["control"],
+        "imposed_shear_stress_pa": spec.get("imposed_shear_stress_pa", float("nan")),
+        "shear_rate_err_1_per_s": spec.get("shear_rate_err_1_per_s", 0.0),
         "max_overlap": max_overlap,
         "contact_number": z,
         "contact_number_err": z_err,
@@ -583,7 +734,7 @@ def analyse_run(
         "pair_relative_viscosity": u.relative_viscosity_reduced(pair_mean, gd),
         "kinetic_energy": ke,
         "stationary": bool(stats.stationary),
-        "physical_stokes_number": u.stokes_number(rate),
+        "physical_stokes_number": u.stokes_number(spec["shear_rate_1_per_s"]),
         "contact_model": inter["contact_model"],
         "lubrication": bool(inter["lubrication"]),
         "tangential_lubrication": bool(inter["tangential_lubrication"]),
@@ -607,6 +758,76 @@ def analyse_run(
     return series, row
 
 
+#: value column -> its standard-error column (the pairs the seed average combines)
+ERROR_OF = {
+    "shear_rate_1_per_s": "shear_rate_err_1_per_s",
+    "shear_stress_pa": "shear_stress_err_pa",
+    "viscosity_pa_s": "viscosity_err_pa_s",
+    "relative_viscosity": "relative_viscosity_err",
+    "reduced_stress": "reduced_stress_err",
+    "contact_number": "contact_number_err",
+    "torque_n_m": "torque_err_n_m",
+    "shear_stress_xy_pa": "shear_stress_xy_err_pa",
+    "shear_stress_yx_pa": "shear_stress_yx_err_pa",
+    "spin_ratio": "spin_ratio_err",
+}
+
+
+def combined_error(means: np.ndarray, errors: np.ndarray) -> float:
+    """Standard error of the mean of k runs (seeds) with blocking errors ``errors``.
+
+    The larger of the seed-to-seed estimate std(means, ddof=1)/sqrt(k) (which contains each
+    run's own noise) and the propagated within-run estimate sqrt(sum errors^2)/k: with few
+    seeds the scatter of the means is itself uncertain, and it must not come out below what
+    each run's blocking error already says. One run: its blocking error.
+    """
+    k = means.size
+    within = float(np.sqrt(np.sum(np.square(errors)))) / k
+    if k < 2:
+        return within
+    return max(float(np.std(means, ddof=1)) / math.sqrt(k), within)
+
+
+def seed_average(runs_table: pd.DataFrame, control: str) -> pd.DataFrame:
+    """One row per (state, phi, rate or imposed stress) of the runs of one ``control`` mode,
+    averaged over seeds (:func:`combined_error` for the columns of :data:`ERROR_OF`; the mean
+    otherwise; ``stationary`` only if every run is; ``max_overlap`` the largest)."""
+    rows = runs_table[runs_table["control"] == control]
+    point = "shear_rate_1_per_s" if control == "rate" else "imposed_shear_stress_pa"
+    columns = TABLE_COLUMNS + (["imposed_shear_stress_pa"] if control == "stress" else [])
+    out = []
+    keys = [rows["state"], rows["phi"].round(4), rows[point]]
+    for _, group in rows.groupby(keys, sort=True):
+        row: dict[str, Any] = {}
+        for col in columns:
+            if col in ("seeds", "n_seeds", "steady_strain") or col in ERROR_OF.values():
+                continue
+            values = group[col]
+            if values.dtype == bool or col == "stationary":
+                row[col] = bool(values.all())
+            elif col == "max_overlap":
+                row[col] = float(values.max())
+            elif pd.api.types.is_numeric_dtype(values):
+                mean = float(values.mean())
+                row[col] = int(round(mean)) if pd.api.types.is_integer_dtype(values) else mean
+            else:
+                row[col] = values.iloc[0]
+        for col, err in ERROR_OF.items():
+            row[err] = combined_error(group[col].to_numpy(float), group[err].to_numpy(float))
+        row["seeds"] = ";".join(str(s) for s in sorted(group["seed"]))
+        row["n_seeds"] = len(group)
+        row["steady_strain"] = float((group["strain_end"] - group["strain_start"]).mean())
+        out.append(row)
+    return pd.DataFrame(out, columns=columns)
+
+
+def rate_rows(summaries: list[str | os.PathLike[str]]) -> pd.DataFrame:
+    """Stress, rate and viscosity of rate-controlled runs (the input of
+    :func:`with_estimated_rate`)."""
+    columns = ["state", "phi", "seed", "shear_rate_1_per_s", "shear_stress_pa", "viscosity_pa_s"]
+    return combine_rows(summaries, columns)
+
+
 def combine_rows(
     summaries: list[str | os.PathLike[str]], columns: list[str] = ROW_COLUMNS
 ) -> pd.DataFrame:
@@ -617,4 +838,5 @@ def combine_rows(
             data = json.load(fh)
         rows.append({k: data[k] for k in columns})
     table = pd.DataFrame(rows, columns=columns)
-    return table.sort_values(["state", "phi", "seed", "shear_rate_1_per_s"]).reset_index(drop=True)
+    order = [c for c in ("control", "state", "phi", "seed", "shear_rate_1_per_s") if c in columns]
+    return table.sort_values(order).reset_index(drop=True)

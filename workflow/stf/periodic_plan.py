@@ -1,0 +1,75 @@
+"""Which periodic runs a config asks for, as the file names of the periodic rules.
+
+One run per (state, solid fraction, seed, shear rate) under rate control and per (state,
+solid fraction, seed, shear stress) under stress control; a state may set its own
+``shear_rates_1_per_s`` / ``shear_stresses_pa`` (else the section's lists apply).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+RUNS = "results/micro/periodic/runs"
+#: a rate-controlled run's folder and a stress-controlled run's folder
+RATE_RUN = RUNS + "/{state}/phi{phi}_seed{seed}/gd{rate}"
+STRESS_RUN = RUNS + "/{state}/phi{phi}_seed{seed}/tau{stress}"
+
+
+def label(value: float) -> str:
+    """Canonical text of a rate or stress in paths and wildcards (``%g``)."""
+    return f"{float(value):g}"
+
+
+def phi_labels(config: Mapping[str, Any]) -> list[str]:
+    """The solid fractions run, as wildcard text (four decimals)."""
+    phis = config["periodic"]["solid_fractions"] or [config["suspension"]["solid_fraction"]]
+    return [f"{p:.4f}" for p in phis]
+
+
+def seed_labels(config: Mapping[str, Any]) -> list[str]:
+    """The packing seeds run, as wildcard text."""
+    return [str(s) for s in (config["periodic"]["seeds"] or [config["packing"]["seed"]])]
+
+
+def state_list(config: Mapping[str, Any], state: str, key: str) -> list[float]:
+    """``key`` (shear_rates_1_per_s or shear_stresses_pa) of ``state``, or the section's."""
+    per = config["periodic"]
+    return list((per["states"][state] or {}).get(key, per[key]))
+
+
+def rate_runs(
+    config: Mapping[str, Any],
+    state: str | None = None,
+    phi: str | None = None,
+    seed: str | None = None,
+) -> list[str]:
+    """Folders of the rate-controlled runs (optionally of one state, phi and seed)."""
+    return _runs(config, "shear_rates_1_per_s", RATE_RUN, "rate", state, phi, seed)
+
+
+def stress_runs(config: Mapping[str, Any]) -> list[str]:
+    """Folders of the stress-controlled runs."""
+    return _runs(config, "shear_stresses_pa", STRESS_RUN, "stress", None, None, None)
+
+
+def _runs(config, key, pattern, name, state, phi, seed) -> list[str]:
+    states = [state] if state is not None else list(config["periodic"]["states"])
+    phis = [phi] if phi is not None else phi_labels(config)
+    seeds = [seed] if seed is not None else seed_labels(config)
+    return [
+        pattern.format(state=s, phi=p, seed=d, **{name: label(v)})
+        for s in states
+        for p in phis
+        for d in seeds
+        for v in state_list(config, s, key)
+    ]
+
+
+def packing_file(config: Mapping[str, Any], phi: str, seed: str, lead: str) -> str:
+    """The packing of (phi, seed): the lead packing ``lead`` for the default phi and seed,
+    else the periodic stage's own."""
+    same_phi = abs(float(phi) - config["suspension"]["solid_fraction"]) < 5e-5
+    if same_phi and int(seed) == config["packing"]["seed"]:
+        return lead
+    return f"results/micro/periodic/packings/phi{phi}_seed{seed}.data"
