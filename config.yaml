@@ -56,8 +56,8 @@ numerics:
 
 # ---- Periodic Lees-Edwards shear cell (the bulk reference) -----------------------------------
 periodic:
-  shear_rates_1_per_s: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]  # rate control: one LAMMPS job per rate and state ([] = none)
-  shear_stresses_pa: []          # stress control: imposed total shear stress (Pa), one job each ([] = none)
+  shear_rates_1_per_s: [10.0, 30.0, 100.0, 300.0, 1000.0]  # rate control: one LAMMPS job per rate and state ([] = none)
+  shear_stresses_pa: [50.0, 500.0, 3000.0]  # stress control: imposed total shear stress (Pa), one job each, through the onset ([] = none)
   stress_control:                # the feedback loop of the stress-controlled runs (docs/periodic-cell.md)
     relaxation_strain: 0.1       # d ln gd/d strain = -(sigma - tau)/(tau x 0.1): a stress error relaxes over 0.1 strain
     interval_steps: 10           # controller update every 10 time steps
@@ -67,7 +67,8 @@ periodic:
   states:                        # named variants; each key overrides interactions/numerics (or sets its own
                                  # shear_rates_1_per_s / shear_stresses_pa)
     frictional: {}               # production: the settings above
-    frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0}  # control: no friction (40x lower stress, softer contacts)
+    frictionless:                # control: no friction (40x lower stress, softer contacts), three rates, rate control only
+      {friction_coefficient: 0.0, contact_force_per_rate: 300.0, shear_rates_1_per_s: [10.0, 100.0, 1000.0], shear_stresses_pa: []}
   solid_fractions: []            # phi values to run; [] = suspension.solid_fraction
   seeds: []                      # packing seeds; [] = packing.seed
   strain: 2.5                    # total strain of each run
@@ -131,7 +132,7 @@ crosscheck:
                                  # friction, numerics, roughness_a, solid_fraction and n_particles (own
                                  # packing), shear_rates_1_per_s; profiles/study/crosscheck.yaml adds an N = 300 state
     matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [100.0]}  # lubrication branch
-    matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
+                                 # (matched_frictional, mu of interactions with few contacts, is in the study overlay)
     matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)
       solid_fraction: 0.58       # own, denser packing (same N, seed and relaxation)
       roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
@@ -140,7 +141,6 @@ crosscheck:
       shear_rates_1_per_s: [1000.0]
   production_states:             # matched state -> production periodic state compared with it (same packing)
     matched_frictionless: frictionless
-    matched_frictional: frictional
     matched_dense: frictional
   roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (docs/crosscheck.md)
   lubrication_max_gap_a: 0.25    # lubrication range h_max / a_mean in both engines (also the repulsion cut)

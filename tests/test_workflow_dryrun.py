@@ -7,7 +7,6 @@ import sys
 from pathlib import Path
 
 import pytest
-import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
@@ -37,18 +36,19 @@ def job_counts(output: str) -> dict[str, int]:
     return counts
 
 
-@pytest.mark.parametrize("configfile", [None, "tests/config/tiny.yaml"])
-def test_full_dag_dry_runs(configfile: str | None) -> None:
+@pytest.mark.parametrize(
+    ("configfile", "rate_jobs", "stress_jobs"),
+    [(None, 5 + 3, 3), ("tests/config/tiny.yaml", 2 + 2, 1)],
+)
+def test_full_dag_dry_runs(configfile: str | None, rate_jobs: int, stress_jobs: int) -> None:
     """Every stage is in the DAG once per configured job: one plugin build and packing, one
-    periodic job per (state, rate), one fit; the counts follow the configuration."""
+    periodic job per (state, rate) and per (state, stress) of that state's lists, one fit.
+    Default: frictional 5 rates + 3 stresses, frictionless its own 3 rates; tiny (merged over
+    config.yaml): 2 rates per state, one stress (frictional)."""
     args = [] if configfile is None else ["--configfile", configfile]
-    config = yaml.safe_load((ROOT / (configfile or "config.yaml")).read_text())
     counts = job_counts(dry_run(*args))
     assert counts["build_plugin"] == 1
     assert counts["fit_viscosity"] == 1
     assert counts["all"] == 1
-    periodic = config["periodic"]
-    n_rates = len(periodic["shear_rates_1_per_s"])
-    n_phi = max(1, len(periodic.get("solid_fractions") or []))
-    n_seeds = max(1, len(periodic.get("seeds") or []))
-    assert counts["periodic_shear"] == n_rates * len(periodic["states"]) * n_phi * n_seeds
+    assert counts["periodic_shear"] == rate_jobs
+    assert counts["periodic_shear_stress"] == stress_jobs

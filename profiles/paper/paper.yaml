@@ -22,9 +22,13 @@ numerics:
 
 periodic:
   shear_rates_1_per_s: [1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0]
-  states:
+  shear_stresses_pa: []
+  states:                        # merged key by key over config.yaml's: run lists set explicitly
     frictional: {}
-    frictionless: {friction_coefficient: 0.0}
+    frictionless:
+      friction_coefficient: 0.0
+      shear_rates_1_per_s: [1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0]
+      shear_stresses_pa: []
     no_tangential_lubrication: {tangential_lubrication: false}
   solid_fractions: [0.50, 0.52, 0.54, 0.56, 0.57, 0.58]
   seeds: [20261212, 20261213, 20261214]

@@ -1,8 +1,29 @@
-# Study configuration: an overlay of config.yaml for the full, slower runs, used as
+# Study configuration: the workstation-grade result, an overlay of config.yaml run as
 #   snakemake --cores 2 --configfile profiles/study/study.yaml
-# It holds only what differs from config.yaml. For now: the full design-map grid of the plate
-# model (4 layer materials x 9 film thicknesses from 0.1 um to 1 mm x 3 frequencies; measured
-# cost in docs/plate-physics.md). Other stages' study settings are to be added here.
+# (resumable like every Snakemake run; measured wall time, commit and the published tables:
+# docs/results/study/README.md). It holds only what differs from config.yaml:
+# - periodic cell: five solid fractions, three independent packings (seeds) per point,
+#   frictional (4 rates + 3 stresses through the onset) and the frictionless control
+#   (2 rates + 1 stress), i.e. 5 x 3 x (7 + 3) = 150 LAMMPS runs of 500 spheres;
+# - the fit: the joint Wyart-Cates law across all solid fractions and both control modes;
+# - the plate model: the full design-map grid (4 layer materials x 8 film thicknesses from
+#   0.1 um to 1 mm x 3 frequencies; cost in docs/plate-physics.md).
+# - the cross-check: the matched frictional state at phi = 0.57 besides the default's two (the
+#   larger network state is the separate overlay profiles/study/crosscheck.yaml).
+# The cone-plate stage runs as in config.yaml.
+periodic:
+  solid_fractions: [0.50, 0.54, 0.56, 0.57, 0.58]
+  seeds: [20261212, 20261213, 20261214]
+  shear_rates_1_per_s: [10.0, 100.0, 300.0, 1000.0]
+  shear_stresses_pa: [30.0, 300.0, 3000.0]
+  states:                        # merged key by key over config.yaml's: run lists set explicitly
+    frictional: {}
+    frictionless: {shear_rates_1_per_s: [10.0, 1000.0], shear_stresses_pa: [100.0]}
+crosscheck:
+  states:
+    matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
+  production_states:
+    matched_frictional: frictional
 rmm:
   numerics:
     x_points: 301                   # slip synthesis: the map's 10 kHz needs dx <= pi/(4 K1) over |x| <= 0.5 m

@@ -57,9 +57,10 @@ numerics:
 # ---- Periodic Lees-Edwards shear cell (tiny: 2 rates, short strain) --------------------------
 periodic:
   shear_rates_1_per_s: [10.0, 1000.0]  # one LAMMPS job per rate and state
-  states:
+  shear_stresses_pa: [20.0]      # tiny: one stress-controlled run (frictional, low branch)
+  states:                        # (merged key by key over config.yaml's states: lists set here)
     frictional: {}
-    frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0}
+    frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0, shear_rates_1_per_s: [10.0, 1000.0], shear_stresses_pa: []}
   solid_fractions: []
   seeds: []
   strain: 1.2                    # total strain of each run
