@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 CORES  ?= 2
 APT_PACKAGES := yade clang-format
 
-.PHONY: all bootstrap system-packages verify run test test-slurm lint format lock bench report clean
+.PHONY: all bootstrap system-packages verify run test test-slurm lint format lock bench report study clean
 
 all: run
 
@@ -81,6 +81,12 @@ test-slurm: bootstrap
 bench: bootstrap
 	mkdir -p benchmarks
 	for b in tests/benchmarks/bench_*.py; do $(BIN)/python $$b | tee benchmarks/$$(basename $$b .py).txt; done
+
+# The study (profiles/study/study.yaml, <= 2 h on 2 cores, resumable: rerun the same command),
+# then its tables and provenance (command, commit, wall and CPU time) into docs/results/study/.
+study: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/study -- \
+	  $(BIN)/snakemake --cores $(CORES) --configfile profiles/study/study.yaml
 
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/report.html

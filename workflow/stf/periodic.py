@@ -39,7 +39,7 @@ from stf.lammps_run import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "lammps_inputs" / "periodic_shear.in"
-#: included by the template when control = stress (looked up beside the template)
+#: included by the template when control = stress (copied from beside the template then)
 STRESS_CONTROL_INPUTS = ("stress_control.in", "stress_control_final.in")
 FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
 
@@ -475,7 +475,7 @@ def run_periodic_shear(
         # private copies: LAMMPS reads its input lazily, so edits during a run cannot leak in
         shutil.copy(template, scratch / "periodic_shear.in")
         shutil.copy(forcefield, scratch / "forcefield.in")
-        for name in STRESS_CONTROL_INPUTS:
+        for name in STRESS_CONTROL_INPUTS if stress else ():
             shutil.copy(Path(template).parent / name, scratch / name)
         sampled = dict(run, strain=run["strain"] * n_steps / nm.steps(run["strain"]))
         variables: dict[str, object] = {
@@ -525,7 +525,7 @@ def run_periodic_shear(
         for tmp in ("series.txt", "pairs.txt", "periodic_shear.in", "forcefield.in"):
             (scratch / tmp).unlink(missing_ok=True)
         for tmp in STRESS_CONTROL_INPUTS:
-            (scratch / tmp).unlink()
+            (scratch / tmp).unlink(missing_ok=True)
     return row
 
 

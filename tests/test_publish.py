@@ -1,0 +1,38 @@
+"""stf.publish: the study's provenance record and its published tables."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from stf import publish
+
+
+def test_invocations_add_up_and_only_a_success_publishes(tmp_path: Path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    table = tmp_path / "results/micro/periodic/viscosity.csv"
+    table.parent.mkdir(parents=True)
+    table.write_text("a,b\n1,2\n")
+    (tmp_path / "benchmarks/periodic").mkdir(parents=True)
+    (tmp_path / "benchmarks/periodic/x.tsv").write_text("s\tcpu_time\n10.0\t7.5\n")
+    (tmp_path / "benchmarks/y.tsv").write_text("s\tcpu_time\n3.0\t2.5\n")
+    out = tmp_path / "published"
+    failed = publish.main(["--out", str(out), "--", sys.executable, "-c", "raise SystemExit(3)"])
+    assert failed == 3 and not (out / "periodic_viscosity.csv").exists()
+    assert publish.main(["--out", str(out), "--", sys.executable, "-c", "pass"]) == 0
+    record = json.loads((out / "run.json").read_text())
+    runs = record["invocations"]
+    assert [r["exit_status"] for r in runs] == [3, 0]
+    assert record["wall_time_s"] == pytest.approx(sum(r["wall_time_s"] for r in runs))
+    assert runs[1]["job_cpu_time_s"] == pytest.approx(10.0) and "job_cpu_time_s" not in runs[0]
+    assert (out / "periodic_viscosity.csv").read_text() == table.read_text()
+    assert not (out / "law.json").exists()  # only what the study produced
+
+
+def test_a_command_is_required(tmp_path: Path) -> None:
+    with pytest.raises(SystemExit) as err:
+        publish.main(["--out", str(tmp_path)])
+    assert err.value.code == 2

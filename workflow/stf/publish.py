@@ -1,0 +1,96 @@
+"""Run the study and publish its tables with their provenance (``make study``).
+
+``python -m stf.publish --out docs/results/study -- snakemake --cores 2 --configfile ...``
+runs the command, appends one entry (command, commit, start, end, wall time, exit status)
+to ``OUT/run.json`` per invocation (an interrupted study resumes with the same command, so
+the wall time of the study is the sum over entries), and on success copies the study's
+tables into ``OUT`` with the summed CPU time of the jobs (Snakemake's ``benchmarks/``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from datetime import UTC, datetime
+from pathlib import Path
+
+import pandas as pd
+
+#: the published tables (source under results/ -> name in OUT)
+TABLES = {
+    "results/micro/periodic/viscosity.csv": "periodic_viscosity.csv",
+    "results/micro/periodic/flow_curve_stress.csv": "periodic_flow_curve_stress.csv",
+    "results/micro/periodic/viscosity_runs.csv": "periodic_viscosity_runs.csv",
+    "results/micro/cone_plate/viscosity.csv": "cone_plate_viscosity.csv",
+    "results/crosscheck/crosscheck.csv": "crosscheck.csv",
+    "results/fit/law.json": "law.json",
+    "results/fit/models.csv": "models.csv",
+}
+
+
+def commit() -> str:
+    """The checkout's commit (with ``-dirty`` if the work tree has changes)."""
+    out = subprocess.run(
+        ["git", "describe", "--always", "--dirty", "--abbrev=40"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    return out.stdout.strip() or "unknown"
+
+
+def benchmark_cpu_seconds(folder: Path = Path("benchmarks")) -> float:
+    """Summed ``cpu_time`` of every job benchmark (Snakemake ``benchmark:`` files)."""
+    total = 0.0
+    for path in folder.rglob("*.tsv"):
+        table = pd.read_csv(path, sep="\t")
+        if "cpu_time" in table.columns:
+            total += float(pd.to_numeric(table["cpu_time"], errors="coerce").fillna(0.0).sum())
+    return total
+
+
+def record(out: Path, entry: dict) -> dict:
+    """Append ``entry`` to OUT/run.json and return the whole record."""
+    path = out / "run.json"
+    data = json.loads(path.read_text()) if path.exists() else {"invocations": []}
+    data["invocations"].append(entry)
+    data["wall_time_s"] = sum(e["wall_time_s"] for e in data["invocations"])
+    path.write_text(json.dumps(data, indent=2) + "\n")
+    return data
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, required=True, help="folder of the published tables")
+    parser.add_argument("command", nargs=argparse.REMAINDER, help="-- then the study's command")
+    args = parser.parse_args(argv)
+    command = [c for c in args.command if c != "--"]
+    if not command:
+        parser.error("give the study's command after --")
+    args.out.mkdir(parents=True, exist_ok=True)
+    start = datetime.now(UTC)
+    t0 = time.perf_counter()
+    status = subprocess.run(command, check=False).returncode
+    entry = {
+        "command": " ".join(command),
+        "commit": commit(),
+        "start_utc": start.isoformat(timespec="seconds"),
+        "wall_time_s": round(time.perf_counter() - t0, 1),
+        "exit_status": status,
+    }
+    if status == 0:
+        for source, name in TABLES.items():
+            if Path(source).exists():
+                shutil.copy(source, args.out / name)
+        entry["job_cpu_time_s"] = round(benchmark_cpu_seconds(), 1)
+    record(args.out, entry)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
