@@ -2,23 +2,24 @@
 
 The plate model uses exactly::
 
-    eta = stf.law.load_law("results/fit/law.json")          # extrapolation from the JSON
-    eta = stf.law.law_from_dict({"model": "quadratic",
+    eta = rheology.law.load_law("results/fit/law.json")          # extrapolation from the JSON
+    eta = rheology.law.law_from_dict({"model": "quadratic",
                                  "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 4e-5}})
     eta(np.array([10.0, 300.0]))  # Pa s, gd in 1/s (its magnitude is used)
 
 Law JSON keys (only ``model`` and ``parameters`` are required):
 
-- ``model``: one of ``quadratic``, ``power_law``, ``cross``, ``carreau_yasuda``, ``wyart_cates``
-  (formulas in :mod:`stf.viscosity_models`);
+- ``model``: one of ``quadratic``, ``power_law``, ``cross``, ``carreau_yasuda``,
+  ``wyart_cates_stress`` (formulas in :mod:`rheology.models`);
 - ``parameters``: {name: value} in SI units; ``parameter_names``: their order in ``covariance``;
 - ``covariance``: parameter covariance matrix (list of lists) or null;
 - ``shear_rate_range_1_per_s``: [lo, hi], the rates of the fitted data; absent or null: no range;
 - ``extrapolation``: ``clamp`` (eta(gd) = eta(lo) below lo and eta(hi) above hi, the default) or
   ``extrapolate`` (evaluate the formula anywhere); either way a warning is issued the first time
   a law object is asked for a rate outside the range;
-- ``phi``, ``fluid_viscosity_pa_s``: needed by ``wyart_cates``; ``branch``: ``lower`` (default,
-  the lowest-stress root of sigma = eta(sigma) gd) or ``upper``;
+- ``phi``, ``fluid_viscosity_pa_s``: needed by ``wyart_cates_stress`` (the law is evaluated at
+  this phi); ``branch_switch_rate_1_per_s``: below it the lowest, from it on the highest stress
+  root of gd(sigma) = gd (absent or null: the lower branch to its end, then the jump up);
 - provenance: ``data_sha256``, ``data_file``, ``state``, ``geometry``, scores (free-form).
 """
 
@@ -32,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from stf.viscosity_models import BRANCHES, MODEL_NAMES, SPECS, evaluate, wyart_cates_max_rate
+from rheology.models import MODEL_NAMES, SPECS, STRESS_MODEL, evaluate
 
 EXTRAPOLATION_MODES = ("clamp", "extrapolate")
 
@@ -77,31 +78,18 @@ class ViscosityLaw:
         if mode not in EXTRAPOLATION_MODES:
             raise ValueError(f"extrapolation must be one of {EXTRAPOLATION_MODES}, got {mode!r}")
         self.extrapolation: str = mode
-        branch = d.get("branch") or "lower"
-        if branch not in BRANCHES:
-            raise ValueError(f"law branch must be one of {BRANCHES}, got {branch!r}")
+        switch = d.get("branch_switch_rate_1_per_s")
         self.context: dict[str, Any] = {
             "phi": d.get("phi"),
             "fluid_viscosity_pa_s": d.get("fluid_viscosity_pa_s"),
-            "branch": branch,
+            "branch_switch_rate_1_per_s": None if switch is None else float(switch),
         }
-        if model == "wyart_cates":
+        if model == STRESS_MODEL:
             for key in ("phi", "fluid_viscosity_pa_s"):
                 if self.context[key] is None:
-                    raise ValueError(f"law 'wyart_cates' needs {key!r}")
+                    raise ValueError(f"law {STRESS_MODEL!r} needs {key!r}")
         self.metadata: dict[str, Any] = dict(d)
         self._warned = False
-        self._warned_jam = False
-        self.max_flowing_rate = float("inf")  # shear-jamming Wyart-Cates laws: finite
-        if model == "wyart_cates":
-            p = self.parameters
-            self.max_flowing_rate, _ = wyart_cates_max_rate(
-                p["phi_0"],
-                p["phi_mu"],
-                p["sigma_star"],
-                float(self.context["phi"]),
-                float(self.context["fluid_viscosity_pa_s"]),
-            )
 
     def formula(self, gd: np.ndarray) -> np.ndarray:
         """The bare formula, no range handling and no warning."""
@@ -132,15 +120,6 @@ class ViscosityLaw:
                     )
                 if self.extrapolation == "clamp":
                     arr = np.clip(arr, lo, hi)
-        if not self._warned_jam and np.any(arr > self.max_flowing_rate):
-            self._warned_jam = True
-            warnings.warn(
-                f"Wyart-Cates law shear-jams (phi >= phi_mu): above gd = "
-                f"{self.max_flowing_rate:g} 1/s it cannot flow; eta = (stress at that rate) / gd "
-                "is returned (warned once per law)",
-                LawRangeWarning,
-                stacklevel=2,
-            )
         eta = self.formula(arr)
         return float(eta) if np.ndim(eta) == 0 else eta
 
@@ -175,7 +154,7 @@ class ViscosityLaw:
                 break
             draw = rng.multivariate_normal(mean, self.covariance, method="eigh")
             d = self.to_dict()
-            d["parameters"] = dict(zip(names, draw.tolist(), strict=True))
+            d["parameters"] = {**self.parameters, **dict(zip(names, draw.tolist(), strict=True))}
             try:
                 law = ViscosityLaw(d, extrapolation)
                 lo, hi = self.shear_rate_range or (1.0, 1.0)

@@ -1,7 +1,6 @@
-"""Closed-form viscosity laws eta(gd) shared by the fit (:mod:`stf.fit`) and the loader
-(:mod:`stf.law`).
+"""Closed-form viscosity laws: four one-curve laws eta(gd) and a Wyart-Cates law in stress space.
 
-Every law maps a shear rate gd (1/s, its magnitude is used) to a viscosity eta (Pa s):
+One-curve laws (one solid fraction, rate space; gd in 1/s, its magnitude is used; eta in Pa s):
 
 - ``quadratic``: eta = c0 + c1 gd + c2 gd^2 (the original study's least-squares polynomial).
 - ``power_law``: eta = K gd^(n - 1) (Ostwald-de Waele; n > 1 thickens).
@@ -10,11 +9,18 @@ Every law maps a shear rate gd (1/s, its magnitude is used) to a viscosity eta (
 - ``carreau_yasuda``: eta = eta0 [1 + (lam gd)^a]^((n - 1) / a)
   (Yasuda, Armstrong & Cohen, Rheol. Acta 20, 163, 1981, with the infinite-shear plateau set to
   zero: a thickening fluid has none; n > 1 thickens).
-- ``wyart_cates``: stress-controlled eta(sigma) = eta_f (1 - phi / phi_J(sigma))^-2,
-  phi_J = f phi_mu + (1 - f) phi_0, f = 1 - exp(-sigma / sigma_star)
-  (Wyart & Cates, PRL 112, 098302, 2014). ``f`` is the fraction of frictional contacts and
-  rises from 0 to 1 with stress. The rate law follows from sigma = eta(sigma) gd, which has
-  one root or, in the discontinuous-thickening window, three; see :func:`wyart_cates_stress`.
+
+Stress-space law ``wyart_cates_stress`` (Wyart & Cates, PRL 112, 098302, 2014, with the
+frictional fraction of Singh, Mari, Denn & Morris, J. Rheol. 62, 457, 2018)::
+
+    eta_r(sigma, phi) = A (1 - phi / phi_J(sigma))^-2
+    phi_J(sigma)      = phi_0 (1 - f) + phi_mu f - delta / (1 + sigma / sigma_r)
+    f(sigma)          = exp(-(sigma_star / sigma)^beta)
+
+f is the fraction of frictional contacts (0 at rest, 1 at high stress). The last term of phi_J
+is the short-range repulsion: below sigma_r it holds the particles apart, so they jam as if
+larger (phi_J lowered by delta); above sigma_r it is pushed through and phi_J -> phi_0. The
+rate law follows from gd(sigma) = sigma / (eta_f eta_r(sigma)); see :func:`stress_roots`.
 """
 
 from __future__ import annotations
@@ -24,13 +30,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-MODEL_NAMES = ("quadratic", "power_law", "cross", "carreau_yasuda", "wyart_cates")
-BRANCHES = ("lower", "upper")
+ONE_CURVE_MODELS = ("quadratic", "power_law", "cross", "carreau_yasuda")
+STRESS_MODEL = "wyart_cates_stress"
+MODEL_NAMES = (*ONE_CURVE_MODELS, STRESS_MODEL)
+JAMMING_EXPONENT = 2.0  # eta_r ~ (1 - phi/phi_J)^-2 (Wyart & Cates 2014; Mari et al. 2014)
 
 
 @dataclass(frozen=True)
 class ModelSpec:
-    """Name, parameter names (with units) and the rate-space formula of one law."""
+    """Name, parameter names (with units) and the formula of one law."""
 
     name: str
     parameter_names: tuple[str, ...]
@@ -58,12 +66,12 @@ SPECS: dict[str, ModelSpec] = {
         ("Pa s", "s", "1", "1"),
         "eta = eta0 [1 + (lam gd)^a]^((n - 1)/a)",
     ),
-    "wyart_cates": ModelSpec(
-        "wyart_cates",
-        ("phi_0", "phi_mu", "sigma_star"),
-        ("1", "1", "Pa"),
-        "eta = eta_f (1 - phi/phi_J(sigma))^-2, phi_J = f phi_mu + (1-f) phi_0, "
-        "f = 1 - exp(-sigma/sigma_star), sigma = eta gd",
+    STRESS_MODEL: ModelSpec(
+        STRESS_MODEL,
+        ("A", "phi_0", "phi_mu", "sigma_star", "beta", "delta", "sigma_r"),
+        ("1", "1", "1", "Pa", "1", "1", "Pa"),
+        "eta = eta_f A (1 - phi/phi_J(sigma))^-2, phi_J = phi_0 (1-f) + phi_mu f "
+        "- delta/(1 + sigma/sigma_r), f = exp(-(sigma_star/sigma)^beta), gd = sigma/eta",
     ),
 }
 
@@ -96,54 +104,56 @@ RATE_LAWS: dict[str, Callable[..., np.ndarray]] = {
 }
 
 
-# ---------------------------------------------------------------- Wyart-Cates -----------------
+# ------------------------------------------------------- Wyart-Cates in stress space ----------
 
 
-def frictional_fraction(sigma: np.ndarray, sigma_star: float) -> np.ndarray:
-    """f(sigma) = 1 - exp(-sigma / sigma_star) (Wyart & Cates 2014), 0 at rest, 1 at high stress."""
-    return -np.expm1(-np.asarray(sigma, dtype=float) / sigma_star)
+def frictional_fraction(sigma: np.ndarray, sigma_star: float, beta: float) -> np.ndarray:
+    """f(sigma) = exp(-(sigma_star / sigma)^beta) (Singh et al. 2018): 0 at rest, 1 at high
+    stress."""
+    s = np.asarray(sigma, dtype=float)
+    with np.errstate(divide="ignore", over="ignore"):
+        return np.exp(-np.power(sigma_star / s, beta))
 
 
-def wyart_cates_viscosity_of_stress(
-    sigma: np.ndarray, phi_0: float, phi_mu: float, sigma_star: float, phi: float, eta_f: float
+def jamming_fraction(sigma: np.ndarray, p: Mapping[str, float]) -> np.ndarray:
+    """phi_J(sigma): frictionless phi_0 -> frictional phi_mu, lowered by the repulsion below
+    sigma_r."""
+    f = frictional_fraction(sigma, p["sigma_star"], p["beta"])
+    s = np.asarray(sigma, dtype=float)
+    return p["phi_0"] * (1.0 - f) + p["phi_mu"] * f - p["delta"] / (1.0 + s / p["sigma_r"])
+
+
+def relative_viscosity(sigma: np.ndarray, phi: np.ndarray | float, p: Mapping[str, float]):
+    """eta_r(sigma, phi) = A (1 - phi/phi_J)^-2; +inf where phi >= phi_J (shear-jammed)."""
+    gap = 1.0 - np.asarray(phi, dtype=float) / jamming_fraction(sigma, p)
+    ok = gap > 0.0
+    return np.where(ok, p["A"] * np.power(np.where(ok, gap, 1.0), -JAMMING_EXPONENT), np.inf)
+
+
+def shear_rate_of_stress(
+    sigma: np.ndarray, phi: float, p: Mapping[str, float], eta_f: float
 ) -> np.ndarray:
-    """eta(sigma) = eta_f (1 - phi/phi_J)^-2; +inf where phi >= phi_J (shear-jammed)."""
-    f = frictional_fraction(sigma, sigma_star)
-    phi_j = f * phi_mu + (1.0 - f) * phi_0
-    gap = 1.0 - phi / phi_j
-    with np.errstate(divide="ignore"):
-        return np.where(gap > 0.0, eta_f / np.square(np.where(gap > 0.0, gap, 1.0)), np.inf)
+    """The flow curve gd(sigma) = sigma / (eta_f eta_r(sigma)) (0 where shear-jammed)."""
+    return np.asarray(sigma, dtype=float) / (eta_f * relative_viscosity(sigma, phi, p))
 
 
-def jamming_stress(phi_0: float, phi_mu: float, sigma_star: float, phi: float) -> float:
-    """Stress above which phi >= phi_J(sigma) (shear jamming); inf if phi < phi_mu."""
-    if phi < phi_mu or phi_0 <= phi_mu:
-        return float("inf")
-    f_jam = (phi_0 - phi) / (phi_0 - phi_mu)  # phi_J(sigma) = phi
-    if f_jam <= 0.0:
-        return 0.0
-    return float(-sigma_star * np.log1p(-f_jam)) if f_jam < 1.0 else float("inf")
-
-
-def wyart_cates_max_rate(
-    phi_0: float, phi_mu: float, sigma_star: float, phi: float, eta_f: float, n_grid: int = 4000
-) -> tuple[float, float]:
-    """(largest flowing rate, its stress) of a shear-jamming law (phi >= phi_mu); (inf, inf) if
-    the suspension flows at every rate."""
-    s_jam = jamming_stress(phi_0, phi_mu, sigma_star, phi)
-    if not np.isfinite(s_jam):
-        return float("inf"), float("inf")
-    grid = np.geomspace(s_jam * 1e-12, s_jam * (1.0 - 1e-12), n_grid)
-    rate = grid / wyart_cates_viscosity_of_stress(grid, phi_0, phi_mu, sigma_star, phi, eta_f)
-    k = int(np.argmax(rate))
-    return float(rate[k]), float(grid[k])
-
-
-def _wc_bounds(phi_0: float, phi_mu: float, sigma_star: float, phi: float, eta_f: float):
-    """Viscosity limits eta(sigma -> 0), eta(sigma -> inf) and the jamming stress."""
-    eta_lo = eta_f / (1.0 - phi / phi_0) ** 2 if phi < phi_0 else np.inf
-    eta_hi = eta_f / (1.0 - phi / phi_mu) ** 2 if phi < phi_mu else np.inf
-    return eta_lo, eta_hi, jamming_stress(phi_0, phi_mu, sigma_star, phi)
+def _stress_grid(
+    gd: np.ndarray, phi: float, p: Mapping[str, float], eta_f: float, n: int
+) -> tuple[np.ndarray, bool]:
+    """Log grid of stresses holding every root of gd(sigma) = gd, cut where the law jams, and
+    whether it jams (phi >= phi_J at some stress: shear jamming)."""
+    scales = np.geomspace(1e-6, 1e6, 121) * np.sqrt(p["sigma_star"] * p["sigma_r"])
+    eta_r = relative_viscosity(scales, phi, p)
+    if not np.isfinite(eta_r[0]):
+        raise ValueError(f"{STRESS_MODEL}: phi = {phi} is jammed at rest (phi >= phi_J(0))")
+    lo = 0.5 * float(gd.min()) * eta_f * float(eta_r.min())
+    finite = eta_r[np.isfinite(eta_r)]
+    hi = 2.0 * float(gd.max()) * eta_f * float(finite.max())
+    grid = np.geomspace(lo, max(hi, 4.0 * lo), n)
+    jam = ~np.isfinite(relative_viscosity(grid, phi, p))
+    if jam.any():  # shear jamming: the flow curve ends at the first jammed stress
+        grid = grid[: max(int(np.argmax(jam)), 2)]
+    return grid, bool(jam.any())
 
 
 def _illinois(
@@ -176,127 +186,121 @@ def _illinois(
     return x
 
 
-def wyart_cates_stress(
+def stress_roots(
     gd: np.ndarray,
-    phi_0: float,
-    phi_mu: float,
-    sigma_star: float,
     phi: float,
+    p: Mapping[str, float],
     eta_f: float,
-    branch: str = "lower",
-    n_grid: int = 2000,
-) -> np.ndarray:
-    """Stress sigma(gd) solving sigma = eta(sigma) gd on the chosen branch (vectorised).
+    n_grid: int = 600,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest and highest stress roots of gd(sigma) = gd (vectorised; gd > 0).
 
-    ``sigma / eta(sigma)`` is the flow curve gd_m(sigma), single-valued in sigma. In the
-    discontinuous-thickening window gd_m is not monotonic and a rate has three roots:
-    ``branch="lower"`` takes the lowest-stress root (the branch reached by ramping the rate up
-    from rest, always on a stable, dgd/dsigma > 0 part of the curve; the rate law then jumps to
-    the upper branch where the lower one ends); ``branch="upper"`` takes the highest root. The
-    bracket is found on a log grid of ``n_grid`` stresses (running maximum / minimum of gd_m),
-    then refined by the Illinois (modified regula falsi) method in log sigma to ~1e-13. If
-    phi >= phi_mu the suspension shear-jams at :func:`jamming_stress`; rates above the largest
-    rate it can flow at return the stress at that maximum (stress-limited: it cannot carry more
-    while flowing).
+    Where gd(sigma) is monotone both are the one root. On an S-shaped flow curve
+    (discontinuous thickening) a rate in the window has three roots; the lowest lies on the
+    lower (rate ramped up from rest) and the highest on the upper stable branch, the middle one
+    (dgd/dsigma < 0) is unstable under rate control and never returned. The bracket is the first
+    grid point where the running maximum (lowest root) or, from the right, running minimum
+    (highest root) of ln gd(sigma) reaches ln gd; the Illinois method refines it in ln sigma
+    (vectorised here: scipy's elementwise solver costs ~1 ms per iteration in call overhead,
+    too slow inside the least-squares loop). A shear-jamming curve (phi >= phi_J at some stress)
+    has no upper branch: both returned roots are the lowest, and a rate above its maximum rate
+    returns the stress of that maximum (the largest stress it carries while flowing).
     """
-    return wyart_cates_stresses(gd, phi_0, phi_mu, sigma_star, phi, eta_f, (branch,), n_grid)[0]
+    gd = np.asarray(gd, dtype=float)
+    grid, jams = _stress_grid(gd, phi, p, eta_f, n_grid)
+    ln_s = np.log(grid)
 
-
-def wyart_cates_stresses(
-    gd: np.ndarray,
-    phi_0: float,
-    phi_mu: float,
-    sigma_star: float,
-    phi: float,
-    eta_f: float,
-    branches: tuple[str, ...] = BRANCHES,
-    n_grid: int = 2000,
-) -> list[np.ndarray]:
-    """:func:`wyart_cates_stress` for several branches from one grid (one array per branch)."""
-    bad = [b for b in branches if b not in BRANCHES]
-    if bad:
-        raise ValueError(f"wyart_cates branch must be one of {BRANCHES}, got {bad[0]!r}")
-    gd = np.abs(np.asarray(gd, dtype=float))
-    eta_lo, eta_hi, s_jam = _wc_bounds(phi_0, phi_mu, sigma_star, phi, eta_f)
-    if not np.isfinite(eta_lo):
-        raise ValueError(f"wyart_cates: phi = {phi} >= phi_0 = {phi_0}: jammed at rest")
-    pos = gd > 0.0
-    if not np.any(pos):
-        return [np.zeros_like(gd) for _ in branches]
-    g = gd[pos]
-    # eta(sigma) lies between its two limits, so every root lies in [gd eta_min, gd eta_max]
-    eta_min, eta_max = min(eta_lo, eta_hi), max(eta_lo, eta_hi)
-    s_min = 0.5 * float(np.min(g)) * eta_min
-    s_max = 2.0 * float(np.max(g)) * eta_max if np.isfinite(eta_max) else np.inf
-    s_max = min(s_max, s_jam * (1.0 - 1e-12)) if np.isfinite(s_jam) else s_max
-    if not np.isfinite(s_max):
-        s_max = 1e6 * sigma_star + 2.0 * float(np.max(g)) * eta_lo
-    s_max = max(s_max, 2.0 * s_min)
-    grid = np.geomspace(s_min, s_max, n_grid)
-
-    def ln_rate(s: np.ndarray) -> np.ndarray:
-        eta = wyart_cates_viscosity_of_stress(s, phi_0, phi_mu, sigma_star, phi, eta_f)
+    def ln_rate(x: np.ndarray) -> np.ndarray:
         with np.errstate(divide="ignore"):
-            return np.log(s) - np.log(eta)
+            return np.log(shear_rate_of_stress(np.exp(x), phi, p, eta_f))
 
-    lg = ln_rate(grid)
-    target = np.log(g)
-    out = []
-    for branch in branches:
-        if branch == "lower":
-            run = np.maximum.accumulate(lg)  # first grid point with gd_m >= gd
-        else:
-            run = np.minimum.accumulate(lg[::-1])[::-1]  # first point after which gd_m >= gd
+    lg = ln_rate(ln_s)
+    target = np.log(gd)
+    roots = []
+    for run in (np.maximum.accumulate(lg), np.minimum.accumulate(lg[::-1])[::-1]):
         k = np.searchsorted(run, target, side="left")
-        beyond = k >= n_grid  # rate above every rate the flow curve reaches
-        k = np.clip(k, 1, n_grid - 1)
-        sig = np.exp(_illinois(ln_rate, np.log(grid[k - 1]), np.log(grid[k]), target))
-        if np.any(beyond):
-            sig = np.where(beyond, grid[int(np.argmax(lg))], sig)
-        res = np.zeros_like(gd)
-        res[pos] = sig
-        out.append(res)
+        beyond = k >= grid.size
+        k = np.clip(k, 1, grid.size - 1)
+        x = _illinois(lambda s: ln_rate(np.log(s)), ln_s[k - 1], ln_s[k], target)
+        roots.append(np.where(beyond, grid[int(np.argmax(lg))], np.exp(x)))
+        if jams:  # a shear-jamming curve has no upper branch: one stable root
+            return roots[0], roots[0]
+    return roots[0], roots[1]
+
+
+def stress_of_rate(
+    gd: np.ndarray,
+    phi: float,
+    p: Mapping[str, float],
+    eta_f: float,
+    switch_rate: float = float("inf"),
+) -> np.ndarray:
+    """sigma(gd) of the single-valued rate law: the lowest root below ``switch_rate``, the
+    highest at and above it (inf: the lower branch up to its end, then the jump up; 0: the upper
+    branch everywhere). On a monotone flow curve the switch changes nothing."""
+    gd = np.abs(np.asarray(gd, dtype=float))
+    out = np.zeros_like(gd)
+    pos = gd > 0.0
+    if np.any(pos):
+        low, high = stress_roots(gd[pos], phi, p, eta_f)
+        out[pos] = np.where(gd[pos] < switch_rate, low, high)
     return out
 
 
-def wyart_cates_rate_viscosity(
+def flow_curve_window(
+    phi: float, p: Mapping[str, float], eta_f: float, n_grid: int = 3000
+) -> tuple[float, float]:
+    """(lowest, highest) rate with three roots (the S-shape's window); (nan, nan) if gd(sigma)
+    is monotone or the law shear-jams (no upper branch)."""
+    grid, jams = _stress_grid(np.array([1e-9, 1e9]), phi, p, eta_f, n_grid)
+    if jams:
+        return float("nan"), float("nan")
+    lg = np.log(shear_rate_of_stress(grid, phi, p, eta_f))
+    falls = np.flatnonzero(np.diff(lg) < 0.0)
+    if falls.size == 0:
+        return float("nan"), float("nan")
+    top = float(np.exp(lg[: falls[0] + 1].max()))  # end of the lower branch
+    bottom = float(np.exp(lg[falls[-1] + 1 :].min()))  # start of the upper branch
+    return (bottom, top) if bottom < top else (float("nan"), float("nan"))
+
+
+def stress_law_viscosity(
     gd: np.ndarray,
-    phi_0: float,
-    phi_mu: float,
-    sigma_star: float,
+    p: Mapping[str, float],
     phi: float,
     eta_f: float,
-    branch: str = "lower",
+    switch_rate: float = float("inf"),
 ) -> np.ndarray:
-    """eta(gd) = sigma(gd) / gd on the chosen branch; eta(0) = eta_f (1 - phi/phi_0)^-2."""
+    """eta(gd) = sigma(gd) / gd of the stress law at one phi; eta(0) = the low-stress limit."""
     gd = np.abs(np.asarray(gd, dtype=float))
-    sig = wyart_cates_stress(gd, phi_0, phi_mu, sigma_star, phi, eta_f, branch)
-    eta_lo = eta_f / (1.0 - phi / phi_0) ** 2
+    sig = stress_of_rate(gd, phi, p, eta_f, switch_rate)
+    rest = eta_f * float(relative_viscosity(np.array([1e-12 * p["sigma_r"]]), phi, p)[0])
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(gd > 0.0, sig / np.where(gd > 0.0, gd, 1.0), eta_lo)
+        return np.where(gd > 0.0, sig / np.where(gd > 0.0, gd, 1.0), rest)
 
 
 def evaluate(
     model: str, gd: np.ndarray, parameters: Mapping[str, float], context: Mapping[str, object]
 ) -> np.ndarray:
-    """eta(gd) in Pa s of ``model`` with ``parameters``; ``context`` holds phi, eta_f, branch."""
+    """eta(gd) in Pa s of ``model``; ``context`` holds phi, fluid_viscosity_pa_s and
+    branch_switch_rate_1_per_s (stress law only)."""
     if model not in SPECS:
         raise ValueError(f"unknown viscosity model {model!r}; known: {', '.join(MODEL_NAMES)}")
     names = SPECS[model].parameter_names
     missing = [n for n in names if n not in parameters]
     if missing:
         raise ValueError(f"model {model!r} lacks parameter(s) {', '.join(missing)}")
-    values = [float(parameters[n]) for n in names]
     gd = np.abs(np.asarray(gd, dtype=float))
-    if model == "wyart_cates":
+    if model == STRESS_MODEL:
         for key in ("phi", "fluid_viscosity_pa_s"):
             if context.get(key) is None:
-                raise ValueError(f"model 'wyart_cates' needs {key!r} in the law")
-        return wyart_cates_rate_viscosity(
+                raise ValueError(f"model {STRESS_MODEL!r} needs {key!r} in the law")
+        switch = context.get("branch_switch_rate_1_per_s")
+        return stress_law_viscosity(
             gd,
-            *values,
-            phi=float(context["phi"]),  # type: ignore[arg-type]
-            eta_f=float(context["fluid_viscosity_pa_s"]),  # type: ignore[arg-type]
-            branch=str(context.get("branch") or "lower"),
+            {n: float(parameters[n]) for n in names},
+            float(context["phi"]),  # type: ignore[arg-type]
+            float(context["fluid_viscosity_pa_s"]),  # type: ignore[arg-type]
+            float("inf") if switch is None else float(switch),  # type: ignore[arg-type]
         )
-    return RATE_LAWS[model](gd, *values)
+    return RATE_LAWS[model](gd, *[float(parameters[n]) for n in names])

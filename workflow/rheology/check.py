@@ -1,0 +1,119 @@
+"""Does a law follow its data? The rate-law branch of an S-shaped flow curve, the check, and
+the choice among the laws that pass it.
+
+The law handed to the plate is a single-valued eta(gd). It must reproduce every tabulated
+viscosity of the rows at the plate's phi (rate and stress rows, evaluated at the row's measured
+rate) within ``TOLERANCE`` (25 %) or ``N_ERRORS`` (2) standard errors, whichever is larger.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from rheology.data import FlowRows
+from rheology.fitting import CRITERIA, FitResult
+from rheology.models import MODEL_NAMES, flow_curve_window, stress_roots
+
+TOLERANCE = 0.25
+N_ERRORS = 2.0
+
+
+def branch_switch_rate(parameters: dict[str, float], rows: FlowRows, phi: float) -> float | None:
+    """The rate from which the rate law takes the upper branch, chosen from the rate rows.
+
+    None where gd(sigma) is monotone (or no rate row lies in the S-shape's window [lo, hi]):
+    the lower branch to its end, the branch reached by ramping the rate up from rest. Otherwise
+    each rate row in the window is assigned to the root (lowest or highest stress) nearest its
+    measured stress, and the switch lies halfway (geometrically) between the fastest row on the
+    lower and the slowest row on the upper branch, inside the window.
+    """
+    lo, hi = flow_curve_window(phi, parameters, rows.eta_f)
+    m = rows.at_phi(phi) & (rows.control == "rate") & (rows.gd >= lo) & (rows.gd <= hi)
+    if not np.isfinite(lo) or not m.any():
+        return None
+    low, high = stress_roots(rows.gd[m], phi, parameters, rows.eta_f)
+    ln_s = np.log(rows.sigma[m])
+    upper = np.abs(np.log(high) - ln_s) < np.abs(np.log(low) - ln_s)
+    if not upper.any():
+        return None
+    last_low = float(rows.gd[m][~upper].max()) if (~upper).any() else lo
+    first_up = float(rows.gd[m][upper].min())
+    return float(np.sqrt(max(last_low, lo) * min(first_up, hi)))
+
+
+def follow_check(law: Callable[[np.ndarray], np.ndarray], rows: FlowRows, phi: float) -> dict:
+    """Deviations of ``law`` from the rows at ``phi``: the largest in % and in standard errors,
+    whether every row lies within max(25 %, 2 SE), the chi^2 there and the worst row."""
+    m = rows.at_phi(phi)
+    gd, eta, err = rows.gd[m], rows.eta[m], rows.err[m]
+    with np.errstate(all="ignore"):
+        model = np.asarray(law(gd), dtype=float)
+    dev = np.abs(model - eta)
+    dev = np.where(np.isfinite(dev), dev, np.inf)
+    pct, se = 100.0 * dev / eta, dev / err
+    ok = dev <= np.maximum(TOLERANCE * eta, N_ERRORS * err)
+    worst = int(np.argmax(dev / np.maximum(TOLERANCE * eta, N_ERRORS * err)))
+    return {
+        "passed": bool(ok.all()),
+        "n_rows": int(m.sum()),
+        "max_deviation_percent": float(pct.max()),
+        "max_deviation_se": float(se.max()),
+        "chi2": float(np.sum(se**2)),
+        "worst_rate_1_per_s": float(gd[worst]),
+        "worst_control": str(rows.control[m][worst]),
+        "worst_percent": float(pct[worst]),
+        "worst_se": float(se[worst]),
+    }
+
+
+def check_line(model: str, check: dict, phi: float) -> str:
+    """One line saying how a law misses its data."""
+    return (
+        f"{model} misses its data at phi = {phi:g}: {check['worst_percent']:.0f} % "
+        f"({check['worst_se']:.1f} standard errors) at the {check['worst_control']} row "
+        f"gd = {check['worst_rate_1_per_s']:.4g} 1/s (allowed: {100 * TOLERANCE:.0f} % or "
+        f"{N_ERRORS:g} standard errors)"
+    )
+
+
+def check_score(result: FitResult, criterion: str) -> float:
+    """The criterion on the check's rows (the same rows for every law, so scores compare):
+    chi^2 there plus 2k (aic), its small-sample form (aicc) or k ln n (bic)."""
+    chi2, k, n = result.check["chi2"], result.n_parameters, result.check["n_rows"]
+    if criterion == "aic":
+        return chi2 + 2.0 * k
+    if criterion == "aicc":
+        return chi2 + 2.0 * k + (2.0 * k * (k + 1) / (n - k - 1) if n - k - 1 > 0 else math.inf)
+    return chi2 + k * math.log(max(n, 1))
+
+
+def choose(results: Sequence[FitResult], model: str, criterion: str, phi: float) -> FitResult:
+    """The named law, or for ``auto`` the converged, plausible law with the lowest score among
+    those passing the check; ``ValueError`` (one line) if the named law did not converge or
+    misses its data, or if no law passes."""
+    if criterion not in CRITERIA:
+        raise ValueError(f"criterion must be one of {CRITERIA}, got {criterion!r}")
+    if model != "auto":
+        r = next((r for r in results if r.model == model), None)
+        if r is None:
+            raise ValueError(f"model {model!r} was not fitted; known: {', '.join(MODEL_NAMES)}")
+        if not r.converged:
+            raise ValueError(f"model {model!r} did not converge: {r.message}")
+        if not r.check.get("passed"):
+            raise ValueError(check_line(model, r.check, phi))
+        return r
+    ok = [r for r in results if r.converged and r.plausible and r.check.get("passed")]
+    if not ok:
+        tried = [r for r in results if r.check]
+        if not tried:
+            why = "; ".join(f"{r.model}: {r.message}" for r in results)
+            raise ValueError(f"no law could be fitted ({why})")
+        best = min(tried, key=lambda r: r.check["max_deviation_se"])
+        raise ValueError(
+            "fit.model auto: no converged, plausible law follows its data; closest: "
+            + check_line(best.model, best.check, phi)
+        )
+    return min(ok, key=lambda r: check_score(r, criterion))

@@ -1,0 +1,259 @@
+"""The fit pipeline and the ``stf-fit`` command: read, fit every law, check, choose, write.
+
+Exit status: 0 on success, 2 on bad input or when no law follows its data (one line on stderr
+naming the key, column or law), before any law is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from rheology.check import branch_switch_rate, check_line, choose, follow_check
+from rheology.data import FlowRows, canonical, prepare_data, read_flow_rows
+from rheology.export import law_core, law_dict, results_table, write_csv, write_json
+from rheology.fitting import (
+    CRITERIA,
+    PLAUSIBILITY_FACTOR,
+    FitResult,
+    failed,
+    fit_all,
+    fit_stress_law,
+)
+from rheology.law import law_from_dict, load_law
+from rheology.models import MODEL_NAMES, ONE_CURVE_MODELS, SPECS, STRESS_MODEL
+from rheology.setups import StressLawOptions
+
+
+def plate_phi(rows: FlowRows, phi: float | None) -> float:
+    """The plate's phi: the requested one, or the tables' only one."""
+    if phi is not None:
+        if not rows.at_phi(phi).any():
+            raise ValueError(f"fit.solid_fraction = {phi}: no rows at it; phi present: {rows.phis}")
+        return float(phi)
+    if len(rows.phis) > 1:
+        raise ValueError(f"several solid fractions {rows.phis}; choose one (--phi)")
+    return rows.phis[0]
+
+
+def fit_laws(
+    rows: FlowRows,
+    phi: float,
+    models: Sequence[str],
+    options: StressLawOptions,
+    plausibility_factor: float | None,
+    extrapolation: str,
+) -> list[FitResult]:
+    """Fit ``models`` (one-curve laws to the rate rows at phi, the stress law to all rows) and
+    run the check of every converged law through the same loader as the plate."""
+    one_curve = [m for m in models if m in ONE_CURVE_MODELS]
+    results = fit_all(rows.curve(phi), one_curve, plausibility_factor) if one_curve else []
+    if STRESS_MODEL in models:
+        try:
+            r = fit_stress_law(rows, phi, options, plausibility_factor)
+            r.context["branch_switch_rate_1_per_s"] = branch_switch_rate(r.parameters, rows, phi)
+            results.append(r)
+        except ValueError as exc:
+            results.append(failed(STRESS_MODEL, rows.n, str(exc)))
+    for r in results:
+        if np.isfinite(r.chi2):
+            law = law_from_dict(law_core(r, rows, phi, extrapolation))
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                r.check = follow_check(law, rows, phi)
+    return results
+
+
+def run(
+    table: str | Path,
+    out: str | Path,
+    *,
+    stress_table: str | Path | None = None,
+    model: str = "auto",
+    models_out: str | Path | None = None,
+    state: str | None = None,
+    phi: float | None = None,
+    fluid_viscosity: float | None = None,
+    extrapolation: str = "clamp",
+    criterion: str = "aic",
+    plausibility_factor: float | None = PLAUSIBILITY_FACTOR,
+    options: StressLawOptions | None = None,
+    comparison_law: dict | None = None,
+    extra: dict[str, Any] | None = None,
+) -> tuple[FitResult, list[FitResult]]:
+    """Read, fit, check, choose; then write the models CSV and the law JSON, the latter only if
+    it passes the check again as read back by :func:`load_law`. Nothing is written on failure."""
+    if model != "auto" and model not in SPECS:
+        raise ValueError(f"fit.model = {model!r}; allowed: auto, {', '.join(MODEL_NAMES)}")
+    if criterion not in CRITERIA:
+        raise ValueError(f"fit.criterion = {criterion!r}; allowed: {', '.join(CRITERIA)}")
+    rows = read_flow_rows(table, stress_table, state=state, eta_f=fluid_viscosity)
+    phi = plate_phi(rows, phi)
+    models = MODEL_NAMES if model == "auto" or models_out is not None else (model,)
+    options = options or StressLawOptions()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        results = fit_laws(rows, phi, models, options, plausibility_factor, extrapolation)
+    chosen = choose(results, model, criterion, phi)
+    if models_out is not None:
+        write_csv(results_table(results, chosen.model, rows, phi, criterion), models_out)
+    extra = dict(extra or {})
+    extra.setdefault("plausibility_factor", plausibility_factor)
+    if chosen.model == STRESS_MODEL:
+        extra["stress_law_options"] = vars(options)
+    law = law_dict(
+        chosen,
+        rows,
+        phi,
+        extrapolation=extrapolation,
+        selection="named" if model != "auto" else "auto",
+        criterion=criterion,
+        comparison_law=comparison_law,
+        extra=extra,
+    )
+    tmp = Path(str(out) + ".check")
+    write_json(law, tmp)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        again = follow_check(load_law(tmp), rows, phi)
+    if not again["passed"]:
+        tmp.unlink()
+        raise ValueError("law.json as loaded: " + check_line(chosen.model, again, phi))
+    tmp.replace(out)
+    return chosen, results
+
+
+def fit_reference(
+    path: str | Path,
+    *,
+    phi: float | None = None,
+    eta_f: float | None = None,
+    relative_error: float = 0.05,
+    criterion: str = "aic",
+    plausibility_factor: float | None = PLAUSIBILITY_FACTOR,
+) -> pd.DataFrame:
+    """Fit the one-curve laws to user reference data (one flow curve per ``source``)."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"reference data {path} does not exist")
+    df = canonical(pd.read_csv(path))
+    if "source" not in df.columns:
+        df["source"] = path.stem
+    tables = []
+    for source, sub in df.groupby("source", sort=True):
+        data = prepare_data(
+            sub, label=f"{path} [{source}]", phi=phi, eta_f=eta_f, relative_error=relative_error
+        )
+        at = 0.0 if data.phi is None else data.phi  # one curve: every row is at its phi
+        rows = FlowRows.from_curve(data, at)
+        opts = StressLawOptions()
+        results = fit_laws(rows, at, ONE_CURVE_MODELS, opts, plausibility_factor, "clamp")
+        try:
+            best = choose(results, "auto", criterion, at).model
+        except ValueError:
+            best = None
+        table = results_table(results, best, rows, at, criterion)
+        table.insert(0, "source", str(source))
+        tables.append(table)
+    return pd.concat(tables, ignore_index=True)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="stf-fit",
+        description="Fit viscosity laws (quadratic, power_law, cross, carreau_yasuda at one phi; "
+        "wyart_cates_stress jointly across phi and control modes) to the micro tables, weighted "
+        "by their standard errors; write the chosen law, which must follow its data, as JSON.",
+    )
+    p.add_argument("table", help="rate-controlled CSV (results/micro/periodic/viscosity.csv)")
+    p.add_argument("--stress-table", help="stress-controlled CSV (flow_curve_stress.csv)")
+    p.add_argument("--model", default="auto", help=f"auto or one of {', '.join(MODEL_NAMES)}")
+    p.add_argument("--out", required=True, help="law JSON to write")
+    p.add_argument("--models-out", help="CSV of every law's parameters, errors, scores, check")
+    p.add_argument("--state", help="keep rows of this state (e.g. frictional)")
+    p.add_argument("--phi", type=float, help="the plate's solid fraction (rows to check)")
+    p.add_argument("--fluid-viscosity", type=float, help="eta_f in Pa s (default: from the table)")
+    p.add_argument("--extrapolation", choices=("clamp", "extrapolate"), default="clamp")
+    p.add_argument("--criterion", choices=CRITERIA, default="aic")
+    p.add_argument(
+        "--plausibility-factor",
+        type=float,
+        default=PLAUSIBILITY_FACTOR,
+        help="auto skips laws leaving [min eta / F, F max eta] inside the data range (0: off)",
+    )
+    p.add_argument("--prefactor", default="1", help="A of the stress law: a number, or 'fit'")
+    p.add_argument("--beta", default="1", help="beta of the stress law: a number, or 'fit'")
+    p.add_argument("--no-repulsion", action="store_true", help="stress law without delta term")
+    p.add_argument("--comparison-law", help="inline law JSON judged on the data (nothing fitted)")
+    return p
+
+
+def _fixed_or_fit(value: str, key: str, lo: float, hi: float) -> float | None:
+    """A number in [lo, hi] or None for 'fit'; ValueError naming the key otherwise."""
+    if value == "fit":
+        return None
+    try:
+        v = float(value)
+    except ValueError:
+        v = float("nan")
+    if not lo <= v <= hi:
+        raise ValueError(f"{key} = {value!r}: a number in [{lo:g}, {hi:g}] or 'fit'")
+    return v
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        options = StressLawOptions(
+            prefactor=_fixed_or_fit(args.prefactor, "--prefactor", 0.05, 20.0),
+            beta=_fixed_or_fit(args.beta, "--beta", 0.2, 5.0),
+            repulsion=not args.no_repulsion,
+        )
+        comparison = None if args.comparison_law is None else json.loads(args.comparison_law)
+        chosen, results = run(
+            args.table,
+            args.out,
+            stress_table=args.stress_table,
+            model=args.model,
+            models_out=args.models_out,
+            state=args.state,
+            phi=args.phi,
+            fluid_viscosity=args.fluid_viscosity,
+            extrapolation=args.extrapolation,
+            criterion=args.criterion,
+            plausibility_factor=args.plausibility_factor,
+            options=options,
+            comparison_law=comparison,
+        )
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"stf-fit: error: {exc}", file=sys.stderr)
+        return 2
+    for r in results:
+        flag = "*" if r is chosen else " "
+        c = r.check
+        follows = (
+            f"check {'ok' if c['passed'] else 'FAILS'} {c['max_deviation_percent']:.0f}%/"
+            f"{c['max_deviation_se']:.1f}SE"
+            if c
+            else "not checked"
+        )
+        state = (
+            "ok"
+            if r.converged and r.plausible
+            else ("IMPLAUSIBLE" if r.converged else "NOT CONVERGED")
+        )
+        print(f"{flag} {r.model:18s} AIC={r.aic:10.4g} {follows}  [{state}] {r.parameter_text()}")
+    print(f"wrote {args.out} (model {chosen.model})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
