@@ -168,7 +168,14 @@ fit:
   geometry: periodic             # table to fit: periodic (bulk reference, no walls) | cone_plate (simulated rheometer)
   state: frictional              # the production state of periodic.states; controls are not fitted
   solid_fraction: null           # phi of the rows to fit; null = suspension.solid_fraction
-  model: auto                    # auto (lowest criterion among converged models) | quadratic | power_law | cross | carreau_yasuda | wyart_cates
+  # law handed to the plate; it must follow its data (each row at solid_fraction within 25 % or 2
+  # standard errors) or the stage fails: auto (lowest criterion among the laws that do) |
+  # wyart_cates_stress (joint fit over every phi and control mode) | quadratic | power_law | cross | carreau_yasuda
+  model: auto
+  stress_law:                    # wyart_cates_stress: eta_r = A (1 - phi/phi_J)^-2, phi_J = phi_0 (1-f) + phi_mu f - delta/(1 + sigma/sigma_r), f = exp(-(sigma_star/sigma)^beta)
+    prefactor: 1.0               # A (dimensionless): a number fixes it; null fits it (needs two or more phi)
+    beta: 1.0                    # exponent of f (dimensionless): a number fixes it; null fits it
+    repulsion: true              # fit the low-stress (repulsion) term delta, sigma_r [Pa]; false: delta = 0
   criterion: aic                 # auto's score: aic | aicc (small-sample) | bic
   plausibility_factor: 2.0       # auto skips laws leaving [min eta / 2, 2 max eta] between the data points; null = off
   extrapolation: clamp           # outside the fitted rates: clamp (hold end values) | extrapolate (formula); warns once

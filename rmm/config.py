@@ -12,7 +12,7 @@ Keys (SI units; defaults are the original study's plate):
   density_kg_m3, loss_factor}; ``layer_count``: repeat a single listed layer.
 - ``interfaces``: one entry for all or one per interface: {type: bonded}, {type: slip},
   {type: viscous, c_eq_pa_s_per_m}, {type: stf, film_thickness_m, law} where law is a
-  path to a law JSON (stf.law) or an inline law dict.
+  path to a law JSON (rheology.law) or an inline law dict.
 - ``load``: {type: line|strip, amplitude_n_per_m (total force per unit length), face:
   bottom|top, width_m (strip)}.
 - ``frequencies_hz``: list, or {start, stop, count, spacing: log|linear}.
@@ -574,8 +574,8 @@ def law_files(cfg: Mapping[str, Any]) -> list[str]:
 
 
 def load_law(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "."):
-    """Callable eta(gd) from a path or an inline dict (via stf.law); names ``field`` on error."""
-    from stf import law as stf_law  # lazy: only needed for STF interfaces
+    """Callable eta(gd) from a path or an inline dict (via rheology.law); names ``field`` on error."""
+    from rheology import law as stf_law  # lazy: only needed for STF interfaces
 
     if isinstance(spec, str):
         path = Path(spec)

@@ -8,7 +8,7 @@ Methods (``workflow.uncertainty.method``):
   var y = J S J^T. Columns ``{key}_sd`` = sqrt(var y) and ``{key}_lo``, ``{key}_hi`` =
   y -/+ 1.645 sd, the 5-95 % interval of the linearised (Gaussian) output. Cost: one run per
   parameter with S_kk > 0. A zero covariance gives a zero width.
-- ``sampling``: ``samples`` laws drawn from N(p, S) (stf.law.ViscosityLaw.sample), each run
+- ``sampling``: ``samples`` laws drawn from N(p, S) (rheology.law.ViscosityLaw.sample), each run
   through the same computation; ``{key}_lo``, ``{key}_hi`` are the 5 % and 95 % quantiles
   over the draws (linear interpolation; with few draws this is close to their min and max,
   the spread of those draws rather than a confidence interval).
@@ -100,7 +100,7 @@ def linearised_bands(
 def perturbed_laws(law) -> tuple[list, np.ndarray, np.ndarray]:
     """One law per parameter with S_kk > 0, parameter k moved by h_k = sqrt(S_kk) (by -h_k
     if +h_k gives an invalid law); returns (laws, steps, S over those parameters)."""
-    from stf.law import ViscosityLaw
+    from rheology.law import ViscosityLaw
 
     cov = np.asarray(law.covariance, dtype=float)
     laws, steps, kept = [], [], []

@@ -1,6 +1,8 @@
-# Rules of the fit stage: the micro table eta(gd) -> every model fitted with errors and
-# scores (results/fit/models.csv) -> the chosen law (results/fit/law.json, read by stf.law.load_law).
-#   fit_viscosity: results/micro/{geometry}/viscosity.csv -> law.json + models.csv
+# Rules of the fit stage: the micro tables -> every law fitted with errors, scores and the
+# check against its data (results/fit/models.csv) -> the chosen law (results/fit/law.json, read
+# by rheology.law.load_law) -> the fit's figures.
+#   fit_viscosity: results/micro/{geometry}/viscosity.csv (+ flow_curve_stress.csv) -> law.json + models.csv
+#   figure_fit: the tables and the law -> results/figures/fit_stress_space.* and fit_flow_curve.*
 #   fit_reference: the user's reference_data CSV (optional) -> reference_models.csv
 _FIT = config["fit"]
 _FIT_DIR = "results/fit"
@@ -9,11 +11,15 @@ _FIT_PHI = (
     if _FIT["solid_fraction"] is not None
     else config["suspension"]["solid_fraction"]
 )
+_FIT_TABLES = {
+    "table": f"results/micro/{_FIT['geometry']}/viscosity.csv",
+    "stress_table": f"results/micro/{_FIT['geometry']}/flow_curve_stress.csv",
+}
 
 
 rule fit_viscosity:
     input:
-        table=f"results/micro/{_FIT['geometry']}/viscosity.csv",
+        **_FIT_TABLES,
         code=import_closure("workflow/scripts/fit_viscosity.py"),
     output:
         law=f"{_FIT_DIR}/law.json",
@@ -32,11 +38,33 @@ rule fit_viscosity:
         criterion=_FIT["criterion"],
         plausibility_factor=_FIT["plausibility_factor"],
         extrapolation=_FIT["extrapolation"],
+        stress_law=_FIT["stress_law"],
+        comparison_law=config["rmm"]["workflow"]["comparison_law"],
     script:
         "../scripts/fit_viscosity.py"
 
 
+rule figure_fit:
+    input:
+        **_FIT_TABLES,
+        law=rules.fit_viscosity.output.law,
+        code=import_closure("workflow/scripts/figure_fit.py"),
+    output:
+        stress=multiext("results/figures/fit_stress_space", ".png", ".svg", ".csv"),
+        flow=multiext("results/figures/fit_flow_curve", ".png", ".svg", ".csv"),
+    log:
+        "logs/fit/figure_fit.log",
+    threads: 1
+    resources:
+        tasks=1,
+    params:
+        comparison_law=config["rmm"]["workflow"]["comparison_law"],
+    script:
+        "../scripts/figure_fit.py"
+
+
 FINAL_TARGETS.extend(rules.fit_viscosity.output)
+FINAL_TARGETS.extend(rules.figure_fit.output)
 
 
 if _FIT["reference_data"]:

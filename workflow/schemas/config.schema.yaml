@@ -791,9 +791,31 @@ properties:
         exclusiveMaximum: 0.74
         default: null
       model:
-        description: law handed downstream; auto = the converged model with the lowest criterion
-        enum: [auto, quadratic, power_law, cross, carreau_yasuda, wyart_cates]
+        description: law handed downstream; it must follow its data (every row at solid_fraction within 25 % or 2 standard errors) or the fit fails; auto = among the converged, plausible laws that do, the lowest criterion on those rows; wyart_cates_stress = the Wyart-Cates law in stress space fitted jointly to every phi and control mode of the state, the others one curve at one phi in rate space
+        enum: [auto, quadratic, power_law, cross, carreau_yasuda, wyart_cates_stress]
         default: auto
+      stress_law:
+        description: "wyart_cates_stress: eta_r = A (1 - phi/phi_J(sigma))^-2, phi_J = phi_0 (1-f) + phi_mu f - delta/(1 + sigma/sigma_r), f = exp(-(sigma_star/sigma)^beta)"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          prefactor:
+            description: A (dimensionless); a number fixes it, null fits it (needs rows at two or more phi)
+            type: [number, "null"]
+            minimum: 0.05
+            maximum: 20
+            default: 1.0
+          beta:
+            description: exponent of the frictional fraction f (dimensionless); a number fixes it, null fits it
+            type: [number, "null"]
+            minimum: 0.2
+            maximum: 5
+            default: 1.0
+          repulsion:
+            description: fit the low-stress term delta/(1 + sigma/sigma_r) (repulsion-driven thinning); false = delta 0
+            type: boolean
+            default: true
       plausibility_factor:
         description: model auto skips a law that, inside the fitted shear-rate range, leaves [min(eta_data)/F, F max(eta_data)] (e.g. a polynomial dipping far below every measured point); dimensionless F >= 1, null = no check
         type: [number, "null"]

@@ -1,8 +1,9 @@
-"""Rules fit_viscosity (micro table -> law.json + models.csv) and fit_reference (user data)."""
+"""Rules fit_viscosity (micro tables -> law.json + models.csv) and fit_reference (user data)."""
 
 import logging
 
-from stf import fit
+from rheology import cli, export
+from rheology.setups import StressLawOptions
 from stf.lammps_run import fail_cleanly
 
 snakemake = globals()["snakemake"]
@@ -13,7 +14,7 @@ with fail_cleanly(snakemake.log[0]):
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
     log = logging.getLogger("fit")
     if snakemake.rule == "fit_reference":
-        table = fit.fit_reference(
+        table = cli.fit_reference(
             snakemake.input.table,
             phi=p.phi,
             eta_f=p.fluid_viscosity,
@@ -21,13 +22,19 @@ with fail_cleanly(snakemake.log[0]):
             criterion=p.criterion,
             plausibility_factor=p.plausibility_factor,
         )
-        fit.write_csv(table, out.models)
-        cols = ["source", "model", "converged", "plausible", "selected", "aic", "message"]
+        export.write_csv(table, out.models)
+        cols = ["source", "model", "converged", "check_passed", "selected", "message"]
         log.info(table[cols].to_string())
     else:
-        chosen, results = fit.run(
+        options = StressLawOptions(
+            prefactor=p.stress_law["prefactor"],
+            beta=p.stress_law["beta"],
+            repulsion=p.stress_law["repulsion"],
+        )
+        chosen, results = cli.run(
             snakemake.input.table,
             out.law,
+            stress_table=snakemake.input.stress_table,
             model=p.model,
             models_out=out.models,
             state=p.state,
@@ -36,12 +43,17 @@ with fail_cleanly(snakemake.log[0]):
             extrapolation=p.extrapolation,
             criterion=p.criterion,
             plausibility_factor=p.plausibility_factor,
-            extra={"geometry": p.geometry, "state": p.state},
+            options=options,
+            comparison_law=p.comparison_law,
+            extra={"geometry": p.geometry},
         )
         for r in results:
-            params = r.parameter_text(".6g", "+-")
-            status = "converged" if r.converged else "not converged"
-            status += "" if r.plausible else ", implausible"
-            status += f": {r.message}" if r.message else ""
-            log.info(f"{r.model}: AIC={r.aic:.6g} BIC={r.bic:.6g} {params} ({status})")
+            check = r.check or {}
+            log.info(
+                f"{r.model}: converged={r.converged} plausible={r.plausible} "
+                f"check_passed={check.get('passed')} "
+                f"max_dev={check.get('max_deviation_percent', float('nan')):.3g}% "
+                f"({check.get('max_deviation_se', float('nan')):.3g} SE) chi2={r.chi2:.6g} "
+                f"{r.parameter_text('.6g', '+-')} {r.message}"
+            )
         log.info(f"chosen: {chosen.model} (model={p.model}, criterion={p.criterion})")

@@ -2,7 +2,7 @@
 
 Snakemake reruns a job when one of its declared inputs changes; a script's own text is
 tracked by Snakemake itself, the package modules it imports are not. ``import_closure``
-follows the ``stf`` and ``rmm`` imports of a script transitively (static parse, no import),
+follows the ``stf``, ``rheology`` and ``rmm`` imports of a script transitively (static parse, no import),
 so a rule declares exactly the modules its result depends on.
 """
 
@@ -12,7 +12,7 @@ import ast
 from pathlib import Path
 
 #: project packages and their folders, relative to the repository root
-PACKAGES = {"stf": Path("workflow/stf"), "rmm": Path("rmm")}
+PACKAGES = {"stf": Path("workflow/stf"), "rheology": Path("workflow/rheology"), "rmm": Path("rmm")}
 
 
 def _imported_names(tree: ast.AST) -> list[str]:

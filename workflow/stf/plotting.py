@@ -159,7 +159,7 @@ def viscosity_figure(
     ``reference``: user data (``shear_rate_1_per_s``/``gd``, ``viscosity_pa_s``/``eta``,
     optional errors and ``source``).
     """
-    from stf.law import law_from_dict
+    from rheology.law import law_from_dict
 
     rates: list[np.ndarray] = []
     with style():
@@ -214,7 +214,8 @@ def viscosity_figure(
         gd = np.geomspace(lo, hi, 200)
         context = {}
         if law is not None:
-            context = {k: law[k] for k in ("phi", "fluid_viscosity_pa_s", "branch") if k in law}
+            keys = ("phi", "fluid_viscosity_pa_s", "branch_switch_rate_1_per_s")
+            context = {k: law[k] for k in keys if k in law}
         if models is not None and len(models):
             import json
 
