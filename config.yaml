@@ -161,9 +161,10 @@ crosscheck:
     frictional_fraction: 0.3     # and this fraction of the contacts at the Coulomb limit
     window_strain: 0.5           # strain bins of the table's network-window comparison
 # ---- Viscosity law fit (docs/viscosity-fit.md) ------------------------------------------
-# Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
-# weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,
-# every model's parameters/errors/AIC/BIC in results/fit/models.csv).
+# Fits quadratic, power_law, cross, carreau_yasuda (one phi, rate space) and wyart_cates_stress
+# (stress space, every phi and both control modes of the state) to the micro tables, weighted by
+# their standard errors, and hands one law that follows its data to the plate model
+# (results/fit/law.json; every law's parameters/errors/scores/check in results/fit/models.csv).
 fit:
   geometry: periodic             # table to fit: periodic (bulk reference, no walls) | cone_plate (simulated rheometer)
   state: frictional              # the production state of periodic.states; controls are not fitted

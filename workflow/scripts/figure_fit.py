@@ -1,0 +1,17 @@
+"""Rule figure_fit: eta_r(sigma) with phi_J(sigma), and eta(gd) at the plate's phi."""
+
+from rheology import figures
+from rheology.law import load_law
+from stf.lammps_run import fail_cleanly
+
+snakemake = globals()["snakemake"]
+inp, out = snakemake.input, snakemake.output
+
+with fail_cleanly(snakemake.log[0]):
+    law = load_law(inp.law)
+    stress = figures.stress_space_table(inp.table, inp.stress_table, law)
+    figures.save(figures.plot_stress_space(stress), stress, *out.stress)
+    flow = figures.flow_curve_table(
+        inp.table, inp.stress_table, law, snakemake.params.comparison_law
+    )
+    figures.save(figures.plot_flow_curve(flow), flow, *out.flow)
