@@ -1,19 +1,30 @@
-"""Each viscosity model recovers known parameters from noisy synthetic data; selection by AIC."""
+"""The laws recover known parameters from noisy synthetic data; the stress law's inversion to a
+rate law on monotone and S-shaped flow curves; the branch the rate rows follow."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-from fit_helpers import ETA_F, PHI, TRUTH, synthetic
+from fit_helpers import ETA_F, PHI, STRESS_TRUTH, TRUTH, stress_law_tables, synthetic, write_tables
 
-from stf.fit import FitData, FitResult, choose, fit_all, fit_model, results_table
-from stf.viscosity_models import (
+from rheology.check import branch_switch_rate, follow_check
+from rheology.data import FitData, FlowRows, read_flow_rows
+from rheology.fitting import FitResult, fit_all, fit_model, fit_stress_law
+from rheology.law import law_from_dict
+from rheology.models import (
     SPECS,
-    evaluate,
-    wyart_cates_rate_viscosity,
-    wyart_cates_stress,
-    wyart_cates_viscosity_of_stress,
+    flow_curve_window,
+    jamming_fraction,
+    relative_viscosity,
+    shear_rate_of_stress,
+    stress_law_viscosity,
+    stress_roots,
 )
+from rheology.setups import StressLawOptions
+
+# an S-shaped flow curve at phi = 0.59: phi_DST < phi < phi_mu, no repulsion term
+S_SHAPE = dict(A=1.0, phi_0=0.65, phi_mu=0.595, sigma_star=100.0, beta=1.0, delta=0.0, sigma_r=1.0)
+PHI_S = 0.59
 
 
 def _data(model: str, **kw) -> FitData:
@@ -22,7 +33,7 @@ def _data(model: str, **kw) -> FitData:
 
 
 @pytest.mark.parametrize("model", list(TRUTH))
-def test_model_recovers_its_parameters_within_interval(model):
+def test_one_curve_law_recovers_its_parameters_within_interval(model):
     result = fit_model(_data(model), model)
     assert result.converged, result.message
     for name in SPECS[model].parameter_names:
@@ -64,105 +75,9 @@ def test_weighting_follows_the_errors():
     assert abs(tight.parameters["c2"] - 4e-5) > 1e-7
 
 
-def test_auto_takes_lowest_aic_among_converged():
-    for model in ("wyart_cates", "power_law"):
-        results = fit_all(_data(model))
-        best = choose(results, "auto")
-        ok = [r for r in results if r.converged]
-        assert best.aic == min(r.aic for r in ok)
-        table = results_table(results, best.model)
-        assert list(table["model"]) == list(TRUTH)
-        assert table.loc[table["selected"], "delta_aic"].iloc[0] == 0.0
-        assert {"aic", "bic", "converged", "param_phi_0", "err_phi_0"} <= set(table.columns)
-        gen = next(r for r in results if r.model == model)
-        # the generating model is the best or statistically indistinguishable (delta AIC < 4)
-        assert gen.converged and gen.aic - best.aic < 4.0
-        if model == "wyart_cates":  # the polynomial and power law cannot follow a thickening jump
-            assert best.model == "wyart_cates"
-            for other in ("quadratic", "power_law"):
-                assert next(r for r in results if r.model == other).aic > best.aic + 100
-    by_bic = choose(results, "auto", "bic")
-    assert by_bic.bic == min(r.bic for r in results if r.converged)
-
-
-def test_unconstrained_parameter_is_not_converged():
-    """Data only on the low-stress plateau say nothing about phi_mu: flagged, not trusted."""
-    gd = np.geomspace(1e-3, 1e-2, 6)
-    eta = wyart_cates_rate_viscosity(gd, 0.64, 0.58, 200.0, PHI, ETA_F)
-    eta *= 1.0 + 0.01 * np.random.default_rng(2).standard_normal(gd.size)
-    r = fit_model(FitData(gd, eta, 0.01 * eta, phi=PHI, eta_f=ETA_F), "wyart_cates")
-    assert not r.converged and r.message
-    with pytest.raises(ValueError, match="did not converge"):
-        choose([r], "wyart_cates")
-
-
-def test_wyart_cates_roots_and_branches():
-    """S-shaped flow curve: lower and upper roots solve sigma = eta(sigma) gd; lower jumps up."""
-    p = dict(phi_0=0.64, phi_mu=0.575, sigma_star=50.0, phi=PHI, eta_f=ETA_F)
-    gd = np.geomspace(0.1, 1e4, 300)
-    for branch in ("lower", "upper"):
-        s = wyart_cates_stress(gd, **p, branch=branch)
-        eta = wyart_cates_viscosity_of_stress(
-            s, p["phi_0"], p["phi_mu"], p["sigma_star"], PHI, ETA_F
-        )
-        np.testing.assert_allclose(s, eta * gd, rtol=1e-10)
-    lo = wyart_cates_stress(gd, **p, branch="lower")
-    hi = wyart_cates_stress(gd, **p, branch="upper")
-    assert np.all(hi >= lo * (1 - 1e-12))
-    assert np.any(hi > 2 * lo)  # there is a multivalued window
-    # the lower-branch law is monotonic in stress and jumps by > 10x (discontinuous thickening)
-    assert np.all(np.diff(lo) > 0)
-    assert np.max(lo[1:] / lo[:-1]) > 10.0
-    # limits: eta_r(0) = (1 - phi/phi_0)^-2, eta_r(inf) = (1 - phi/phi_mu)^-2
-    law = evaluate(
-        "wyart_cates", np.array([1e-9, 1e9]), p, {"phi": PHI, "fluid_viscosity_pa_s": ETA_F}
-    )
-    np.testing.assert_allclose(
-        law / ETA_F, [(1 - PHI / 0.64) ** -2, (1 - PHI / 0.575) ** -2], rtol=1e-6
-    )
-
-
-def test_wyart_cates_fit_on_both_branches():
-    """Rate-controlled data in the hysteresis window may sit on the upper branch: still fitted."""
-    p = dict(phi_0=0.64, phi_mu=0.575, sigma_star=50.0)
-    gd = np.geomspace(0.05, 50.0, 18)
-    lo = wyart_cates_stress(gd, **p, phi=PHI, eta_f=ETA_F, branch="lower")
-    hi = wyart_cates_stress(gd, **p, phi=PHI, eta_f=ETA_F, branch="upper")
-    window = np.flatnonzero(hi > 1.5 * lo)
-    assert window.size >= 2
-    sigma = lo.copy()
-    sigma[window[-1]] = hi[window[-1]]  # the last point of the window on the upper branch
-    eta = sigma / gd
-    rng = np.random.default_rng(5)
-    err = 0.02 * eta
-    data = FitData(gd, eta + err * rng.standard_normal(gd.size), err, phi=PHI, eta_f=ETA_F)
-    r = fit_model(data, "wyart_cates")
-    assert r.converged or "upper branch" in r.message
-    assert "upper branch" in r.message
-    for k, v in p.items():
-        assert abs(r.parameters[k] - v) < 3 * r.errors[k], (k, r.parameters[k], r.errors[k])
-
-
-def test_wyart_cates_fit_finds_the_lowest_minimum_on_a_measured_curve():
-    """A measured flow curve (default periodic run, frictional, phi = 0.57) whose chi^2 has
-    several minima: the fit must not stop in a worse one. A fit that ran every start for a few
-    iterations and refined only the best stopped at chi^2 = 252.9 (phi_mu = 0.467, DST-like);
-    the continuous-thickening point below already gives 243.1."""
-    gd = np.array([3.0, 10.0, 30.0, 100.0, 300.0, 1000.0])
-    eta = np.array([2.654410, 1.967528, 1.679005, 9.674289, 22.310457, 25.917468])
-    err = np.array([0.060287, 0.027244, 0.048936, 0.994195, 2.833477, 3.490837])
-    data = FitData(gd, eta, err, phi=0.57, eta_f=0.05)
-    competing = dict(phi_0=0.6781, phi_mu=0.5955, sigma_star=1775.2)
-    model = wyart_cates_rate_viscosity(gd, **competing, phi=0.57, eta_f=0.05)
-    chi2_competing = float(np.sum(((model - eta) / err) ** 2))
-    assert chi2_competing == pytest.approx(243.1, abs=0.1)
-    r = fit_model(data, "wyart_cates")
-    assert r.chi2 <= chi2_competing + 1e-6
-    assert 0.57 < r.parameters["phi_mu"] < r.parameters["phi_0"]
-
-
 def test_intervals_have_nominal_coverage():
-    """Over many noise draws the 1-sigma interval holds the truth ~68 % of the time."""
+    """Over many noise draws the 1-sigma interval holds the truth ~68 % of the time (the
+    covariance carried from the internal coordinates ln K, n to K, n)."""
     hits, n_draws = [], 300
     for seed in range(n_draws):
         r = fit_model(_data("power_law", seed=seed), "power_law")
@@ -185,26 +100,134 @@ def test_covariance_inflated_when_errors_are_underestimated():
     assert claimed.errors["n"] == pytest.approx(expected, rel=1e-3)
 
 
-def test_auto_skips_an_implausible_law():
+def test_implausible_law_is_flagged():
     """Thinning then a sharp jump: the best-chi2 quadratic dips far below every measured point
-    between two rates; auto must not hand that to the plate model."""
+    between two rates; the switch turns the test off."""
     gd = np.array([3.0, 10.0, 30.0, 100.0, 300.0, 1000.0])
     eta = np.array([2.7, 2.0, 1.6, 7.8, 19.0, 38.0])
     err = np.array([0.053, 0.048, 0.036, 1.19, 1.29, 2.88])  # the default run's error pattern
     data = FitData(gd, eta, err, phi=PHI, eta_f=ETA_F)
-    results = fit_all(data)
-    quad = next(r for r in results if r.model == "quadratic")
+    quad = fit_all(data, ("quadratic",))[0]
     assert quad.converged and not quad.plausible and "law leaves" in quad.message
     assert quad.eta_range[0] < eta.min() / 2
-    best = choose(results, "auto")
-    assert best.plausible and best.model != "quadratic"
-    # the check can be switched off, and a named model is returned as asked
-    loose = fit_all(data, ("quadratic",), plausibility_factor=None)
-    assert loose[0].plausible
-    assert choose(results, "quadratic") is quad
+    assert fit_all(data, ("quadratic",), plausibility_factor=None)[0].plausible
 
 
 def test_parameter_text_pairs_each_value_with_its_standard_error() -> None:
     power = FitResult("power_law", {"K": 2.0, "n": 1.1}, np.diag([0.04, 0.0001]), 1.0, 5, True, "")
     assert power.parameter_text() == "K=2±0.2, n=1.1±0.01"
     assert power.parameter_text(".3f", "+-") == "K=2.000+-0.2, n=1.100+-0.01"
+
+
+# ------------------------------------------------------------------ the stress law ---------
+
+
+def test_stress_law_limits():
+    """eta_r -> A (1 - phi/(phi_0 - delta))^-2 at rest, A (1 - phi/phi_mu)^-2 at high stress;
+    the repulsion term vanishes above sigma_r and f above sigma_star."""
+    p = STRESS_TRUTH
+    low, high = relative_viscosity(np.array([1e-6, 1e9]), PHI, p)
+    assert low == pytest.approx((1 - PHI / (p["phi_0"] - p["delta"])) ** -2, rel=1e-5)
+    assert high == pytest.approx((1 - PHI / p["phi_mu"]) ** -2, rel=1e-5)
+    # sigma_r << sigma << sigma_star: phi_J = phi_0 - delta sigma_r/sigma + O(exp(-sigma_star/sigma))
+    assert jamming_fraction(np.array([60.0]), p)[0] == pytest.approx(
+        p["phi_0"] - p["delta"] / 7.0 - (p["phi_0"] - p["phi_mu"]) * np.exp(-5.0), rel=1e-12
+    )
+
+
+def test_inversion_on_a_monotone_curve():
+    """Continuous thickening: one root; gd(sigma(gd)) = gd and eta(gd) = sigma/gd."""
+    gd = np.geomspace(0.1, 1e4, 80)
+    low, high = stress_roots(gd, PHI, STRESS_TRUTH, ETA_F)
+    np.testing.assert_array_equal(low, high)
+    np.testing.assert_allclose(shear_rate_of_stress(low, PHI, STRESS_TRUTH, ETA_F), gd, rtol=1e-10)
+    assert np.all(np.diff(low) > 0)
+    assert np.isnan(flow_curve_window(PHI, STRESS_TRUTH, ETA_F)[0])
+    eta = stress_law_viscosity(gd, STRESS_TRUTH, PHI, ETA_F)
+    np.testing.assert_allclose(eta * gd, low, rtol=1e-12)
+
+
+def test_inversion_on_an_s_shaped_curve():
+    """In the window a rate has three roots; the lowest and highest solve gd(sigma) = gd on the
+    stable branches, the law jumps from the lower to the upper at the switch rate."""
+    lo, hi = flow_curve_window(PHI_S, S_SHAPE, ETA_F)
+    assert 0 < lo < hi
+    gd = np.geomspace(lo * 1.001, hi * 0.999, 7)
+    low, high = stress_roots(gd, PHI_S, S_SHAPE, ETA_F)
+    for s in (low, high):
+        np.testing.assert_allclose(shear_rate_of_stress(s, PHI_S, S_SHAPE, ETA_F), gd, rtol=1e-10)
+    assert np.all(high > 10 * low)
+    # both stable: d gd / d sigma > 0 at each root
+    for s in (low, high):
+        up = shear_rate_of_stress(s * 1.001, PHI_S, S_SHAPE, ETA_F)
+        assert np.all(up > gd)
+    # below / above the window one root
+    out = np.array([lo / 2, hi * 2])
+    a, b = stress_roots(out, PHI_S, S_SHAPE, ETA_F)
+    np.testing.assert_allclose(a, b, rtol=1e-10)
+    # the rate law: lower branch to its end by default, the upper from the switch on
+    sw = np.sqrt(lo * hi)
+    default = stress_law_viscosity(gd, S_SHAPE, PHI_S, ETA_F) * gd
+    switched = stress_law_viscosity(gd, S_SHAPE, PHI_S, ETA_F, sw) * gd
+    np.testing.assert_allclose(default, low, rtol=1e-12)
+    np.testing.assert_allclose(switched, np.where(gd < sw, low, high), rtol=1e-12)
+
+
+def _rows(gd, sigma, phi) -> FlowRows:
+    eta = sigma / gd
+    return FlowRows(
+        phi=np.full(gd.size, phi),
+        control=np.full(gd.size, "rate"),
+        sigma=sigma,
+        gd=gd,
+        eta=eta,
+        err=0.03 * eta,
+        eta_f=ETA_F,
+    )
+
+
+def test_branch_follows_the_rate_rows():
+    """Rate rows in the window that sit on the upper branch move the switch below them; the law
+    with that switch follows them, the lower-branch law does not; rows all on the lower branch
+    keep the default (None)."""
+    lo, hi = flow_curve_window(PHI_S, S_SHAPE, ETA_F)
+    gd = np.concatenate([[lo / 3], np.geomspace(lo * 1.01, hi * 0.99, 5), [hi * 3]])
+    low, high = stress_roots(gd, PHI_S, S_SHAPE, ETA_F)
+    on_upper = np.where(gd > np.sqrt(lo * hi), high, low)
+    rows = _rows(gd, on_upper, PHI_S)
+    sw = branch_switch_rate(S_SHAPE, rows, PHI_S)
+    assert sw is not None
+    inside = gd[(gd > lo) & (gd < hi)]
+    assert inside[inside < np.sqrt(lo * hi)].max() < sw < inside[inside > np.sqrt(lo * hi)].min()
+    law = dict(
+        model="wyart_cates_stress", parameters=S_SHAPE, phi=PHI_S, fluid_viscosity_pa_s=ETA_F
+    )
+    assert follow_check(law_from_dict(dict(law, branch_switch_rate_1_per_s=sw)), rows, PHI_S)[
+        "passed"
+    ]
+    assert not follow_check(law_from_dict(law), rows, PHI_S)["passed"]
+    assert branch_switch_rate(S_SHAPE, _rows(gd, low, PHI_S), PHI_S) is None
+
+
+@pytest.mark.parametrize("prefactor", [1.0, None])
+def test_stress_law_recovers_known_parameters_across_phi(tmp_path, prefactor):
+    """Three phi, stress rows from 2 Pa to 30 kPa and rate rows, 3 % noise: every fitted
+    parameter within 3 standard errors of the truth, chi^2 ~ dof."""
+    rows = read_flow_rows(*write_tables(tmp_path, *stress_law_tables()), state="frictional")
+    assert rows.phis == [0.53, 0.55, 0.57] and set(rows.control) == {"rate", "stress"}
+    r = fit_stress_law(rows, PHI, StressLawOptions(prefactor=prefactor))
+    assert r.converged, r.message
+    assert ("A" in r.free) == (prefactor is None)
+    for name in r.free:
+        value, err = r.parameters[name], r.errors[name]
+        assert 0 < err < 0.2 * abs(value), (name, err)
+        assert abs(value - STRESS_TRUTH[name]) < 3.0 * err, (name, value, err)
+    assert r.errors["beta"] == 0.0 and r.parameters["beta"] == 1.0  # fixed
+    assert r.chi2 < r.dof + 4.0 * np.sqrt(2.0 * r.dof)
+
+
+def test_one_phi_needs_a_fixed_prefactor(tmp_path):
+    rate, stress = stress_law_tables(phis=(PHI,))
+    rows = read_flow_rows(*write_tables(tmp_path, rate, stress), state="frictional")
+    with pytest.raises(ValueError, match="prefactor: null .* needs rows at two or more phi"):
+        fit_stress_law(rows, PHI, StressLawOptions(prefactor=None))
