@@ -34,7 +34,11 @@ STUDY = {"model": "quadratic", "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 
 
 # The default run's results/micro/periodic/viscosity.csv (one seed, frictional and frictionless,
 # phi = 0.57, six rates), the columns the fit reads, in its old format (seed, no control).
-DEFAULT_RUN = """state,phi,seed,shear_rate_1_per_s,shear_stress_pa,shear_stress_err_pa,viscosity_pa_s,viscosity_err_pa_s,relative_viscosity,relative_viscosity_err
+DEFAULT_COLUMNS = (
+    "state,phi,seed,shear_rate_1_per_s,shear_stress_pa,shear_stress_err_pa,"
+    "viscosity_pa_s,viscosity_err_pa_s,relative_viscosity,relative_viscosity_err\n"
+)
+DEFAULT_RUN = DEFAULT_COLUMNS + """\
 frictional,0.57,20261212,3,8.847817,0.39952798,2.9492723,0.13317599,58.985446,2.6635199
 frictional,0.57,20261212,10,20.830637,0.63465655,2.0830637,0.063465655,41.661274,1.2693131
 frictional,0.57,20261212,30,49.262504,0.96912581,1.6420835,0.032304194,32.841669,0.64608388

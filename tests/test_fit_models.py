@@ -129,7 +129,7 @@ def test_stress_law_limits():
     low, high = relative_viscosity(np.array([1e-6, 1e9]), PHI, p)
     assert low == pytest.approx((1 - PHI / (p["phi_0"] - p["delta"])) ** -2, rel=1e-5)
     assert high == pytest.approx((1 - PHI / p["phi_mu"]) ** -2, rel=1e-5)
-    # sigma_r << sigma << sigma_star: phi_J = phi_0 - delta sigma_r/sigma + O(exp(-sigma_star/sigma))
+    # sigma = 60 Pa: phi_J = phi_0 (1-f) + phi_mu f - delta/(1 + 6), f = exp(-5)
     assert jamming_fraction(np.array([60.0]), p)[0] == pytest.approx(
         p["phi_0"] - p["delta"] / 7.0 - (p["phi_0"] - p["phi_mu"]) * np.exp(-5.0), rel=1e-12
     )
