@@ -38,7 +38,9 @@ DEFAULT_COLUMNS = (
     "state,phi,seed,shear_rate_1_per_s,shear_stress_pa,shear_stress_err_pa,"
     "viscosity_pa_s,viscosity_err_pa_s,relative_viscosity,relative_viscosity_err\n"
 )
-DEFAULT_RUN = DEFAULT_COLUMNS + """\
+DEFAULT_RUN = (
+    DEFAULT_COLUMNS
+    + """\
 frictional,0.57,20261212,3,8.847817,0.39952798,2.9492723,0.13317599,58.985446,2.6635199
 frictional,0.57,20261212,10,20.830637,0.63465655,2.0830637,0.063465655,41.661274,1.2693131
 frictional,0.57,20261212,30,49.262504,0.96912581,1.6420835,0.032304194,32.841669,0.64608388
@@ -52,6 +54,7 @@ frictionless,0.57,20261212,100,145.87797,3.8282004,1.4587797,0.038282004,29.1755
 frictionless,0.57,20261212,300,423.65244,7.2375852,1.4121748,0.024125284,28.243496,0.48250568
 frictionless,0.57,20261212,1000,1492.2528,43.335667,1.4922528,0.043335667,29.845056,0.86671333
 """
+)
 
 
 def new_format(df: pd.DataFrame, control: str) -> pd.DataFrame:
@@ -66,8 +69,8 @@ def new_format(df: pd.DataFrame, control: str) -> pd.DataFrame:
 
 
 def empty_stress_table(like: pd.DataFrame) -> pd.DataFrame:
-    """A stress-controlled table with the columns and no rows."""
-    return new_format(like, "stress").iloc[0:0]
+    """A stress-controlled table with the columns of a new-format table and no rows."""
+    return like.iloc[0:0].assign(control="stress", imposed_shear_stress_pa=0.0)
 
 
 def default_run_tables(tmp_path: Path) -> tuple[Path, Path]:

@@ -7,12 +7,13 @@ import warnings
 
 import numpy as np
 import pytest
-from fit_helpers import ETA_F, PHI, synthetic
+from fit_helpers import ETA_F, PHI, STRESS_TRUTH, STUDY, stress_law_tables, synthetic, write_tables
 
-from stf.fit import FitData, fit_model, law_dict, write_json
-from stf.law import LawRangeWarning, law_from_dict, load_law
-
-STUDY = {"model": "quadratic", "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 4e-5}}
+from rheology.data import FitData, FlowRows, read_flow_rows
+from rheology.export import law_dict, write_json
+from rheology.fitting import fit_model, fit_stress_law
+from rheology.law import LawRangeWarning, law_from_dict, load_law
+from rheology.models import stress_law_viscosity
 
 
 def test_inline_study_quadratic_no_range_no_clamp():
@@ -26,15 +27,15 @@ def test_inline_study_quadratic_no_range_no_clamp():
     assert eta(np.ones((2, 3))).shape == (2, 3)
 
 
-@pytest.mark.parametrize("model", ["quadratic", "cross", "wyart_cates"])
-def test_round_trip_through_json(tmp_path, model):
+@pytest.mark.parametrize("model", ["quadratic", "cross"])
+def test_one_curve_law_round_trip_through_json(tmp_path, model):
     gd, eta, err = synthetic(model)
     data = FitData(gd, eta, err, phi=PHI, eta_f=ETA_F, source="synthetic", sha256="0" * 64)
     result = fit_model(data, model)
     path = tmp_path / "law.json"
-    write_json(law_dict(result, data), path)
+    write_json(law_dict(result, FlowRows.from_curve(data, PHI), PHI), path)
     d = json.loads(path.read_text())
-    assert d["model"] == model and d["data_sha256"] == "0" * 64
+    assert d["model"] == model and d["data_files"] == {"synthetic": "0" * 64}
     assert d["shear_rate_range_1_per_s"] == [gd.min(), gd.max()]
     assert np.array(d["covariance"]).shape == (len(d["parameter_names"]),) * 2
     law = load_law(path)
@@ -42,6 +43,28 @@ def test_round_trip_through_json(tmp_path, model):
     np.testing.assert_allclose(law(inside), result.predict(inside), rtol=1e-12)
     again = law_from_dict(law.to_dict())
     np.testing.assert_allclose(again(inside), law(inside), rtol=0)
+
+
+def test_stress_law_round_trip_through_json(tmp_path):
+    """The written law evaluates like the fitted formula at the plate's phi; its covariance
+    covers the fitted parameters only, and draws keep the fixed ones."""
+    rows = read_flow_rows(*write_tables(tmp_path, *stress_law_tables()), state="frictional")
+    result = fit_stress_law(rows, PHI)
+    path = tmp_path / "law.json"
+    write_json(law_dict(result, rows, PHI, comparison_law=STUDY), path)
+    d = json.loads(path.read_text())
+    assert d["phi"] == PHI and d["fitted_phi"] == [0.53, 0.55, 0.57]
+    assert d["parameter_names"] == ["phi_0", "phi_mu", "sigma_star", "delta", "sigma_r"]
+    assert d["fixed_parameters"] == ["A", "beta"] and d["jamming_exponent"] == 2.0
+    assert d["comparison_law"]["law"] == STUDY and d["comparison_law"]["chi2_on_data"] > 0
+    law = load_law(path)
+    gd = np.geomspace(*d["shear_rate_range_1_per_s"], 30)
+    expect = stress_law_viscosity(gd, result.parameters, PHI, rows.eta_f)
+    np.testing.assert_allclose(law(gd), expect, rtol=1e-12)
+    draws = law.sample(50, seed=2)
+    assert all(s.parameters["A"] == 1.0 and s.parameters["beta"] == 1.0 for s in draws)
+    spread = np.std([s.parameters["phi_mu"] for s in draws])
+    assert spread == pytest.approx(result.errors["phi_mu"], rel=0.4)
 
 
 def _ranged(extrapolation=None):
@@ -79,23 +102,23 @@ def test_extrapolate_from_dict_and_override(tmp_path):
         assert clamped(100.0) == pytest.approx(q(100.0))  # inside: no warning
 
 
-def test_wyart_cates_law_needs_phi_and_matches_branch():
-    d = {"model": "wyart_cates", "parameters": {"phi_0": 0.64, "phi_mu": 0.575, "sigma_star": 50.0}}
+def test_stress_law_needs_phi_and_fluid_viscosity():
+    d = {"model": "wyart_cates_stress", "parameters": STRESS_TRUTH}
     with pytest.raises(ValueError, match="needs 'phi'"):
         law_from_dict(d)
+    with pytest.raises(ValueError, match="needs 'fluid_viscosity_pa_s'"):
+        law_from_dict(dict(d, phi=PHI))
     law = law_from_dict(dict(d, phi=PHI, fluid_viscosity_pa_s=ETA_F))
-    gd = np.geomspace(1e-4, 100.0, 60)
-    eta = law(gd)
-    assert np.all(np.diff(eta * gd) > 0)  # lower branch: stress rises with rate
-    assert eta[0] == pytest.approx(ETA_F * (1 - PHI / 0.64) ** -2, rel=1e-3)
-    upper = law_from_dict(dict(d, phi=PHI, fluid_viscosity_pa_s=ETA_F, branch="upper"))
-    assert np.all(upper(gd) >= eta * (1 - 1e-12)) and np.any(upper(gd) > 10 * eta)
+    low = law(1e-8)  # at rest: A (1 - phi/(phi_0 - delta))^-2
+    p = STRESS_TRUTH
+    assert low == pytest.approx(ETA_F * (1 - PHI / (p["phi_0"] - p["delta"])) ** -2, rel=1e-4)
 
 
 @pytest.mark.parametrize(
     ("d", "match"),
     [
         ({"model": "spline", "parameters": {}}, "unknown"),
+        ({"model": "wyart_cates", "parameters": {}}, "unknown"),
         ({"model": "quadratic", "parameters": {"c0": 1.0}}, "lacks parameter"),
         ({"model": "quadratic"}, "no 'parameters'"),
         (dict(STUDY, extrapolation="linear"), "extrapolation must be"),
@@ -110,26 +133,6 @@ def test_bad_law_dicts(d, match):
 def test_sample_draws_from_covariance():
     gd, eta, err = synthetic("power_law")
     data = FitData(gd, eta, err)
-    law = law_from_dict(law_dict(fit_model(data, "power_law"), data))
+    law = law_from_dict(law_dict(fit_model(data, "power_law"), FlowRows.from_curve(data, PHI), PHI))
     draws = np.array([[s.parameters["K"], s.parameters["n"]] for s in law.sample(400, seed=1)])
     np.testing.assert_allclose(np.cov(draws.T), law.covariance, rtol=0.25)
-
-
-def test_shear_jamming_law_warns_and_limits_stress():
-    d = {
-        "model": "wyart_cates",
-        "parameters": {"phi_0": 0.64, "phi_mu": 0.55, "sigma_star": 50.0},
-        "phi": PHI,
-        "fluid_viscosity_pa_s": ETA_F,
-    }
-    law = law_from_dict(d)
-    assert np.isfinite(law.max_flowing_rate)
-    gd = np.array([law.max_flowing_rate * 0.5, law.max_flowing_rate * 2, law.max_flowing_rate * 4])
-    with pytest.warns(LawRangeWarning, match="shear-jams") as rec:
-        eta = law(gd)
-        law(gd)
-    assert len(rec) == 1
-    assert eta[1] * gd[1] == pytest.approx(eta[2] * gd[2], rel=1e-9)  # stress plateau
-    assert np.isinf(
-        law_from_dict(dict(d, parameters={**d["parameters"], "phi_mu": 0.58})).max_flowing_rate
-    )

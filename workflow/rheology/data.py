@@ -331,6 +331,8 @@ def _control_rows(path: Path, control: str, state: str | None) -> pd.DataFrame:
         if bad:
             raise ValueError(f"{path}: column control has {bad}; this table holds {control!r} rows")
     df["control"] = control
+    if control == "stress" and state is not None and "state" in df.columns:
+        df = df[df["state"].astype(str) == state]  # stress runs of some states only: allowed
     if df.empty:
         return df
     df = select_state(df, state, str(path))
@@ -350,7 +352,7 @@ def read_flow_rows(
     eta_f: float | None = None,
 ) -> FlowRows:
     """Rows of one state from the rate-controlled table and (if given) the stress-controlled one,
-    validated; the rate table must have rows, the stress table may have none."""
+    validated; the rate table must have rows of the state, the stress table may have none."""
     frames, sources = [], {}
     for path, control in ((rate_table, "rate"), (stress_table, "stress")):
         if path is None:
@@ -360,9 +362,9 @@ def read_flow_rows(
             raise FileNotFoundError(f"viscosity table {path} does not exist")
         frames.append(_control_rows(path, control, state))
         sources[str(path)] = file_sha256(path)
-    df = pd.concat([f for f in frames if not f.empty], ignore_index=True)
-    if not (df["control"] == "rate").any():
+    if frames[0].empty:
         raise ValueError(f"{rate_table}: no rate-controlled rows")
+    df = pd.concat([f for f in frames if not f.empty], ignore_index=True)
     notes: list[str] = []
     eta_f = table_fluid_viscosity(df, eta_f, str(rate_table), notes)
     if eta_f is None:
