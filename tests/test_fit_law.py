@@ -123,6 +123,15 @@ def test_stress_law_needs_phi_and_fluid_viscosity():
         ({"model": "quadratic"}, "no 'parameters'"),
         (dict(STUDY, extrapolation="linear"), "extrapolation must be"),
         (dict(STUDY, shear_rate_range_1_per_s=[5.0, 1.0]), "not 0 <= lo <= hi"),
+        (
+            {
+                "model": "wyart_cates_stress",
+                "parameters": {**STRESS_TRUTH, "sigma_r": -1.0},
+                "phi": PHI,
+                "fluid_viscosity_pa_s": ETA_F,
+            },
+            "sigma_r > 0 and delta >= 0",
+        ),  # fmt: skip
     ],
 )
 def test_bad_law_dicts(d, match):

@@ -88,6 +88,11 @@ class ViscosityLaw:
             for key in ("phi", "fluid_viscosity_pa_s"):
                 if self.context[key] is None:
                     raise ValueError(f"law {STRESS_MODEL!r} needs {key!r}")
+            p = self.parameters
+            if min(p["A"], p["sigma_star"], p["beta"], p["sigma_r"]) <= 0 or p["delta"] < 0:
+                raise ValueError(
+                    f"law {STRESS_MODEL!r} needs A, sigma_star, beta, sigma_r > 0 and delta >= 0"
+                )
         self.metadata: dict[str, Any] = dict(d)
         self._warned = False
 
