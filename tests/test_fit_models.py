@@ -209,20 +209,22 @@ def test_branch_follows_the_rate_rows():
     assert branch_switch_rate(S_SHAPE, _rows(gd, low, PHI_S), PHI_S) is None
 
 
-@pytest.mark.parametrize("prefactor", [1.0, None])
-def test_stress_law_recovers_known_parameters_across_phi(tmp_path, prefactor):
+@pytest.mark.parametrize("fixed", [1.0, None])
+def test_stress_law_recovers_known_parameters_across_phi(tmp_path, fixed):
     """Three phi, stress rows from 2 Pa to 30 kPa and rate rows, 3 % noise: every fitted
-    parameter within 3 standard errors of the truth, chi^2 ~ dof."""
+    parameter (five with A = beta = 1 fixed, all seven when freed) within 3 standard errors of
+    the truth, chi^2 ~ dof."""
     rows = read_flow_rows(*write_tables(tmp_path, *stress_law_tables()), state="frictional")
     assert rows.phis == [0.53, 0.55, 0.57] and set(rows.control) == {"rate", "stress"}
-    r = fit_stress_law(rows, PHI, StressLawOptions(prefactor=prefactor))
+    r = fit_stress_law(rows, PHI, StressLawOptions(prefactor=fixed, beta=fixed))
     assert r.converged, r.message
-    assert ("A" in r.free) == (prefactor is None)
+    assert len(r.free) == (5 if fixed else 7)
     for name in r.free:
         value, err = r.parameters[name], r.errors[name]
         assert 0 < err < 0.2 * abs(value), (name, err)
         assert abs(value - STRESS_TRUTH[name]) < 3.0 * err, (name, value, err)
-    assert r.errors["beta"] == 0.0 and r.parameters["beta"] == 1.0  # fixed
+    if fixed:
+        assert r.errors["beta"] == 0.0 and r.parameters["beta"] == 1.0
     assert r.chi2 < r.dof + 4.0 * np.sqrt(2.0 * r.dof)
 
 
