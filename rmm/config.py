@@ -574,7 +574,7 @@ def law_files(cfg: Mapping[str, Any]) -> list[str]:
 
 
 def load_law(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "."):
-    """Callable eta(gd) from a path or an inline dict (via rheology.law); names ``field`` on error."""
+    """Callable eta(gd) from a path or an inline dict (rheology.law); names ``field`` on error."""
     from rheology import law as stf_law  # lazy: only needed for STF interfaces
 
     if isinstance(spec, str):

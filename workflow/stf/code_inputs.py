@@ -2,8 +2,8 @@
 
 Snakemake reruns a job when one of its declared inputs changes; a script's own text is
 tracked by Snakemake itself, the package modules it imports are not. ``import_closure``
-follows the ``stf``, ``rheology`` and ``rmm`` imports of a script transitively (static parse, no import),
-so a rule declares exactly the modules its result depends on.
+follows the ``stf``, ``rheology`` and ``rmm`` imports of a script transitively (static parse,
+no import), so a rule declares exactly the modules its result depends on.
 """
 
 from __future__ import annotations
