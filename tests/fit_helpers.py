@@ -75,6 +75,7 @@ def empty_stress_table(like: pd.DataFrame) -> pd.DataFrame:
 
 def default_run_tables(tmp_path: Path) -> tuple[Path, Path]:
     """The default run's table in the new format and an empty stress table, written."""
+    tmp_path.mkdir(parents=True, exist_ok=True)
     rate = new_format(pd.read_csv(io.StringIO(DEFAULT_RUN)), "rate")
     paths = tmp_path / "viscosity.csv", tmp_path / "flow_curve_stress.csv"
     rate.to_csv(paths[0], index=False)

@@ -159,7 +159,6 @@ def test_auto_fails_when_no_law_follows_its_data(default_fit):
         (["--model", "wyart_cates"], "fit.model = 'wyart_cates'; allowed: auto, quadratic"),
         (["--prefactor", "-1"], r"--prefactor = '-1': a number in \[0.05, 20\] or 'fit'"),
         (["--beta", "x"], r"--beta = 'x': a number in \[0.2, 5\] or 'fit'"),
-        (["--phi", "0.5"], r"fit.solid_fraction = 0.5: no rows at it; phi present: \[0.57\]"),
         (["--stress-table", "nope.csv"], "viscosity table nope.csv does not exist"),
         ([], "several states"),
     ],
@@ -191,8 +190,16 @@ def sweep_fit(tmp_path_factory):
 
 
 def test_phi_sweep_fitted_jointly_and_checked_at_the_plate_phi(sweep_fit):
-    code, _, _, _, out, models = sweep_fit
+    code, paths, _, _, out, models = sweep_fit
     assert code == 0
+    rows = read_flow_rows(*paths, state="frictional")
+    with pytest.raises(
+        ValueError, match=r"solid_fraction = 0.5: no rows at it; phi present: \[0.53"
+    ):
+        cli.plate_phi(rows, 0.5)
+    one = read_flow_rows(default_run_tables(paths[0].parent / "one")[0], state="frictional")
+    with pytest.warns(UserWarning, match="only phi = 0.57 differs from fit.solid_fraction = 0.5"):
+        assert cli.plate_phi(one, 0.5) == 0.57
     d = json.loads(out.read_text())
     assert d["phi"] == 0.55 and d["fitted_phi"] == [0.53, 0.55, 0.57]
     assert d["check"]["n_rows"] == 15 and d["check"]["passed"]  # 9 stress + 6 rate rows

@@ -34,13 +34,20 @@ from rheology.setups import StressLawOptions
 
 
 def plate_phi(rows: FlowRows, phi: float | None) -> float:
-    """The plate's phi: the requested one, or the tables' only one."""
-    if phi is not None:
-        if not rows.at_phi(phi).any():
-            raise ValueError(f"fit.solid_fraction = {phi}: no rows at it; phi present: {rows.phis}")
+    """The plate's phi: the requested one, or the tables' only one (also when it differs from
+    the requested one, e.g. the cone-plate's measured core fraction: with a warning)."""
+    if phi is not None and rows.at_phi(phi).any():
         return float(phi)
     if len(rows.phis) > 1:
-        raise ValueError(f"several solid fractions {rows.phis}; choose one (--phi)")
+        if phi is None:
+            raise ValueError(f"several solid fractions {rows.phis}; choose one (--phi)")
+        raise ValueError(f"fit.solid_fraction = {phi}: no rows at it; phi present: {rows.phis}")
+    if phi is not None:
+        warnings.warn(
+            f"the tables' only phi = {rows.phis[0]} differs from fit.solid_fraction = {phi}; "
+            "the law is fitted and checked at the tables' phi",
+            stacklevel=2,
+        )
     return rows.phis[0]
 
 
