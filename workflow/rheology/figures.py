@@ -15,17 +15,14 @@ from __future__ import annotations
 import warnings
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-
-from rheology.data import read_flow_rows  # noqa: E402
-from rheology.law import ViscosityLaw, law_from_dict  # noqa: E402
-from rheology.models import STRESS_MODEL, jamming_fraction, relative_viscosity  # noqa: E402
+from rheology.data import read_flow_rows
+from rheology.law import ViscosityLaw, law_from_dict
+from rheology.models import STRESS_MODEL, jamming_fraction, relative_viscosity
 
 
 def _states(rate_table: Path, stress_table: Path | None) -> list[str | None]:

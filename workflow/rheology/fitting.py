@@ -70,17 +70,11 @@ class FitResult:
     @property
     def errors(self) -> dict[str, float]:
         """Standard errors of every parameter: nan without a covariance, 0 for a fixed one."""
-        diag = (
-            dict(zip(self.free, np.diag(self.covariance), strict=True))
-            if (self.covariance is not None)
-            else {}
-        )
-        return {
-            n: (float(np.sqrt(diag[n])) if diag[n] >= 0 else float("nan"))
-            if n in diag
-            else (0.0 if n not in self.free else float("nan"))
-            for n in self.parameters
-        }
+        out = {n: 0.0 if n not in self.free else float("nan") for n in self.parameters}
+        if self.covariance is not None:
+            for n, v in zip(self.free, np.diag(self.covariance), strict=True):
+                out[n] = float(np.sqrt(v)) if v >= 0 else float("nan")
+        return out
 
     def parameter_text(self, value_format: str = ".5g", plus_minus: str = "±") -> str:
         """``name=value±error`` of every parameter, comma separated (for logs and the CLI)."""
