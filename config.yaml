@@ -168,7 +168,7 @@ crosscheck:
 fit:
   geometry: periodic             # table to fit: periodic (bulk reference, no walls) | cone_plate (simulated rheometer)
   state: frictional              # the production state of periodic.states; controls are not fitted
-  solid_fraction: null           # phi of the rows to fit; null = suspension.solid_fraction
+  solid_fraction: null           # the plate's phi (one-curve fits, the check; the stress law takes every phi); null = suspension.solid_fraction
   # law handed to the plate; it must follow its data (each row at solid_fraction within 25 % or 2
   # standard errors) or the stage fails: auto (lowest criterion among the laws that do) |
   # wyart_cates_stress (joint fit over every phi and control mode) | quadratic | power_law | cross | carreau_yasuda

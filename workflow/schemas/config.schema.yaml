@@ -785,7 +785,7 @@ properties:
         minLength: 1
         default: frictional
       solid_fraction:
-        description: phi of the rows to fit (dimensionless); null = suspension.solid_fraction
+        description: the plate's phi (dimensionless); the one-curve laws are fitted to its rate rows, the stress law to every phi, and the law handed on is checked against its rows; null = suspension.solid_fraction
         type: [number, "null"]
         exclusiveMinimum: 0
         exclusiveMaximum: 0.74
