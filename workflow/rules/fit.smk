@@ -11,10 +11,10 @@ _FIT_PHI = (
     if _FIT["solid_fraction"] is not None
     else config["suspension"]["solid_fraction"]
 )
-_FIT_TABLES = {
-    "table": f"results/micro/{_FIT['geometry']}/viscosity.csv",
-    "stress_table": f"results/micro/{_FIT['geometry']}/flow_curve_stress.csv",
-}
+# the stress-controlled runs are periodic ones; the cone-plate table is fitted alone
+_FIT_TABLES = {"table": f"results/micro/{_FIT['geometry']}/viscosity.csv"}
+if _FIT["geometry"] == "periodic":
+    _FIT_TABLES["stress_table"] = "results/micro/periodic/flow_curve_stress.csv"
 
 
 rule fit_viscosity:

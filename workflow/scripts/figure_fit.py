@@ -9,9 +9,8 @@ inp, out = snakemake.input, snakemake.output
 
 with fail_cleanly(snakemake.log[0]):
     law = load_law(inp.law)
-    stress = figures.stress_space_table(inp.table, inp.stress_table, law)
+    stress_table = inp.get("stress_table")
+    stress = figures.stress_space_table(inp.table, stress_table, law)
     figures.save(figures.plot_stress_space(stress), stress, *out.stress)
-    flow = figures.flow_curve_table(
-        inp.table, inp.stress_table, law, snakemake.params.comparison_law
-    )
+    flow = figures.flow_curve_table(inp.table, stress_table, law, snakemake.params.comparison_law)
     figures.save(figures.plot_flow_curve(flow), flow, *out.flow)

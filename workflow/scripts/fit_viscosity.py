@@ -34,7 +34,7 @@ with fail_cleanly(snakemake.log[0]):
         chosen, results = cli.run(
             snakemake.input.table,
             out.law,
-            stress_table=snakemake.input.stress_table,
+            stress_table=snakemake.input.get("stress_table"),
             model=p.model,
             models_out=out.models,
             state=p.state,
