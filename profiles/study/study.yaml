@@ -3,8 +3,8 @@
 # (resumable like every Snakemake run; measured wall time, commit and the published tables:
 # docs/results/study/README.md). It holds only what differs from config.yaml:
 # - periodic cell: five solid fractions, three independent packings (seeds) per point,
-#   frictional (4 rates + 3 stresses through the onset) and the frictionless control
-#   (2 rates + 1 stress), i.e. 5 x 3 x (7 + 3) = 150 LAMMPS runs of 500 spheres;
+#   frictional (3 rates + 3 stresses across the onset) and the frictionless control
+#   (2 rates + 1 stress), i.e. 5 x 3 x (6 + 3) = 135 LAMMPS runs of 500 spheres;
 # - the fit: the joint Wyart-Cates law across all solid fractions and both control modes;
 # - the plate model: the full design-map grid (4 layer materials x 8 film thicknesses from
 #   0.1 um to 1 mm x 3 frequencies; cost in docs/plate-physics.md).
@@ -14,7 +14,7 @@
 periodic:
   solid_fractions: [0.50, 0.54, 0.56, 0.57, 0.58]
   seeds: [20261212, 20261213, 20261214]
-  shear_rates_1_per_s: [10.0, 100.0, 300.0, 1000.0]
+  shear_rates_1_per_s: [10.0, 100.0, 1000.0]
   shear_stresses_pa: [30.0, 300.0, 3000.0]
   states:                        # merged key by key over config.yaml's: run lists set explicitly
     frictional: {}
