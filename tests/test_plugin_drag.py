@@ -1,4 +1,4 @@
-"""Tests of fix drag/stf and compute overlap/stf (the plugin's one-body drag and overlap check).
+"""Tests of fix drag/stf, compute and fix overlap/stf (the plugin's one-body drag, overlap check).
 
 fix drag/stf: F = -6 pi eta a (v - u_inf), T = -8 pi eta a^3 (omega - W_inf). The relaxation
 tests compare with the closed-form velocity-Verlet map of a linear drag (to round-off) and
@@ -324,3 +324,94 @@ print "SUMS $(c_ff_virial[4]*vol:%.17g) $(v_ff_pairtz:%.17g)"
     assert virial_xy == pytest.approx(sum_x_fy, abs=1e-10 * scale)
     assert sum_y_fx == pytest.approx(sum_x_fy + pair_tz, abs=1e-10 * scale)
     assert abs(pair_tz) > 1e-3 * scale  # non-central forces present: the components differ
+
+
+def _approach_run(plugin_so, tmp_path, steps, bound, name):
+    """Two unit spheres closing head-on at speed 1 (no forces, dt 0.001) from a gap of 0.01:
+    overlap 0.001 n - 0.01 after n steps; fix overlap/stf with ``bound`` on compute ov."""
+    data = write_sphere_data(
+        tmp_path / f"{name}.data", [[0, 0, 0], [2.01, 0, 0]], [1.0, 1.0], [[0, 0, 0], [-1, 0, 0]]
+    )
+    body = f"""
+boundary p p p
+read_data {data}
+comm_modify vel yes
+pair_style zero 3.0
+pair_coeff * *
+fix nve all nve/sphere
+compute ov all overlap/stf
+fix halt all overlap/stf ov {bound}
+timestep 0.001
+thermo_style custom step c_ov
+run {steps}
+print "OVMAX $(c_ov[2]:%.15g)"
+"""
+    return run_plugin_input(body, plugin_so, tmp_path, name=name, dump=False)
+
+
+def test_overlap_fix_stops_the_run_on_the_first_step_above_the_bound(plugin_so, tmp_path):
+    """The bound 0.0205 is first exceeded on step 31 (overlap 0.021); below it the run goes on
+    and c_ov[2] holds the largest overlap of every step; the error line is the one
+    stf.periodic turns into its one-line overlap message."""
+    log = _approach_run(plugin_so, tmp_path, 25, 0.0205, "below").log
+    assert float(re.search(r"^OVMAX (\S+)$", log, re.M).group(1)) == pytest.approx(0.015, abs=1e-12)
+    with pytest.raises(LammpsError) as err:
+        _approach_run(plugin_so, tmp_path, 100, 0.0205, "above")
+    hit = re.search(
+        r"fix-id halt met on step (\d+) with value (\S+) > bound 0.0205", str(err.value)
+    )
+    assert hit is not None, str(err.value)
+    assert int(hit.group(1)) == 31
+    assert float(hit.group(2)) == pytest.approx(0.021, abs=1e-12)
+    message = str(err.value).replace("fix-id halt", "fix-id ff_overlap_halt")
+    assert "(step 31," in str(periodic.overlap_error(message, 0.0205))
+
+
+BAD_OVERLAP_FIXES = [
+    ("fix h all overlap/stf ov", "expected 'fix ID group overlap/stf compute-ID bound'"),
+    ("fix h all overlap/stf ov -0.1", "bound = -0.1 is negative"),
+    ("fix h all overlap/stf nothere 0.1", "compute 'nothere' does not exist"),
+    ("fix h all overlap/stf ke 0.1", "compute 'ke' is a ke compute, not overlap/stf"),
+]
+
+
+@pytest.mark.parametrize(("fix", "message"), BAD_OVERLAP_FIXES)
+def test_bad_overlap_fix_input_gives_its_error(plugin_so, tmp_path, fix, message):
+    commands = f"""comm_modify vel yes
+pair_style zero 3.0
+pair_coeff * *
+create_atoms 1 single 0 0 0
+compute ov all overlap/stf
+compute ke all ke
+{fix}"""
+    assert message in input_error(commands, plugin_so, tmp_path)
+
+
+def test_drag_keeps_a_virial_compute_of_its_variables_current(plugin_so, tmp_path):
+    """A drag velocity from compute pressure's virial (the pair virial of two soft spheres):
+    fix drag/stf schedules the computes its variables invoke for the next step (only those),
+    so the virial is tallied on every step it is needed; without that LAMMPS stops with
+    'Virial was not tallied on needed timestep'. The spheres stay put (no integrator); the
+    drag uses the current virial:
+    f_d[1] = -6 pi eta a (v_x - 1e-3 P_xy) summed over both spheres."""
+    data = write_sphere_data(
+        tmp_path / "pv.data", [[0, 0, 0], [1.5, 1.0, 0]], [1.0, 1.0], [[0.1, 0, 0], [0, 0.2, 0]]
+    )
+    body = f"""
+boundary p p p
+read_data {data}
+comm_modify vel yes
+pair_style soft 3.0
+pair_coeff * * 5.0
+compute p all pressure NULL virial
+variable ux equal 1.0e-3*c_p[4]
+fix d all drag/stf {ETA} v_ux 0 0 0 0 0
+timestep 0.001
+thermo_style custom step f_d[1]
+run 50
+print "PV $(c_p[4]:%.17g) $(vcm(all,x):%.17g) $(f_d[1]:%.17g)"
+"""
+    log = run_plugin_input(body, plugin_so, tmp_path, name="pv", dump=False).log
+    pxy, vcmx, fd1 = (float(s) for s in re.search(r"^PV (\S+) (\S+) (\S+)$", log, re.M).groups())
+    assert abs(pxy) > 1e-6  # the soft pair pushes: a non-zero virial
+    assert fd1 == pytest.approx(-6 * np.pi * ETA * 2 * (vcmx - 1.0e-3 * pxy), rel=1e-9)

@@ -30,7 +30,7 @@ using namespace LAMMPS_NS;
 ------------------------------------------------------------------------- */
 
 ComputeOverlapSTF::ComputeOverlapSTF(LAMMPS *lmp, int narg, char **arg)
-    : Compute(lmp, narg, arg), list(nullptr)
+    : Compute(lmp, narg, arg), list(nullptr), running_max(0.0)
 {
   if (narg != 3)
     error->all(FLERR,

@@ -11,6 +11,7 @@
 #include "fix_drag_stf.h"
 
 #include "atom.h"
+#include "compute.h"
 #include "error.h"
 #include "input.h"
 #include "memory.h"
@@ -130,6 +131,19 @@ void FixDragSTF::grow()
   array_atom = applied;
 }
 
+/* ----------------------------------------------------------------------
+   schedule for step next the computes the variables invoked (and only those):
+   Modify::addstep_compute schedules every compute that stores its steps (pressure,
+   stress/atom, pe), whether a variable used it or not, so calling it on every step
+   made every pair style tally energy and per-atom virial on every step
+------------------------------------------------------------------------- */
+
+void FixDragSTF::schedule_invoked_computes(bigint next)
+{
+  for (Compute *c : modify->get_compute_list())
+    if (c->timeflag && c->invoked_flag) c->addstep(next);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixDragSTF::post_force(int /*vflag*/)
@@ -155,7 +169,7 @@ void FixDragSTF::post_force(int /*vflag*/)
       input->variable->compute_atom(varindex[k], igroup, &flow[0][k], NCOMP, 0);
     }
   }
-  if (any_variable) modify->addstep_compute(update->ntimestep + 1);
+  if (any_variable) schedule_invoked_computes(update->ntimestep + 1);
 
   for (double &s : sums) s = 0.0;
   sums_done = 0;

@@ -46,6 +46,7 @@ class FixDragSTF : public Fix
   int sums_done; // 1 once sums_all holds the reduction of the current sums
 
   void grow();
+  void schedule_invoked_computes(bigint next);
 };
 
 } // namespace LAMMPS_NS

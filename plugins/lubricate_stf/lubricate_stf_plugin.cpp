@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
-   Registration of pair style lubricate/stf, fix drag/stf and compute overlap/stf as a LAMMPS
-   plugin.
+   Registration of pair style lubricate/stf, fix drag/stf, compute overlap/stf and fix
+   overlap/stf as a LAMMPS plugin.
 
    SPDX-License-Identifier: GPL-2.0-or-later
 ------------------------------------------------------------------------- */
@@ -9,6 +9,7 @@
 
 #include "compute_overlap_stf.h"
 #include "fix_drag_stf.h"
+#include "fix_overlap_stf.h"
 #include "lammps.h"
 #include "pair_lubricate_stf.h"
 
@@ -22,6 +23,11 @@ static Pair *lubricate_stf_creator(LAMMPS *lmp)
 static Fix *drag_stf_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixDragSTF(lmp, argc, argv);
+}
+
+static Fix *overlap_bound_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixOverlapSTF(lmp, argc, argv);
 }
 
 static Compute *overlap_stf_creator(LAMMPS *lmp, int argc, char **argv)
@@ -55,5 +61,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "overlap/stf";
   plugin.info = "Largest overlap of any two spheres (every step it is invoked)";
   plugin.creator.v2 = (lammpsplugin_factory2 *)&overlap_stf_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "overlap/stf";
+  plugin.info = "Stops the run when the largest overlap of a compute overlap/stf exceeds a bound";
+  plugin.creator.v2 = (lammpsplugin_factory2 *)&overlap_bound_creator;
   (*register_plugin)(&plugin, lmp);
 }
