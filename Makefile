@@ -81,6 +81,7 @@ test-slurm: bootstrap
 bench: bootstrap
 	mkdir -p benchmarks
 	for b in tests/benchmarks/bench_*.py; do $(BIN)/python $$b | tee benchmarks/$$(basename $$b .py).txt; done
+	$(BIN)/python tests/benchmarks/profile_periodic.py --perf | tee benchmarks/profile_periodic.txt
 
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/report.html

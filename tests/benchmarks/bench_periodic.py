@@ -34,6 +34,11 @@ def main() -> None:
     ap.add_argument("--config", default=str(ROOT / "config.yaml"))
     ap.add_argument("--packing", default=str(ROOT / "results/packing/packing.data"))
     ap.add_argument("--plugin", default=str(ROOT / "results/plugin/lubricate_stf_plugin.so"))
+    ap.add_argument(
+        "--forcefield",
+        default=str(periodic.FORCEFIELD),
+        help="forcefield.in to include (with --plugin: compare an earlier commit's pair)",
+    )
     ap.add_argument("--rates", type=float, nargs="+", default=[3.0, 300.0])
     ap.add_argument("--states", nargs="+", default=["frictional", "frictionless"])
     ap.add_argument("--strain", type=float, default=None, help="override periodic.strain")
@@ -68,7 +73,12 @@ def main() -> None:
                 for name, spec in variants.items():
                     out = Path(tmp) / f"{state}_{rate:g}_{name.replace('/', '')}"
                     row = periodic.run_periodic_shear(
-                        spec, args.packing, out, args.plugin, nprocs=args.nprocs
+                        spec,
+                        args.packing,
+                        out,
+                        args.plugin,
+                        nprocs=args.nprocs,
+                        forcefield=args.forcefield,
                     )
                     print(
                         f"{state:<14}{name:<10}{rate:>8g}{row['reduced_shear_rate']:>9.4f}"
