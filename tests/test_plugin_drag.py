@@ -326,9 +326,11 @@ print "SUMS $(c_ff_virial[4]*vol:%.17g) $(v_ff_pairtz:%.17g)"
     assert abs(pair_tz) > 1e-3 * scale  # non-central forces present: the components differ
 
 
-def _approach_run(plugin_so, tmp_path, steps, bound, name):
+def _approach_run(plugin_so, tmp_path, steps, bound, name, halt=""):
     """Two unit spheres closing head-on at speed 1 (no forces, dt 0.001) from a gap of 0.01:
-    overlap 0.001 n - 0.01 after n steps; fix overlap/stf with ``bound`` on compute ov."""
+    overlap 0.001 n - 0.01 after n steps; fix overlap/stf with ``bound`` on compute ov (or
+    the command ``halt`` instead)."""
+    halt = halt or f"fix halt all overlap/stf ov {bound}"
     data = write_sphere_data(
         tmp_path / f"{name}.data", [[0, 0, 0], [2.01, 0, 0]], [1.0, 1.0], [[0, 0, 0], [-1, 0, 0]]
     )
@@ -340,7 +342,7 @@ pair_style zero 3.0
 pair_coeff * *
 fix nve all nve/sphere
 compute ov all overlap/stf
-fix halt all overlap/stf ov {bound}
+{halt}
 timestep 0.001
 thermo_style custom step c_ov
 run {steps}
@@ -365,6 +367,13 @@ def test_overlap_fix_stops_the_run_on_the_first_step_above_the_bound(plugin_so, 
     assert float(hit.group(2)) == pytest.approx(0.021, abs=1e-12)
     message = str(err.value).replace("fix-id halt", "fix-id ff_overlap_halt")
     assert "(step 31," in str(periodic.overlap_error(message, 0.0205))
+    # LAMMPS's fix halt on a variable of the compute stops on the same step with the same value
+    halt = "variable ov equal c_ov\nfix halt all halt 1 v_ov > 0.0205 error hard message yes"
+    with pytest.raises(LammpsError) as ref:
+        _approach_run(plugin_so, tmp_path, 100, 0.0205, "halt", halt=halt)
+    ref_hit = re.search(r"fix-id halt met on step (\d+) with value (\S+)", str(ref.value))
+    assert ref_hit is not None, str(ref.value)
+    assert ref_hit.groups() == hit.groups()
 
 
 BAD_OVERLAP_FIXES = [
