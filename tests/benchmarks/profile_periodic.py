@@ -9,10 +9,15 @@ data file (positions, box tilt); every profile variant then shears that sheared 
 markdown table; the cost of a term is the production loop time minus the loop time without it.
 With ``--perf``, the production variant also runs under ``perf record`` (user-space samples), and
 the share of each function (granular, yukawa/colloid, lubricate/stf, drag/stf, overlap/stf, ...)
-is printed.
+is printed. With ``--instructions``, instead of timings: the instructions per atom-step of each
+variant inside the step loop (valgrind callgrind; independent of the machine's load) and the
+split of production by function. ``--baseline PLUGIN FORCEFIELD`` adds the production run with an
+earlier plugin and forcefield.in (before/after, alternated with the other variants);
+``--nprocs`` and ``--packing`` give the MPI and size comparisons.
 
     .venv/bin/python tests/benchmarks/profile_periodic.py                      # 1000, 300, 10 1/s
     .venv/bin/python tests/benchmarks/profile_periodic.py --rates 1000 --perf --repeats 1
+    .venv/bin/python tests/benchmarks/profile_periodic.py --rates 1000 10 --steps 500 --instructions
 """
 
 from __future__ import annotations
@@ -216,7 +221,7 @@ def report_instructions(names, variants, base, args, sheared, infile, folder, pl
         print(f"| {group} | {share:.1f} | {syms} |")
 
 
-def main() -> None:
+def arguments() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", default=str(ROOT / "config.yaml"))
     ap.add_argument("--packing", default=str(ROOT / "results/packing/packing.data"))
@@ -242,7 +247,52 @@ def main() -> None:
         "(e.g. those of an earlier commit), run alternately with the others",
     )
     ap.add_argument("--workdir", type=Path, default=None)
-    args = ap.parse_args()
+    return ap.parse_args()
+
+
+def preshear(args, base: dict, per_strain: float, folder: Path, plugin: Path) -> Path:
+    """Shear the packing by ``--pre-strain`` with the production variables; its final data."""
+    sheared = folder / "presheared.data"
+    pre_steps = max(1, int(round(args.pre_strain * per_strain)))
+    pre = template_copy(folder, "write_data ${presheared} nocoeff\n", timer=False)
+    variables = {**base, "data_file": str(Path(args.packing).resolve()), "nsteps": pre_steps}
+    variables["presheared"] = sheared
+    run_lammps(pre, folder / "preshear.log", variables, plugin=plugin, nprocs=args.nprocs)
+    return sheared
+
+
+def report_timings(names, variants, base, args, sheared, infile, folder, plugin) -> None:
+    """Print the timer breakdown of each variant (best of ``--repeats``, run alternately)."""
+    rows: dict[str, dict[str, float]] = {}
+    for _ in range(args.repeats):
+        for name in names:
+            variables = variant_variables(base, variants[name], args.steps, sheared)
+            so = variables.pop("plugin", plugin)
+            log = run_lammps(
+                infile, folder / "profile.log", variables, plugin=so, nprocs=args.nprocs
+            )
+            row = timing(log)
+            if name not in rows or row["loop"] < rows[name]["loop"]:
+                rows[name] = row
+    ref = rows.get("production")
+    print(
+        "| variant | loop s | atom-steps/s | per CPU-s | "
+        + " | ".join(SECTIONS)
+        + " | builds | time saved vs production |"
+    )
+    print("|---|---|---|---|" + "---|" * len(SECTIONS) + "---|---|")
+    for name, row in rows.items():
+        cells = [f"{row.get(s, 0.0):.3f}" for s in SECTIONS]
+        saved = f"{(ref['loop'] - row['loop']) / ref['loop'] * 100:+.0f} %" if ref else "-"
+        print(
+            f"| {name} | {row['loop']:.3f} | {row['rate']:.3g} | "
+            f"{row['rate'] / row['cpu']:.3g} | {' | '.join(cells)} | "
+            f"{row['builds']:.0f} | {saved} |"
+        )
+
+
+def main() -> None:
+    args = arguments()
     with open(args.config) as fh:
         config = check_config(yaml.safe_load(fh), ROOT / "workflow/schemas/config.schema.yaml")
     work = args.workdir or Path(tempfile.mkdtemp(prefix="profile_periodic_"))
@@ -256,54 +306,16 @@ def main() -> None:
         folder = work / f"rate_{rate:g}"
         folder.mkdir(exist_ok=True)
         base, per_strain = production_variables(config, rate, folder, Path(args.forcefield))
-        sheared = folder / "presheared.data"
-        pre_steps = max(1, int(round(args.pre_strain * per_strain)))
-        pre = template_copy(folder, "write_data ${presheared} nocoeff\n", timer=False)
-        pre_vars = {**base, "data_file": str(Path(args.packing).resolve()), "nsteps": pre_steps}
-        run_lammps(
-            pre,
-            folder / "preshear.log",
-            {**pre_vars, "presheared": sheared},
-            plugin=plugin,
-            nprocs=args.nprocs,
-        )
+        sheared = preshear(args, base, per_strain, folder, plugin)
         infile = template_copy(folder, "", timer=True)
         print(
             f"\n## {rate:g} 1/s: gd* {base['gd']:.4g}, dt {base['dt']:.4g}, pre-shear "
-            f"{pre_steps} steps (strain {args.pre_strain:g}), then {args.steps} steps; "
+            f"strain {args.pre_strain:g}, then {args.steps} steps; "
             f"nevery/nrepeat/nfreq {base['nevery']}/{base['nrepeat']}/{base['nfreq']}"
         )
-        if args.instructions:
-            report_instructions(names, variants, base, args, sheared, infile, folder, plugin)
-            continue
-        rows = {}
-        for _ in range(args.repeats):
-            for name in names:
-                variables = variant_variables(base, variants[name], args.steps, sheared)
-                so = variables.pop("plugin", plugin)
-                log = run_lammps(
-                    infile, folder / "profile.log", variables, plugin=so, nprocs=args.nprocs
-                )
-                row = timing(log)
-                if name not in rows or row["loop"] < rows[name]["loop"]:
-                    rows[name] = row
-        ref = rows.get("production")
-        print(
-            "| variant | loop s | atom-steps/s | per CPU-s | "
-            + " | ".join(SECTIONS)
-            + " | builds | "
-            "cost vs production |"
-        )
-        print("|---|---|---|---|" + "---|" * len(SECTIONS) + "---|---|")
-        for name, row in rows.items():
-            cells = [f"{row.get(s, 0.0):.3f}" for s in SECTIONS]
-            cost = f"{(ref['loop'] - row['loop']) / ref['loop'] * 100:+.0f} %" if ref else "-"
-            print(
-                f"| {name} | {row['loop']:.3f} | {row['rate']:.3g} | "
-                f"{row['rate'] / row['cpu']:.3g} | {' | '.join(cells)} | "
-                f"{row['builds']:.0f} | {cost} |"
-            )
-        if args.perf and shutil.which("perf"):
+        report = report_instructions if args.instructions else report_timings
+        report(names, variants, base, args, sheared, infile, folder, plugin)
+        if args.perf and not args.instructions and shutil.which("perf"):
             variables = variant_variables(base, {}, args.steps, sheared)
             print("\n| perf group (production) | share % | largest symbols (%) |\n|---|---|---|")
             for group, share, syms in perf_profile(infile, variables, folder, plugin):
