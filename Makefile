@@ -81,6 +81,7 @@ test-slurm: bootstrap
 bench: bootstrap
 	mkdir -p benchmarks
 	for b in tests/benchmarks/bench_*.py; do $(BIN)/python $$b | tee benchmarks/$$(basename $$b .py).txt; done
+	$(BIN)/python tests/benchmarks/profile_periodic.py --perf | tee benchmarks/profile_periodic.txt
 
 # The study (profiles/study/study.yaml, <= 2 h on 2 cores, resumable: rerun the same command),
 # then its tables and provenance (command, commit, wall and CPU time) into docs/results/study/.
