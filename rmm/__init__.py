@@ -11,13 +11,14 @@ Public API::
     import rmm
 
     steel = rmm.Layer(0.02, 200e9, 0.30, 7850.0)
-    law = lambda gd: 1.992 - 0.0015 * gd + 4e-5 * gd**2          # any callable eta(gd)
+    law = lambda gd: 0.5 * (1.0 + (gd / 100.0) ** 2)             # any callable eta(gd), Pa s
     plate = rmm.Plate.uniform(steel, 5, rmm.Interface("stf", film_thickness_m=1e-3, law=law))
     res = rmm.frequency_response(plate, np.geomspace(100, 2e4, 40), rmm.Load(amplitude_n_per_m=1e6))
     res.response_per_power, res.dissipated_fraction, res.c_eq, res.effective_rate, res.converged
     blast = rmm.blast_response(plate, rmm.BlastSpec())            # energies: blast.summary()
 
-    cfg = rmm.validate_plate_config(yaml_section)                 # ValueError names the field
+    cfg = rmm.validate_plate_config(yaml_section)                 # schema rmm/plate.schema.yaml;
+                                                                  # ValueError names the field
     model = rmm.build_model(cfg)                                  # plate, load, frequencies, ...
 
 Lower level: rmm.system (node matrices, batched solve, determinant, Neumann/ray series with

@@ -1,9 +1,11 @@
 """Command line: ``python -m rmm response PLATE.yaml --out table.csv`` and
 ``python -m rmm blast PLATE.yaml --out blast.csv [--summary blast.json]``.
 
-PLATE.yaml has the schema of the ``rmm:`` section of config.yaml (a file with an ``rmm:``
-section, such as config.yaml itself, is accepted too; its ``suspension:`` section, when
-present, resolves ``film_density_kg_m3: suspension``, which is refused without it). Relative
+PLATE.yaml follows the plate schema rmm/plate.schema.yaml. A file with an ``rmm:`` section,
+such as the workflow's config.yaml, is accepted too: its plate keys are read (its
+``rmm.workflow`` sub-section, the Snakemake workflow's own cases, is skipped) and its
+``suspension:`` section, when present, resolves ``film_density_kg_m3: suspension``, which is
+refused without it). Relative
 law paths are taken relative to the current directory. Bad input exits with status 2 and one
 line naming the field or the cause (YAML syntax error, an --out/--summary that is a directory
 or cannot be created, a viscosity law returning eta <= 0 or NaN, a request above
@@ -26,6 +28,7 @@ import argparse
 import json
 import os
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -50,7 +53,8 @@ def _read_section(path: Path) -> tuple[dict[str, Any], dict[str, Any] | None]:
         data = {}
     suspension = data.get("suspension") if isinstance(data, dict) else None
     if isinstance(data, dict) and "rmm" in data and "layers" not in data:
-        data = data["rmm"] or {}  # a file with an rmm: section, e.g. the workflow's config.yaml
+        data = dict(data["rmm"] or {})  # a file with an rmm: section, e.g. config.yaml
+        data.pop("workflow", None)  # the workflow's cases, not plate settings
     return data, suspension if isinstance(suspension, dict) else None
 
 
@@ -79,6 +83,17 @@ def _write_atomic(out: Path, write) -> None:
     except OSError as exc:
         tmp.unlink(missing_ok=True)
         raise ValueError(f"cannot write {str(out)!r}: {exc.strerror or exc}") from exc
+
+
+def json_safe(obj: Any) -> Any:
+    """Non-finite floats -> None (strict JSON; inf C_eq = bonded, NaN = not applicable)."""
+    if isinstance(obj, float):
+        return obj if np.isfinite(obj) else None
+    if isinstance(obj, Mapping):
+        return {k: json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    return obj
 
 
 def write_table(columns: dict[str, np.ndarray], out: Path) -> None:
@@ -121,7 +136,6 @@ def main(argv: list[str] | None = None) -> int:
             p.add_argument("--summary", type=Path, help="JSON summary (energies)")
     args = parser.parse_args(argv)
     from rmm.config import validate_plate_config
-    from rmm.summary import json_safe
 
     try:
         section, suspension = _read_section(args.plate)

@@ -1,281 +1,242 @@
-"""The plate configuration (the ``rmm:`` section of config.yaml, or a PLATE.yaml file).
+"""The plate configuration: a PLATE.yaml file of ``python -m rmm`` or the plate keys of a
+workflow's ``rmm:`` section.
 
-``validate_plate_config(section)`` checks and normalises a section (cheap, no file access:
-the workflow calls it at parse time, when results/fit/law.json may not exist yet) and
-raises ValueError naming the field, e.g. ``rmm.layers[0].poisson_ratio``.
-``build_model(cfg)`` turns a normalised section into solver objects; it loads law files
-and reports a missing one by its field name.
-
-Keys (SI units; defaults are the original study's plate):
-
-- ``layers``: list, bottom to top, of {thickness_m, youngs_modulus_pa, poisson_ratio,
-  density_kg_m3, loss_factor}; ``layer_count``: repeat a single listed layer.
-- ``interfaces``: one entry for all or one per interface: {type: bonded}, {type: slip},
-  {type: viscous, c_eq_pa_s_per_m}, {type: stf, film_thickness_m, law} where law is a
-  path to a law JSON (stf.law) or an inline law dict.
-- ``load``: {type: line|strip, amplitude_n_per_m (total force per unit length), face:
-  bottom|top, width_m (strip)}.
-- ``frequencies_hz``: list, or {start, stop, count, spacing: log|linear}.
-- ``observation_half_width_m``: half-width X of the plate section over which dissipation
-  and slip-rate statistics are taken.
-- ``numerics``: contour, batching, solver (``compiled`` or ``recursion`` O(N), ``dense`` reference)
-  and the memory bound of a run (bytes); ``stf_iteration``: equivalent-linear iteration
-  (film viscosity statistic, optional threshold strain); ``blast``: Friedlander pulse and
-  synthesis window; ``workflow``: case parameters used only by the Snakemake rules (ignored
-  by the CLI), including ``design_map`` (rmm.design) and ``uncertainty`` (law covariance
-  sampling).
-- an stf interface may carry ``film_density_kg_m3`` (number, ``suspension`` resolved from
-  the config's suspension section by ``validate_plate_config(..., suspension=...)``, or
-  null): the film's inertia (rmm.film.couette_impedance).
+Every key, unit, range and default is written once, in the JSON schema
+``rmm/plate.schema.yaml`` (package data; docs/plate-model.md lists the keys).
+``validate_plate_config(section)`` fills the schema's defaults, validates with it and adds
+the checks a schema cannot express (layer and interface counts, a line load on the top
+face, ``stop >= start``, the ``suspension`` film density); it opens no file and raises
+ValueError with one line naming the key and its allowed range, e.g.
+``rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)``.
+``build_model(cfg)`` turns a validated section into solver objects; ``load_law`` is the one
+place where a law file or an inline law becomes a callable eta(gd).
 """
 
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import math
 from collections.abc import Mapping
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import jsonschema
 import numpy as np
+import yaml
 
-STUDY_QUADRATIC_LAW = {
-    "model": "quadratic",
-    "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 4.0e-5},
-}
-
-DEFAULT_LAYER = {
-    "thickness_m": 0.02,
-    "youngs_modulus_pa": 200.0e9,
-    "poisson_ratio": 0.30,
-    "density_kg_m3": 7850.0,
-    "loss_factor": 0.0,
-}
-
-DEFAULTS: dict[str, Any] = {
-    "layers": [DEFAULT_LAYER],
-    "layer_count": 5,
-    "interfaces": [{"type": "stf", "film_thickness_m": 1.0e-3, "law": "results/fit/law.json"}],
-    "load": {"type": "line", "amplitude_n_per_m": 1.0, "face": "bottom"},
-    "frequencies_hz": {"start": 100.0, "stop": 20000.0, "count": 40, "spacing": "log"},
-    "observation_half_width_m": 0.5,
-    "numerics": {
-        "dip_nodes": 320,
-        "tail_nodes": 320,
-        "delta_per_thickness": 0.2,
-        "k1_factor": 1.5,
-        "k2_factor": 20.0,
-        "x_points": 201,
-        "chunk_systems": 4096,
-        "dip_node_factor": 0.65,
-        "max_dip_growth": 2.0,
-        "solver": "compiled",
-        "memory_limit_bytes": 2.0e9,
-    },
-    "stf_iteration": {
-        "effective_rate": "energy_equivalent",
-        "relaxation": 1.0,
-        "tolerance": 1.0e-4,
-        "max_iterations": 40,
-        "initial_rate_1_per_s": 1.0e-3,
-        "threshold_strain": None,
-    },
-    "blast": {
-        "peak_pressure_pa": 1.0e7,
-        "positive_duration_s": 1.0e-3,
-        "decay": 1.0,
-        "width_m": 0.5,
-        "window_s": 0.02,
-        "time_samples": 128,
-        "shift_factor": 3.0,
-        "energy_window_fraction": 0.5,
-    },
-    "workflow": {
-        "thickening_amplitude_n_per_m": "auto",
-        "thickening_rate_factor": 3.0,
-        "comparison_law": STUDY_QUADRATIC_LAW,
-        "dispersion": {"frequencies_hz": {"start": 200.0, "stop": 20000.0, "count": 25}},
-        "design_map": {
-            "materials": ["steel", "polyurea"],
-            "film_thickness_m": [1.0e-6, 3.0e-5, 1.0e-3],
-            "frequencies_hz": [1000.0],
-            "load_amplitude_n_per_m": 1.0e6,
-            "c_sweep_count": 9,
-            "blast_time_samples": 32,
-            "blast_window_s": 0.01,
-            "contour_nodes": 128,
-            "max_iterations": 12,
-        },
-        "uncertainty": {
-            "method": "linearised",
-            "samples": 8,
-            "seed": 20261217,
-            "cases": ["stf_thick"],
-        },
-    },
-}
-DESIGN_MAP_MATERIALS = ("steel", "aluminium", "pmma", "polyurea")
-
-_LAYER_KEYS = {
-    "thickness_m": ("pos",),
-    "youngs_modulus_pa": ("pos",),
-    "poisson_ratio": ("open", -1.0, 0.5),
-    "density_kg_m3": ("pos",),
-    "loss_factor": ("half", 0.0, 1.0),
-}
-_NUMERICS = {
-    "dip_nodes": ("int", 8, 100000),
-    "tail_nodes": ("int", 8, 100000),
-    "delta_per_thickness": ("open", 0.0, 5.0),
-    "k1_factor": ("open", 1.0, 100.0),
-    "k2_factor": ("open", 0.0, 200.0),
-    "x_points": ("int", 3, 100000),
-    "chunk_systems": ("int", 1, 10000000),
-    "dip_node_factor": ("half", 0.0, 100.0),
-    "max_dip_growth": ("lclosed", 0.0, 20.0),
-    "solver": ("enum", "compiled", "recursion", "dense"),
-    "memory_limit_bytes": ("lclosed", 0.0, 1.0e13),
-}
-_STF = {
-    "effective_rate": ("enum", "energy_equivalent", "dissipation_weighted", "max", "rms"),
-    "relaxation": ("lclosed", 0.0, 1.0),
-    "tolerance": ("open", 0.0, 1.0),
-    "max_iterations": ("int", 1, 10000),
-    "initial_rate_1_per_s": ("pos",),
-}
-_BLAST = {
-    "peak_pressure_pa": ("pos",),
-    "positive_duration_s": ("pos",),
-    "decay": ("half", 0.0, math.inf),
-    "width_m": ("pos",),
-    "window_s": ("pos",),
-    "time_samples": ("even", 16, 1 << 20),
-    "shift_factor": ("open", 0.0, 50.0),
-    "energy_window_fraction": ("lclosed", 0.0, 1.0),
-}
+SCHEMA_FILE = "plate.schema.yaml"
 
 
-def _fail(path: str, value: Any, what: str) -> None:
-    raise ValueError(f"{path} = {value!r} is invalid: {what}")
+@functools.cache
+def plate_schema() -> dict[str, Any]:
+    """The plate schema (rmm/plate.schema.yaml, shipped with the package)."""
+    return yaml.safe_load(resources.files("rmm").joinpath(SCHEMA_FILE).read_text())
 
 
-def _number(path: str, value: Any, rule: tuple) -> float | int | str:
-    kind = rule[0]
-    if kind == "enum":
-        if value not in rule[1:]:
-            _fail(path, value, "must be one of " + ", ".join(repr(v) for v in rule[1:]))
-        return value
-    if isinstance(value, str):
-        # PyYAML reads 200.0e9 (no exponent sign) as a string: accept numeric strings
+def _resolve(node: Mapping[str, Any]) -> Mapping[str, Any]:
+    """Follow a local ``$ref`` (``#/$defs/name``), keeping the node's own keys."""
+    ref = node.get("$ref")
+    if ref is None:
+        return node
+    target: Any = plate_schema()
+    for part in ref.removeprefix("#/").split("/"):
+        target = target[part]
+    return {**_resolve(target), **{k: v for k, v in node.items() if k != "$ref"}}
+
+
+def _types(node: Mapping[str, Any]) -> list[str]:
+    t = node.get("type", [])
+    return t if isinstance(t, list) else [t]
+
+
+_JSON_TYPES = {dict: "object", list: "array", str: "string"}
+
+
+def _branches(node: Mapping[str, Any], instance: Any) -> list[Mapping[str, Any]]:
+    """The node and the parts of it that apply to ``instance``: the anyOf branch of its
+    JSON type and the then/else of each if in allOf."""
+    node = _resolve(node)
+    out = [node]
+    kind = _JSON_TYPES.get(type(instance))
+    for branch in node.get("anyOf", []):
+        branch = _resolve(branch)
+        if kind in _types(branch):
+            out.extend(_branches(branch, instance))
+            break
+    for part in node.get("allOf", []):
+        if "if" in part:
+            ok = jsonschema.Draft202012Validator(part["if"]).is_valid(instance)
+            chosen = part.get("then" if ok else "else")
+            if chosen:
+                out.extend(_branches(chosen, instance))
+    return out
+
+
+def _numeric_string(value: Any, nodes: list[Mapping[str, Any]]) -> Any:
+    """PyYAML reads 200.0e9 (no exponent sign) as a string: a numeric string where the
+    schema wants a number becomes that number."""
+    wants = any({"number", "integer"} & set(_types(n)) for n in nodes)
+    wants = wants or any(
+        {"number", "integer"} & set(_types(_resolve(b))) for n in nodes for b in n.get("anyOf", [])
+    )
+    if isinstance(value, str) and wants and not any("string" in _types(n) for n in nodes):
         try:
-            value = float(value)
+            return float(value)
         except ValueError:
-            _fail(path, value, "must be a number")
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        _fail(path, value, "must be a number")
-    if not math.isfinite(float(value)):
-        _fail(path, value, "must be finite")
-    if kind in ("int", "even"):
-        if float(value) != int(value):
-            _fail(path, value, "must be an integer")
-        v = int(value)
-        if not rule[1] <= v <= rule[2]:
-            _fail(path, value, f"must be an integer in [{rule[1]}, {rule[2]}]")
-        if kind == "even" and v % 2:
-            _fail(path, value, "must be an even integer")
-        return v
-    v = float(value)
-    if kind == "pos" and not v > 0:
-        _fail(path, value, "must be > 0")
-    if kind == "open" and not rule[1] < v < rule[2]:
-        _fail(path, value, f"must be in ({rule[1]:g}, {rule[2]:g})")
-    if kind == "half" and not rule[1] <= v < rule[2]:
-        _fail(path, value, f"must be in [{rule[1]:g}, {rule[2]:g})")
-    if kind == "lclosed" and not rule[1] < v <= rule[2]:
-        _fail(path, value, f"must be in ({rule[1]:g}, {rule[2]:g}]")
-    return v
+            return value
+    return value
 
 
-def _mapping(path: str, value: Any, rules: Mapping[str, tuple], defaults: Mapping) -> dict:
-    if not isinstance(value, Mapping):
-        _fail(path, value, "must be a mapping")
-    unknown = sorted(set(value) - set(rules))
-    if unknown:
-        raise ValueError(
-            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; allowed: {', '.join(rules)}"
-        )
-    out = {}
-    for key, rule in rules.items():
-        v = value.get(key, defaults.get(key))
-        if v is None:
-            raise ValueError(f"{path}.{key} is required")
-        out[key] = _number(f"{path}.{key}", v, rule)
+def _property(nodes: list[Mapping[str, Any]], name: str) -> Mapping[str, Any]:
+    """The schema of property ``name`` (its first declaration, else additionalProperties)."""
+    subs = [n["properties"][name] for n in nodes if name in n.get("properties", {})]
+    subs += [n.get("additionalProperties") for n in nodes]
+    return next((s for s in subs if isinstance(s, Mapping)), {})
+
+
+def _prepare(instance: Any, node: Mapping[str, Any]) -> Any:
+    """Copy of ``instance`` with numeric strings converted and the schema's defaults filled
+    (recursively, in list items and in the applicable anyOf/if-then branches)."""
+    nodes = _branches(node, instance)
+    instance = _numeric_string(instance, nodes)
+    nodes = _branches(node, instance)
+    if isinstance(instance, list):
+        items = [n["items"] for n in nodes if isinstance(n.get("items"), Mapping)]
+        return [_prepare(x, items[0]) if items else x for x in instance]
+    if not isinstance(instance, dict):
+        return instance
+    out = dict(instance)
+    for n in nodes:
+        for name, sub in n.get("properties", {}).items():
+            if name not in out and "default" in sub:
+                out[name] = copy.deepcopy(sub["default"])
+    for name, value in out.items():
+        out[name] = _prepare(value, _property(nodes, name))
     return out
 
 
-def _law(path: str, law: Any) -> str | dict:
-    if isinstance(law, str):
-        if not law.strip():
-            _fail(path, law, "must be a law JSON path or an inline law mapping")
-        return law
-    if isinstance(law, Mapping):
-        if not isinstance(law.get("model"), str):
-            raise ValueError(f"{path}.model is required (a law model name, e.g. 'quadratic')")
-        if not isinstance(law.get("parameters"), Mapping):
-            raise ValueError(f"{path}.parameters is required (a mapping name -> value)")
-        for name, v in law["parameters"].items():
-            _number(f"{path}.parameters.{name}", v, ("open", -math.inf, math.inf))
-        return copy.deepcopy(dict(law))
-    _fail(path, law, "must be a law JSON path or an inline law mapping")
-    raise AssertionError
+def _cast(instance: Any, node: Mapping[str, Any], path: str) -> Any:
+    """Integers where the schema says integer, floats where it says number; refuses
+    non-finite numbers (valid instance only)."""
+    nodes = _branches(node, instance)
+    if isinstance(instance, list):
+        items = [n["items"] for n in nodes if isinstance(n.get("items"), Mapping)]
+        return [_cast(x, items[0], f"{path}[{i}]") if items else x for i, x in enumerate(instance)]
+    if isinstance(instance, dict):
+        return {k: _cast(v, _property(nodes, k), f"{path}.{k}") for k, v in instance.items()}
+    if isinstance(instance, bool) or not isinstance(instance, (int, float)):
+        return instance
+    if not math.isfinite(instance):
+        raise ValueError(f"{path} = {instance!r} is invalid: must be finite")
+    kinds = {t for n in nodes for t in _types(n)}
+    kinds |= {t for n in nodes for b in n.get("anyOf", []) for t in _types(_resolve(b))}
+    return int(instance) if "integer" in kinds and "number" not in kinds else float(instance)
 
 
-def _interface(path: str, d: Any) -> dict:
-    if not isinstance(d, Mapping):
-        _fail(path, d, "must be a mapping with a 'type'")
-    kind = d.get("type")
-    allowed = {
-        "bonded": {"type"},
-        "slip": {"type"},
-        "viscous": {"type", "c_eq_pa_s_per_m"},
-        "stf": {"type", "film_thickness_m", "law", "film_density_kg_m3"},
-    }
-    if kind not in allowed:
-        _fail(f"{path}.type", kind, "must be one of 'bonded', 'slip', 'viscous', 'stf'")
-    unknown = sorted(set(d) - allowed[kind])
-    if unknown:
-        raise ValueError(
-            f"{path}: unknown key(s) {', '.join(map(repr, unknown))} for type {kind!r}; "
-            f"allowed: {', '.join(sorted(allowed[kind]))}"
-        )
-    out: dict[str, Any] = {"type": kind}
-    if kind == "viscous":
-        if "c_eq_pa_s_per_m" not in d:
-            raise ValueError(f"{path}.c_eq_pa_s_per_m is required for a viscous interface")
-        out["c_eq_pa_s_per_m"] = _number(
-            f"{path}.c_eq_pa_s_per_m", d["c_eq_pa_s_per_m"], ("half", 0.0, math.inf)
-        )
-    if kind == "stf":
-        for key in ("film_thickness_m", "law"):
-            if key not in d:
-                raise ValueError(f"{path}.{key} is required for an stf interface")
-        out["film_thickness_m"] = _number(
-            f"{path}.film_thickness_m", d["film_thickness_m"], ("pos",)
-        )
-        out["law"] = _law(f"{path}.law", d["law"])
-        rho = d.get("film_density_kg_m3")
-        if rho is not None and rho != "suspension":
-            rho = _number(f"{path}.film_density_kg_m3", rho, ("pos",))
-        out["film_density_kg_m3"] = rho
+def _key(prefix: str, parts: Any) -> str:
+    out = prefix
+    for p in parts:
+        out += f"[{p}]" if isinstance(p, int) else f".{p}"
     return out
 
 
-def _film_density(path: str, rho: Any, suspension: Mapping[str, Any] | None) -> float | None:
+def _number(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() and abs(x) < 1e7 else f"{x:g}"
+
+
+def _interval(node: Mapping[str, Any]) -> str:
+    lo = node.get("exclusiveMinimum", node.get("minimum"))
+    hi = node.get("exclusiveMaximum", node.get("maximum"))
+    if lo is None and hi is None:
+        return ""
+    left = "(" if lo is None or "exclusiveMinimum" in node else "["
+    right = ")" if hi is None or "exclusiveMaximum" in node else "]"
+    lo_s = "-inf" if lo is None else _number(lo)
+    hi_s = "inf" if hi is None else _number(hi)
+    if hi is None and "exclusiveMinimum" in node:
+        return f" > {lo_s}"
+    if hi is None:
+        return f" >= {lo_s}"
+    return f" in {left}{lo_s}, {hi_s}{right}"
+
+
+def allowed(node: Mapping[str, Any]) -> str:
+    """What a schema node allows, in words: 'a number in (-1, 0.5)', 'one of ...'."""
+    node = _resolve(node)
+    if "enum" in node:
+        return "one of " + ", ".join(repr(v) for v in node["enum"])
+    if "const" in node:
+        return repr(node["const"])
+    if "anyOf" in node:
+        return " or ".join(allowed(b) for b in node["anyOf"])
+    words = {"number": "a number", "integer": "an integer", "string": "a string"}
+    words |= {"object": "a mapping", "array": "a non-empty list", "null": "null"}
+    kinds = [words.get(t, t) for t in _types(node)]
+    if node.get("multipleOf") == 2:
+        kinds = ["an even integer"]
+    if node.get("minLength"):
+        kinds = ["a non-empty string" if k == "a string" else k for k in kinds]
+    text = " or ".join(kinds) + _interval(node)
+    if "items" in node:
+        text += " of " + allowed(node["items"]).removeprefix("a ").removeprefix("an ") + "s"
+    return text.strip()
+
+
+def _message(error: jsonschema.ValidationError, prefix: str, root: Any) -> str:
+    path = list(error.absolute_path)
+    key = _key(prefix, path)
+    if "propertyNames" in error.schema_path:
+        obj = root
+        for p in path:
+            obj = obj[p]
+        names = ", ".join(error.validator_value)
+        what = f" for type {obj['type']!r}" if isinstance(obj, Mapping) and "type" in obj else ""
+        return f"{key}: unknown key {error.instance!r}{what}; allowed: {names}"
+    if error.validator == "additionalProperties":
+        known = list(error.schema.get("properties", {}))
+        extra = sorted(set(error.instance) - set(known))
+        return f"{key}: unknown key(s) {', '.join(map(repr, extra))}; allowed: {', '.join(known)}"
+    if error.validator == "required":
+        missing = [k for k in error.validator_value if k not in error.instance]
+        what = f" for type {error.instance['type']!r}" if "type" in error.instance else ""
+        return f"{_key(prefix, [*path, missing[0]])} is required{what}"
+    return f"{key} = {error.instance!r} is invalid: must be {allowed(error.schema)}"
+
+
+def check_schema(instance: Any, node: Mapping[str, Any], prefix: str) -> Any:
+    """``instance`` with defaults filled and numbers cast, valid against the schema ``node``
+    (resolved against the plate schema); ValueError with one line naming the key."""
+    prepared = _prepare(instance, node)
+    schema = {"$defs": plate_schema()["$defs"], **_resolve(node)}
+    error = jsonschema.exceptions.best_match(
+        jsonschema.Draft202012Validator(schema).iter_errors(prepared)
+    )
+    if error is not None:
+        raise ValueError(_message(error, prefix, prepared))
+    return _cast(prepared, node, prefix)
+
+
+def frequency_list(spec: Any, path: str) -> list[float]:
+    """Frequencies (Hz) of a list or a {start, stop, count, spacing} mapping."""
+    d = check_schema(spec, {"$ref": "#/$defs/frequencies"}, path)
+    if isinstance(d, list):
+        return d
+    if d["stop"] < d["start"]:
+        raise ValueError(
+            f"{path}.stop = {d['stop']:g} is invalid: must be >= start ({d['start']:g})"
+        )
+    fn = np.geomspace if d["spacing"] == "log" else np.linspace
+    return [float(x) for x in fn(d["start"], d["stop"], d["count"])]
+
+
+def _film_density(path: str, rho: Any, suspension: Mapping[str, Any] | None) -> Any:
     """``suspension``: phi rho_p + (1 - phi) rho_f of the config's suspension section (left
-    as is without that section, e.g. in a PLATE.yaml for the CLI; build_model refuses it)."""
+    as is without that section; build_model refuses it then)."""
     if rho != "suspension" or suspension is None:
-        return rho  # unresolved 'suspension' is refused by build_model
+        return rho
     from rmm.film import suspension_density
 
     keys = ("solid_fraction", "particle_density_kg_m3", "fluid_density_kg_m3")
@@ -287,40 +248,13 @@ def _film_density(path: str, rho: Any, suspension: Mapping[str, Any] | None) -> 
     return suspension_density(*(float(suspension[k]) for k in keys))
 
 
-def _frequencies(path: str, v: Any) -> list[float]:
-    if isinstance(v, Mapping):
-        rules = {
-            "start": ("pos",),
-            "stop": ("pos",),
-            "count": ("int", 1, 100000),
-            "spacing": ("enum", "log", "linear"),
-        }
-        m = _mapping(path, v, rules, {"spacing": "log"})
-        if m["stop"] < m["start"]:
-            _fail(f"{path}.stop", m["stop"], f"must be >= start ({m['start']:g})")
-        fn = np.geomspace if m["spacing"] == "log" else np.linspace
-        return [float(x) for x in fn(m["start"], m["stop"], m["count"])]
-    if isinstance(v, (list, tuple)) and v:
-        out = []
-        for i, x in enumerate(v):
-            out.append(float(_number(f"{path}[{i}]", x, ("pos",))))
-        return out
-    _fail(path, v, "must be a non-empty list of frequencies > 0 or {start, stop, count, spacing}")
-    raise AssertionError
-
-
-TOP_KEYS = (
-    "layers",
-    "layer_count",
-    "interfaces",
-    "load",
-    "frequencies_hz",
-    "observation_half_width_m",
-    "numerics",
-    "stf_iteration",
-    "blast",
-    "workflow",
-)
+def _repeat(path: str, entries: list, n: int, what: str) -> list:
+    """One entry for all n, or exactly n entries."""
+    if len(entries) == 1:
+        return [copy.deepcopy(entries[0]) for _ in range(n)]
+    if len(entries) != n:
+        raise ValueError(f"{path} has {len(entries)} entries: {what} need one entry or {n} entries")
+    return entries
 
 
 def validate_plate_config(
@@ -328,239 +262,39 @@ def validate_plate_config(
     prefix: str = "rmm",
     suspension: Mapping[str, Any] | None = None,
 ) -> dict:
-    """Check and normalise a plate section; raises ValueError naming the offending field.
-
-    The result has ``layers`` expanded to N entries, ``interfaces`` to N-1 entries,
-    ``frequencies_hz`` as a list, and every default filled. No file is opened.
-    ``suspension`` (the config's suspension section) resolves a film density given as
-    ``suspension``.
-    """
+    """Validate a plate section with the schema and normalise it: ``layers`` expanded to N
+    entries, ``interfaces`` to N-1, ``frequencies_hz`` a list, every default filled. No
+    file is opened. ``suspension`` (a config's suspension section) resolves a film density
+    given as ``suspension``."""
     section = {} if section is None else section
-    if not isinstance(section, Mapping):
-        _fail(prefix, section, "must be a mapping")
-    unknown = sorted(set(section) - set(TOP_KEYS))
-    if unknown:
+    count_given = isinstance(section, Mapping) and (
+        "layer_count" in section or "layers" not in section
+    )
+    cfg = check_schema(section, plate_schema(), prefix)
+    layers = cfg["layers"]
+    n = cfg["layer_count"] if count_given else len(layers)
+    if count_given and len(layers) not in (1, n):
         raise ValueError(
-            f"{prefix}: unknown key(s) {', '.join(map(repr, unknown))}; "
-            f"allowed: {', '.join(TOP_KEYS)}"
+            f"{prefix}.layer_count = {n} is invalid: must equal the number of listed layers "
+            f"({len(layers)}) or list one layer"
         )
-    out: dict[str, Any] = {}
-    layers = section.get("layers", DEFAULTS["layers"])
-    if not isinstance(layers, (list, tuple)) or not layers:
-        _fail(f"{prefix}.layers", layers, "must be a non-empty list of layers")
-    checked = [
-        _mapping(f"{prefix}.layers[{i}]", lay, _LAYER_KEYS, {"loss_factor": 0.0})
-        for i, lay in enumerate(layers)
-    ]
-    if "layer_count" in section or ("layers" not in section):
-        count = section.get("layer_count", DEFAULTS["layer_count"])
-        count = _number(f"{prefix}.layer_count", count, ("int", 1, 200))
-        if len(checked) == 1:
-            checked = checked * count
-        elif count != len(checked):
-            _fail(
-                f"{prefix}.layer_count",
-                count,
-                f"must equal the number of listed layers ({len(checked)}) or list one layer",
-            )
-    out["layers"] = checked
-    n = len(checked)
-    out["layer_count"] = n
-    ifs = section.get("interfaces", DEFAULTS["interfaces"])
-    if not isinstance(ifs, (list, tuple)) or (n > 1 and not ifs):
-        _fail(f"{prefix}.interfaces", ifs, "must be a list with one entry or one per interface")
-    ifs_checked = [_interface(f"{prefix}.interfaces[{i}]", d) for i, d in enumerate(ifs)]
-    for i, d in enumerate(ifs_checked):
+    cfg["layers"] = _repeat(f"{prefix}.layers", layers, n, f"{n} layers")
+    cfg["layer_count"] = n
+    ifs = cfg["interfaces"]
+    if n > 1 and not ifs:
+        raise ValueError(f"{prefix}.interfaces = [] is invalid: {n} layers need an interface")
+    for i, d in enumerate(ifs):
         if d["type"] == "stf":
-            d["film_density_kg_m3"] = _film_density(
-                f"{prefix}.interfaces[{i}].film_density_kg_m3", d["film_density_kg_m3"], suspension
-            )
-    if n == 1:
-        ifs_checked = []
-    elif len(ifs_checked) == 1:
-        ifs_checked = [copy.deepcopy(ifs_checked[0]) for _ in range(n - 1)]
-    elif len(ifs_checked) != n - 1:
-        _fail(
-            f"{prefix}.interfaces",
-            f"<{len(ifs_checked)} entries>",
-            f"{n} layers need one entry or {n - 1} entries",
-        )
-    out["interfaces"] = ifs_checked
-    load = section.get("load", DEFAULTS["load"])
-    if not isinstance(load, Mapping):
-        _fail(f"{prefix}.load", load, "must be a mapping")
-    lrules = {
-        "type": ("enum", "line", "strip"),
-        "amplitude_n_per_m": ("pos",),
-        "face": ("enum", "bottom", "top"),
-    }
-    ltype = load.get("type", "line")
-    if ltype == "strip":
-        lrules["width_m"] = ("pos",)
-    out["load"] = _mapping(f"{prefix}.load", load, lrules, {**DEFAULTS["load"], "type": ltype})
-    if out["load"]["type"] == "line" and out["load"]["face"] == "top":
-        _fail(
-            f"{prefix}.load.face",
-            "top",
-            "a line load on the top face makes u_z(top, x=0) log-divergent; use type: strip",
-        )
-    out["frequencies_hz"] = _frequencies(
-        f"{prefix}.frequencies_hz", section.get("frequencies_hz", DEFAULTS["frequencies_hz"])
-    )
-    out["observation_half_width_m"] = _number(
-        f"{prefix}.observation_half_width_m",
-        section.get("observation_half_width_m", DEFAULTS["observation_half_width_m"]),
-        ("pos",),
-    )
-    for key, rules in (("numerics", _NUMERICS), ("blast", _BLAST)):
-        out[key] = _mapping(f"{prefix}.{key}", section.get(key, {}), rules, DEFAULTS[key])
-    out["stf_iteration"] = _stf_iteration(
-        f"{prefix}.stf_iteration", section.get("stf_iteration", {})
-    )
-    wf = section.get("workflow", {})
-    if not isinstance(wf, Mapping):
-        _fail(f"{prefix}.workflow", wf, "must be a mapping")
-    wkeys = (
-        "thickening_amplitude_n_per_m",
-        "thickening_rate_factor",
-        "comparison_law",
-        "dispersion",
-        "design_map",
-        "uncertainty",
-    )
-    unknown = sorted(set(wf) - set(wkeys))
-    if unknown:
+            field = f"{prefix}.interfaces[{i}].film_density_kg_m3"
+            d["film_density_kg_m3"] = _film_density(field, d["film_density_kg_m3"], suspension)
+    cfg["interfaces"] = [] if n == 1 else _repeat(f"{prefix}.interfaces", ifs, n - 1, f"{n} layers")
+    if cfg["load"]["type"] == "line" and cfg["load"]["face"] == "top":
         raise ValueError(
-            f"{prefix}.workflow: unknown key(s) {', '.join(map(repr, unknown))}; "
-            f"allowed: {', '.join(wkeys)}"
+            f"{prefix}.load.face = 'top' is invalid: a line load on the top face makes "
+            "u_z(top, x=0) log-divergent; use type: strip"
         )
-    wd = DEFAULTS["workflow"]
-    out["workflow"] = {
-        "thickening_amplitude_n_per_m": (
-            "auto"
-            if wf.get("thickening_amplitude_n_per_m", wd["thickening_amplitude_n_per_m"]) == "auto"
-            else _number(
-                f"{prefix}.workflow.thickening_amplitude_n_per_m",
-                wf.get("thickening_amplitude_n_per_m"),
-                ("pos",),
-            )
-        ),
-        "thickening_rate_factor": _number(
-            f"{prefix}.workflow.thickening_rate_factor",
-            wf.get("thickening_rate_factor", wd["thickening_rate_factor"]),
-            ("open", 1.0, 1.0e6),
-        ),
-        "comparison_law": _law(
-            f"{prefix}.workflow.comparison_law", wf.get("comparison_law", wd["comparison_law"])
-        ),
-    }
-    disp = wf.get("dispersion", wd["dispersion"])
-    if not isinstance(disp, Mapping) or set(disp) - {"frequencies_hz"}:
-        _fail(f"{prefix}.workflow.dispersion", disp, "must be {frequencies_hz: ...}")
-    out["workflow"]["dispersion"] = {
-        "frequencies_hz": _frequencies(
-            f"{prefix}.workflow.dispersion.frequencies_hz",
-            disp.get("frequencies_hz", wd["dispersion"]["frequencies_hz"]),
-        )
-    }
-    out["workflow"]["design_map"] = _design_map(
-        f"{prefix}.workflow.design_map", wf.get("design_map", {})
-    )
-    out["workflow"]["uncertainty"] = _uncertainty(
-        f"{prefix}.workflow.uncertainty", wf.get("uncertainty", {})
-    )
-    return out
-
-
-def _stf_iteration(path: str, d: Any) -> dict:
-    """The stf_iteration mapping; threshold_strain may be null (off)."""
-    if not isinstance(d, Mapping):
-        _fail(path, d, "must be a mapping")
-    rest = {k: v for k, v in d.items() if k != "threshold_strain"}
-    out = _mapping(path, rest, _STF, DEFAULTS["stf_iteration"])
-    thr = d.get("threshold_strain")
-    out["threshold_strain"] = (
-        None if thr is None else _number(f"{path}.threshold_strain", thr, ("pos",))
-    )
-    return out
-
-
-def _positive_list(path: str, v: Any) -> list[float]:
-    if not isinstance(v, (list, tuple)) or not v:
-        _fail(path, v, "must be a non-empty list of numbers > 0")
-    return [float(_number(f"{path}[{i}]", x, ("pos",))) for i, x in enumerate(v)]
-
-
-def _design_map(path: str, d: Any) -> dict:
-    """Grid of the design-map stage (materials from DESIGN_MAP_MATERIALS)."""
-    dd = DEFAULTS["workflow"]["design_map"]
-    if not isinstance(d, Mapping):
-        _fail(path, d, "must be a mapping")
-    unknown = sorted(set(d) - set(dd))
-    if unknown:
-        raise ValueError(
-            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; allowed: {', '.join(dd)}"
-        )
-    mats = d.get("materials", dd["materials"])
-    if not isinstance(mats, (list, tuple)) or not mats:
-        _fail(f"{path}.materials", mats, "must be a non-empty list")
-    for i, m in enumerate(mats):
-        if m not in DESIGN_MAP_MATERIALS:
-            _fail(f"{path}.materials[{i}]", m, "must be one of " + ", ".join(DESIGN_MAP_MATERIALS))
-    out: dict[str, Any] = {"materials": list(mats)}
-    for key in ("film_thickness_m", "frequencies_hz"):
-        out[key] = _positive_list(f"{path}.{key}", d.get(key, dd[key]))
-    out["load_amplitude_n_per_m"] = float(
-        _number(
-            f"{path}.load_amplitude_n_per_m",
-            d.get("load_amplitude_n_per_m", dd["load_amplitude_n_per_m"]),
-            ("pos",),
-        )
-    )
-    out["c_sweep_count"] = _number(
-        f"{path}.c_sweep_count", d.get("c_sweep_count", dd["c_sweep_count"]), ("int", 3, 1000)
-    )
-    out["blast_time_samples"] = _number(
-        f"{path}.blast_time_samples",
-        d.get("blast_time_samples", dd["blast_time_samples"]),
-        ("even", 16, 1 << 16),
-    )
-    out["blast_window_s"] = float(
-        _number(f"{path}.blast_window_s", d.get("blast_window_s", dd["blast_window_s"]), ("pos",))
-    )
-    out["contour_nodes"] = _number(
-        f"{path}.contour_nodes", d.get("contour_nodes", dd["contour_nodes"]), ("int", 8, 100000)
-    )
-    out["max_iterations"] = _number(
-        f"{path}.max_iterations", d.get("max_iterations", dd["max_iterations"]), ("int", 1, 10000)
-    )
-    return out
-
-
-def _uncertainty(path: str, d: Any) -> dict:
-    """Propagation of the law's parameter covariance (rmm.uncertainty): method linearised
-    (one run per parameter), sampling (``samples`` draws; 0 = off) or off."""
-    du = DEFAULTS["workflow"]["uncertainty"]
-    if not isinstance(d, Mapping):
-        _fail(path, d, "must be a mapping")
-    unknown = sorted(set(d) - set(du))
-    if unknown:
-        raise ValueError(
-            f"{path}: unknown key(s) {', '.join(map(repr, unknown))}; allowed: {', '.join(du)}"
-        )
-    cases = d.get("cases", du["cases"])
-    allowed = ("stf_unit", "stf_thick")
-    if not isinstance(cases, (list, tuple)) or any(c not in allowed for c in cases):
-        _fail(f"{path}.cases", cases, "must be a list of " + ", ".join(allowed))
-    method = d.get("method", du["method"])
-    if method not in ("linearised", "sampling", "none"):
-        _fail(f"{path}.method", method, "must be one of 'linearised', 'sampling', 'none'")
-    return {
-        "method": method,
-        "samples": _number(f"{path}.samples", d.get("samples", du["samples"]), ("int", 0, 10000)),
-        "seed": _number(f"{path}.seed", d.get("seed", du["seed"]), ("int", 0, 2**63 - 1)),
-        "cases": list(cases),
-    }
+    cfg["frequencies_hz"] = frequency_list(cfg["frequencies_hz"], f"{prefix}.frequencies_hz")
+    return cfg
 
 
 def law_files(cfg: Mapping[str, Any]) -> list[str]:

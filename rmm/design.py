@@ -108,17 +108,20 @@ def add_flexural(plate: Plate, frequency_hz: np.ndarray, points: list[dict]) -> 
 
 def design_map(
     cfg: Mapping[str, Any],
+    dm: Mapping[str, Any],
     stf_law,
     variations=None,
 ) -> tuple[dict[str, list], dict[str, list]]:
-    """Rows of design_map.csv and of design_map_c_sweep.csv from a validated rmm section.
+    """Rows of design_map.csv and of design_map_c_sweep.csv from a validated plate section
+    ``cfg`` and the map's grid ``dm`` (materials, film_thickness_m, frequencies_hz,
+    load_amplitude_n_per_m, c_sweep_count, blast_time_samples, blast_window_s, contour_nodes,
+    max_iterations).
 
-    ``variations`` (rmm.uncertainty.LawVariations of the STF law): their band is added to the
-    STF rows (``*_lo``, ``*_hi``, and ``*_sd`` for the linearised method); None: no band
-    columns."""
+    ``variations`` (an object with ``laws``, the varied STF laws, and ``bands(nominal, runs,
+    keys)``): their band is added to the STF rows (``*_lo``, ``*_hi``, and ``*_sd`` for the
+    linearised method); None: no band columns."""
     from rmm.config import build_model
 
-    dm = cfg["workflow"]["design_map"]
     base = build_model({**cfg, "interfaces": [{"type": "bonded"}] * len(cfg["interfaces"])})
     stf_itf = next(d for d in cfg["interfaces"] if d["type"] == "stf")
     density = stf_itf.get("film_density_kg_m3")

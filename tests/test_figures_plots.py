@@ -13,10 +13,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from workflow_helpers import comparison_law
 
 from stf import plotting
 
 ETA_F = 0.05
+STUDY = comparison_law()  # config.yaml's rmm.workflow.comparison_law
 
 
 # ---- synthetic tables (the producers' announced columns) -------------------------------------
@@ -171,6 +173,7 @@ def all_figures() -> dict[str, object]:
             LAW,
             pd.DataFrame({"gd": [5.0, 50.0], "eta": [2.0, 2.1], "source": "rheometer"}),
             fluid_viscosity_pa_s=ETA_F,
+            original=STUDY,
         ),
         "particles": lambda: plotting.particles_figure(
             [("before shear", p, f), ("steady shear", p, 2 * f)]
@@ -238,7 +241,7 @@ def _line(fig, label_start: str):
 
 def test_viscosity_figure_draws_the_original_quadratic_and_the_fits_on_log_axes() -> None:
     fig = all_figures()["viscosity"]()
-    ax, line = _line(fig, "original study")
+    ax, line = _line(fig, "original study: 1.992 - 0.0015 gd + 4e-5 gd$^2$")
     gd, eta = (np.asarray(v, float) for v in line.get_data())
     assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
     np.testing.assert_allclose(eta, 1.992 - 0.0015 * gd + 4e-5 * gd**2, rtol=1e-12)
@@ -340,7 +343,7 @@ def test_dispersion_figure_puts_determinant_roots_on_rayleigh_lamb() -> None:
 def test_missing_column_is_named() -> None:
     bad = viscosity_table("periodic").drop(columns="viscosity_err_pa_s")
     with pytest.raises(ValueError, match="viscosity_err_pa_s"):
-        plotting.viscosity_figure(bad, fluid_viscosity_pa_s=ETA_F)
+        plotting.viscosity_figure(bad, fluid_viscosity_pa_s=ETA_F, original=STUDY)
 
 
 def test_timeseries_figure_draws_the_reported_mean_and_error() -> None:

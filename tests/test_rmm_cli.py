@@ -137,18 +137,44 @@ def test_cli_response_table(tmp_path, monkeypatch):
     np.testing.assert_allclose(ratio, df["response_per_power_m_per_w"], rtol=1e-8)
 
 
-def test_schema_defaults_agree_with_validate_plate_config():
-    """config.schema.yaml's rmm defaults and rmm.config.DEFAULTS describe the same plate."""
+def test_the_workflow_config_validates_with_the_plate_schema():
+    """config.yaml's rmm section: its plate keys pass rmm's own schema unchanged (the
+    film density resolved from its suspension section) and the workflow's cases keep the
+    comparison law config.yaml writes."""
     from pathlib import Path
 
-    from stf.config import check_config
+    from stf.plate_cases import plate_settings
 
-    root = Path(__file__).resolve().parents[1]
-    cfg = yaml.safe_load((root / "config.yaml").read_text())
-    filled = check_config({**cfg, "rmm": {}}, root / "workflow" / "schemas" / "config.schema.yaml")
-    assert validate_plate_config(filled["rmm"]) == validate_plate_config({})
-    # and config.yaml's own section validates
-    validate_plate_config(check_config(cfg, root / "workflow/schemas/config.schema.yaml")["rmm"])
+    full = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())
+    cfg = plate_settings(full["rmm"], suspension=full["suspension"])
+    assert cfg["layer_count"] == len(cfg["layers"]) == 5
+    assert cfg["interfaces"][3]["film_density_kg_m3"] == pytest.approx(1737.75)
+    assert len(cfg["frequencies_hz"]) == 40
+    assert cfg["workflow"]["comparison_law"] == full["rmm"]["workflow"]["comparison_law"]
+    assert len(cfg["workflow"]["dispersion"]["frequencies_hz"]) == 25
+    with pytest.raises(ValueError, match=r"rmm: unknown key\(s\) 'workflow'"):
+        validate_plate_config(full["rmm"])  # the workflow's cases are not plate settings
+
+
+def test_import_rmm_and_a_viscous_plate_run_import_no_stf_module(tmp_path):
+    """rmm stands alone: importing it and running the CLI on a viscous plate load nothing of
+    the workflow's stf package (only an STF law file or inline law needs a law loader)."""
+    import subprocess
+    import sys
+
+    plate = tmp_path / "plate.yaml"
+    plate.write_text(yaml.safe_dump(_viscous_cfg()))
+    code = (
+        "import sys, rmm\n"
+        "from rmm.cli import main\n"
+        f"rc = main(['response', {str(plate)!r}, '--out', {str(tmp_path / 't.csv')!r}])\n"
+        "print(rc, sorted(m for m in sys.modules if m == 'stf' or m.startswith('stf.')))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=tmp_path
+    )
+    assert out.stdout.strip() == "0 []", out.stdout + out.stderr
+    assert (tmp_path / "t.csv").read_text().count("\n") == 2  # header + one frequency
 
 
 def test_validate_is_idempotent():
@@ -312,7 +338,7 @@ def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, 
     )
     assert time.perf_counter() - t0 < 30  # refused from the estimate, not after a solve
     # the same sweep is accepted under a larger bound (estimate only; not run here)
-    from rmm.config import build_model, validate_plate_config
+    from rmm.config import build_model
     from rmm.plan import check_memory
 
     m = build_model(validate_plate_config(cfg))

@@ -238,15 +238,11 @@ def test_contour_at_complex_frequency_matches_real_axis():
 
 
 def test_dispersion_table_matches_rayleigh_lamb():
-    from rmm.config import validate_plate_config
-    from rmm.workflow import dispersion_table
+    from workflow_helpers import plate_cfg
 
-    cfg = validate_plate_config(
-        {
-            "interfaces": [{"type": "bonded"}],
-            "workflow": {"dispersion": {"frequencies_hz": [8000.0]}},
-        }
-    )
+    from stf.plate_cases import dispersion_table
+
+    cfg = plate_cfg({"interfaces": [{"type": "bonded"}]}, dispersion={"frequencies_hz": [8000.0]})
     rows = dispersion_table(cfg)
     src = np.array(rows["source"])
     case = np.array(rows["case"])

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from workflow_helpers import plate_cfg
 
 from rmm.config import build_model, validate_plate_config
 from rmm.flexural import flexural_wave, impedance_optimum
+from stf.plate_cases import run_design_map, run_response_case
+from stf.plate_uncertainty import Z95
 
 POWER_LAW = {  # a shear-thickening power law eta = K gd^(n-1)
     "model": "power_law",
@@ -24,12 +27,9 @@ SMALL = {
 
 def _cfg(cov, **workflow) -> dict:
     law = dict(POWER_LAW, covariance=cov, parameter_names=["K", "n"])
-    return validate_plate_config(
-        {
-            **SMALL,
-            "interfaces": [{"type": "stf", "film_thickness_m": 1e-4, "law": law}],
-            "workflow": workflow,
-        }
+    return plate_cfg(
+        {**SMALL, "interfaces": [{"type": "stf", "film_thickness_m": 1e-4, "law": law}]},
+        **workflow,
     )
 
 
@@ -42,19 +42,17 @@ def test_config_keys_are_checked_and_the_suspension_density_resolved():
     assert build_model(cfg)["plate"].interfaces[0].film_density_kg_m3 == pytest.approx(1737.75)
     with pytest.raises(ValueError, match=r"interfaces\[0\]\.film_density_kg_m3"):
         build_model(validate_plate_config(sec))  # no suspension section to resolve it
-    with pytest.raises(ValueError, match=r"design_map\.materials\[0\]"):
-        validate_plate_config({"workflow": {"design_map": {"materials": ["wood"]}}})
-    with pytest.raises(ValueError, match=r"stf_iteration\.threshold_strain"):
+    with pytest.raises(ValueError, match=r"rmm\.workflow\.design_map\.materials\[0\]"):
+        plate_cfg({}, design_map={"materials": ["wood"]})
+    with pytest.raises(ValueError, match=r"rmm\.stf_iteration\.threshold_strain = -1 .* > 0"):
         validate_plate_config({"stf_iteration": {"threshold_strain": -1}})
-    with pytest.raises(ValueError, match=r"uncertainty: unknown key"):
-        validate_plate_config({"workflow": {"uncertainty": {"n": 3}}})
-    with pytest.raises(ValueError, match=r"uncertainty\.method"):
-        validate_plate_config({"workflow": {"uncertainty": {"method": "bootstrap"}}})
+    with pytest.raises(ValueError, match=r"rmm\.workflow\.uncertainty: unknown key\(s\) 'n'"):
+        plate_cfg({}, uncertainty={"n": 3})
+    with pytest.raises(ValueError, match=r"rmm\.workflow\.uncertainty\.method = 'bootstrap'"):
+        plate_cfg({}, uncertainty={"method": "bootstrap"})
 
 
 def test_response_bands_collapse_without_covariance_and_open_with_it():
-    from rmm.workflow import run_response_case
-
     unc = {"samples": 2, "seed": 1, "cases": ["stf_unit"]}
     flat = run_response_case(_cfg([[0.0, 0.0], [0.0, 0.0]], uncertainty=unc), "stf_unit")
     for col in ("response_per_power_m_per_w", "flexural_loss_factor"):
@@ -75,8 +73,6 @@ def test_response_bands_collapse_without_covariance_and_open_with_it():
 
 
 def test_design_map_rows_and_c_sweep_optimum():
-    from rmm.workflow import run_design_map
-
     dm = {
         "materials": ["steel"],
         "film_thickness_m": [1e-5, 1e-3],
@@ -114,9 +110,6 @@ def test_linearised_band_scales_with_the_covariance_and_collapses_at_zero():
     """Delta method: sd = sqrt(J S J^T); x4 covariance gives x2 width (to 3 %: the forward
     step is one standard error, so the secant changes a little with S), zero covariance a
     zero width; lo/hi = nominal -/+ 1.645 sd."""
-    from rmm.uncertainty import Z95
-    from rmm.workflow import run_response_case
-
     unc = {"method": "linearised", "cases": ["stf_unit"]}
     cov = np.array([[1e-4, 2e-5], [2e-5, 1e-4]])
     runs = [

@@ -144,12 +144,13 @@ def test_strip_load_limits_and_face_symmetry():
 
 
 def test_auto_thickening_load_makes_the_fluid_thicken():
-    from rmm.config import STUDY_QUADRATIC_LAW, validate_plate_config
-    from rmm.workflow import run_response_case, thickening_amplitude
+    from workflow_helpers import comparison_law, plate_cfg
 
-    cfg = validate_plate_config(
+    from stf.plate_cases import run_response_case, thickening_amplitude
+
+    cfg = plate_cfg(
         {
-            "interfaces": [{"type": "stf", "film_thickness_m": HF, "law": STUDY_QUADRATIC_LAW}],
+            "interfaces": [{"type": "stf", "film_thickness_m": HF, "law": comparison_law()}],
             "frequencies_hz": [300.0, 3000.0],
             "observation_half_width_m": 0.3,
             "numerics": {"dip_nodes": 160, "tail_nodes": 96, "x_points": 121},

@@ -50,3 +50,19 @@ def tiny_args(cores: int = 2) -> list[str]:
         "--configfile",
         "tests/config/tiny.yaml",
     ]
+
+
+def comparison_law() -> dict:
+    """The study's quadratic law as config.yaml gives it (rmm.workflow.comparison_law)."""
+    import yaml
+
+    return yaml.safe_load((ROOT / "config.yaml").read_text())["rmm"]["workflow"]["comparison_law"]
+
+
+def plate_cfg(section: dict, suspension: dict | None = None, **workflow) -> dict:
+    """The workflow's validated rmm section (stf.plate_cases.plate_settings) of ``section``
+    with the ``workflow:`` keys given, config.yaml's comparison law unless given."""
+    from stf.plate_cases import plate_settings
+
+    wf = {"comparison_law": comparison_law(), **workflow}
+    return plate_settings({**section, "workflow": wf}, suspension=suspension)

@@ -75,6 +75,7 @@ if _fig_has("periodic_table"):
             tasks=1,
         params:
             fluid_viscosity=config["suspension"]["fluid_viscosity_pa_s"],
+            comparison_law=config["rmm"]["workflow"]["comparison_law"],
             fit=config["fit"],
             dpi=_FIG["dpi"],
         script:
@@ -152,7 +153,7 @@ if _fig_has("periodic_shear"):
 
 
 # ---- plate model: response per input power, blast, dispersion (rmm stage) ----------------------
-_FIG_RESPONSE = {  # panel -> case -> label (cases of rmm.workflow.RESPONSE_CASES)
+_FIG_RESPONSE = {  # panel -> case -> label (cases of stf.plate_cases.RESPONSE_CASES)
     "unit": {
         "bonded": "bonded",
         "stf_unit": "STF film",

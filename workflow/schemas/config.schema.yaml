@@ -818,130 +818,15 @@ properties:
         maximum: 1
         default: 0.05
   rmm:
-    description: reverberation-matrix plate model (rmm/ package); detailed checks (ranges, per-type interface keys) also by rmm.config.validate_plate_config, whose errors name the key
+    description: "reverberation-matrix plate model (rmm/ package): the plate keys (layers, layer_count, interfaces, load, frequencies_hz, observation_half_width_m, numerics, stf_iteration, blast) follow rmm/plate.schema.yaml, the package's own schema with every plate default, unit and range, and are checked by rmm.config.validate_plate_config when the workflow is parsed; workflow: the workflow's plate cases (stf.plate_cases)"
     type: object
-    additionalProperties: false
     default: {}
     properties:
-      layers:
-        description: elastic layers from bottom to top (SI units)
-        type: array
-        minItems: 1
-        default: [{thickness_m: 0.02, youngs_modulus_pa: 2.0e+11, poisson_ratio: 0.3, density_kg_m3: 7850.0, loss_factor: 0.0}]
-        items:
-          type: object
-          additionalProperties: false
-          required: [thickness_m, youngs_modulus_pa, poisson_ratio, density_kg_m3]
-          properties:
-            thickness_m: {description: "layer thickness in m", type: number, exclusiveMinimum: 0}
-            youngs_modulus_pa: {description: "Young's modulus in Pa", type: number, exclusiveMinimum: 0}
-            poisson_ratio: {description: "Poisson's ratio (dimensionless)", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
-            density_kg_m3: {description: "density in kg/m^3", type: number, exclusiveMinimum: 0}
-            loss_factor: {description: "material loss factor eta_m (mu* = mu (1 - i eta_m))", type: number, minimum: 0, exclusiveMaximum: 1, default: 0.0}
-      layer_count:
-        description: number of layers when a single layer is listed (repeated); must equal the list length otherwise
-        type: integer
-        minimum: 1
-        maximum: 200
-        default: 5
-      interfaces:
-        description: "one entry for all interfaces or one per interface: {type: bonded}, {type: slip}, {type: viscous, c_eq_pa_s_per_m}, {type: stf, film_thickness_m, law (law JSON path or inline law)}"
-        type: array
-        default: [{type: stf, film_thickness_m: 1.0e-3, law: results/fit/law.json}]
-        items:
-          type: object
-          additionalProperties: false
-          required: [type]
-          properties:
-            type: {description: "interface kind", enum: [bonded, slip, viscous, stf]}
-            c_eq_pa_s_per_m: {description: "viscous interface coefficient C in sigma_xz = C d(Delta u_x)/dt (Pa s/m)", type: number, minimum: 0}
-            film_thickness_m: {description: "STF film thickness h_f in m (C_eq = eta / h_f)", type: number, exclusiveMinimum: 0}
-            law: {description: "viscosity law eta(gd): path of a law JSON (stf.law) or an inline {model, parameters, ...}", type: [string, object]}
-            film_density_kg_m3:
-              description: "stf film density in kg/m^3 for the inertial film impedance C = eta q coth(q h_f), q = sqrt(-i w rho/eta); 'suspension' = phi rho_p + (1-phi) rho_f of the suspension section; null = no inertia (C = eta/h_f)"
-              anyOf:
-                - {type: number, exclusiveMinimum: 0}
-                - {const: suspension}
-                - {type: "null"}
-              default: null
-      load:
-        description: normal load pushing into the plate
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          type: {description: "line (F delta(x)) or strip (F / width_m over the width)", enum: [line, strip], default: line}
-          amplitude_n_per_m: {description: "total force per unit length F in N/m", type: number, exclusiveMinimum: 0, default: 1.0}
-          face: {description: "loaded face (a line load must be on the bottom; the response is read on the top face)", enum: [bottom, top], default: bottom}
-          width_m: {description: "strip width in m (strip only)", type: number, exclusiveMinimum: 0}
-      frequencies_hz:
-        description: "frequencies in Hz (> 0): a list, or {start, stop, count, spacing: log|linear}"
-        default: {start: 100.0, stop: 20000.0, count: 40, spacing: log}
-        anyOf:
-          - type: array
-            minItems: 1
-            items: {type: number, exclusiveMinimum: 0}
-          - type: object
-            additionalProperties: false
-            required: [start, stop, count]
-            properties:
-              start: {type: number, exclusiveMinimum: 0}
-              stop: {type: number, exclusiveMinimum: 0}
-              count: {type: integer, minimum: 1}
-              spacing: {enum: [log, linear]}
-      observation_half_width_m:
-        description: half-width X (m) of the plate section over which interface dissipation and slip-rate statistics are taken
-        type: number
-        exclusiveMinimum: 0
-        default: 0.5
-      numerics:
-        description: contour k-integration and batching
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          dip_nodes: {description: "Gauss nodes on the dipped contour segment [0, K1]", type: integer, minimum: 8, default: 320}
-          tail_nodes: {description: "Gauss nodes on the real segment [K1, K2] (minimum; more when needed to resolve x <= X)", type: integer, minimum: 8, default: 320}
-          delta_per_thickness: {description: "contour depth delta times the plate thickness H (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 5, default: 0.2}
-          k1_factor: {description: "K1 over the largest wavenumber of a propagating mode (dimensionless)", type: number, exclusiveMinimum: 1, exclusiveMaximum: 100, default: 1.5}
-          k2_factor: {description: "K2 times the thinnest layer thickness (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 200, default: 20.0}
-          x_points: {description: "x samples on [0, X] of the slip synthesis", type: integer, minimum: 3, default: 201}
-          chunk_systems: {description: "(w, k) systems per batched solve (bounds memory)", type: integer, minimum: 1, default: 4096}
-          dip_node_factor: {description: "dip nodes >= this x (K1 H)(K1/delta): the count grows with the number of propagating modes and the panels per contour depth (dimensionless)", type: number, minimum: 0, exclusiveMaximum: 100, default: 0.65}
-          max_dip_growth: {description: "bound on delta X (X = observation_half_width_m): the dip amplifies the quadrature error of the x-synthesis like exp(delta X); delta is lowered to this / X (and the dip nodes grow)", type: number, exclusiveMinimum: 0, maximum: 20, default: 2.0}
-          solver: {description: "compiled (O(N) layer recursion, banded LU with partial pivoting, as a numba kernel; default), recursion (the same vectorised with numpy, fallback) or dense (batched dense LU, the reference)", enum: [compiled, recursion, dense], default: compiled}
-          memory_limit_bytes: {description: "a run whose estimated memory (bytes) exceeds this is refused before any solve", type: number, exclusiveMinimum: 0, maximum: 1.0e+13, default: 2.0e+9}
-      stf_iteration:
-        description: equivalent-linear iteration of the STF films
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          effective_rate: {description: "film viscosity: energy_equivalent (<eta(gd) gd^2>/<gd^2> over the cycle and |x| <= X), or eta at a rate-amplitude statistic over |x| <= X: dissipation_weighted (int gd^3 / int gd^2), max, rms", enum: [energy_equivalent, dissipation_weighted, max, rms], default: energy_equivalent}
-          relaxation: {description: "step r in log C (halved automatically when the residual grows)", type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
-          tolerance: {description: "convergence when |C_target/C - 1| < tolerance", type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 1.0e-4}
-          max_iterations: {description: "iteration cap (then converged = false)", type: integer, minimum: 1, default: 40}
-          initial_rate_1_per_s: {description: "starting shear rate in 1/s (C_0 = eta(rate)/h_f); also the rate defining the Newtonian film's viscosity", type: number, exclusiveMinimum: 0, default: 1.0e-3}
-          threshold_strain: {description: "strain amplitude |Delta u_x|/h_f below which the film keeps its low-rate viscosity; null = off", type: [number, "null"], exclusiveMinimum: 0, default: null}
-      blast:
-        description: Friedlander pulse P_s (1 - t/t*) exp(-b t/t*) over a strip of the loaded face, by frequency synthesis
-        type: object
-        additionalProperties: false
-        default: {}
-        properties:
-          peak_pressure_pa: {description: "peak overpressure P_s in Pa", type: number, exclusiveMinimum: 0, default: 1.0e+7}
-          positive_duration_s: {description: "positive-phase duration t* in s", type: number, exclusiveMinimum: 0, default: 1.0e-3}
-          decay: {description: "decay coefficient b (dimensionless)", type: number, minimum: 0, default: 1.0}
-          width_m: {description: "loaded width in m", type: number, exclusiveMinimum: 0, default: 0.5}
-          window_s: {description: "synthesis window T in s (energy series over [0, T), totals at energy_window_fraction T)", type: number, exclusiveMinimum: 0, default: 0.02}
-          time_samples: {description: "samples in T (even)", type: integer, minimum: 16, multipleOf: 2, default: 128}
-          shift_factor: {description: "complex-frequency shift eps T (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 50, default: 3.0}
-          energy_window_fraction: {description: "energy totals are taken at t_e = this x window_s (the synthesis error grows like exp(2 eps t) towards the end of the window)", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5}
       workflow:
-        description: parameters of the workflow's cases (ignored by the CLI)
+        description: parameters of the workflow's plate cases (stf.plate_cases; not plate settings, skipped by python -m rmm)
         type: object
         additionalProperties: false
-        default: {}
+        required: [comparison_law]
         properties:
           thickening_amplitude_n_per_m:
             description: "load amplitude F of the *_thick cases in N/m, or auto: F = thickening_rate_factor x (rate where the STF law departs 10 % from its low-rate value) / (slip rate per N/m at the low-rate C)"
@@ -949,8 +834,14 @@ properties:
               - {type: number, exclusiveMinimum: 0}
               - {const: auto}
             default: auto
-          thickening_rate_factor: {description: "auto thickening load: target slip rate over the 10 % onset rate (dimensionless)", type: number, exclusiveMinimum: 1, default: 3.0}
-          comparison_law: {description: "inline law of the quadratic_thick case (default the study's quadratic)", type: object, default: {model: quadratic, parameters: {c0: 1.992, c1: -0.0015, c2: 4.0e-5}}}
+          thickening_rate_factor: {description: "auto thickening load: target slip rate over the 10 % onset rate (dimensionless)", type: number, exclusiveMinimum: 1, exclusiveMaximum: 1.0e+6, default: 3.0}
+          comparison_law:
+            description: "inline law {model, parameters} of the quadratic_thick case and of the viscosity figure's comparison curve: the original study's quadratic, written once, in config.yaml"
+            type: object
+            required: [model, parameters]
+            properties:
+              model: {type: string}
+              parameters: {type: object, additionalProperties: {type: number}}
           dispersion:
             description: frequencies of results/rmm/dispersion.csv
             type: object
@@ -958,7 +849,7 @@ properties:
             default: {}
             properties:
               frequencies_hz:
-                description: list, or {start, stop, count, spacing}
+                description: "frequencies in Hz (> 0): a list, or {start, stop, count, spacing: log|linear} (checked with $defs/frequencies of rmm/plate.schema.yaml)"
                 default: {start: 200.0, stop: 20000.0, count: 25, spacing: log}
           design_map:
             description: grid of results/rmm/design_map.csv (loss factor and blast absorption vs layer material, film thickness and fluid)
@@ -981,14 +872,14 @@ properties:
               contour_nodes: {description: "Gauss nodes per contour segment of the map's solves", type: integer, minimum: 8, default: 128}
               max_iterations: {description: "equivalent-linear steps per map point", type: integer, minimum: 1, default: 12}
           uncertainty:
-            description: propagation of the STF law's parameter covariance to the bands (rmm.uncertainty)
+            description: propagation of the STF law's parameter covariance to the bands (stf.plate_uncertainty)
             type: object
             additionalProperties: false
             default: {}
             properties:
               method: {description: "linearised (delta method, one run per law parameter; *_sd and *_lo/*_hi = nominal -/+ 1.645 sd) | sampling (samples draws, *_lo/*_hi = 5 and 95 % quantiles) | none", enum: [linearised, sampling, none], default: linearised}
               samples: {description: "sampling: laws drawn from N(parameters, covariance); 0 = off", type: integer, minimum: 0, maximum: 10000, default: 8}
-              seed: {description: "seed of the draws", type: integer, minimum: 0, default: 20261217}
+              seed: {description: "seed of the draws", type: integer, minimum: 0, maximum: 9223372036854775807, default: 20261217}
               cases: {description: "response cases given *_lo/*_hi (5-95 %) bands", type: array, items: {enum: [stf_unit, stf_thick]}, default: [stf_thick]}
   figures:
     description: figures (results/figures/*.png and .svg) and the report; every figure is drawn from the stages' tables only

@@ -22,6 +22,7 @@ with fail_cleanly(snakemake.log[0]):
         law,
         plotting.read_table(inputs.get("reference")),
         fluid_viscosity_pa_s=p.fluid_viscosity,
+        original=p.comparison_law,
     )
     plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
     with open(snakemake.log[0], "a") as fh:

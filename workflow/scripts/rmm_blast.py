@@ -6,10 +6,9 @@ import logging
 import time
 from pathlib import Path
 
-from rmm.cli import write_table
-from rmm.summary import json_safe
-from rmm.workflow import blast_summary, run_blast_case
+from rmm.cli import json_safe, write_table
 from stf.lammps_run import fail_cleanly
+from stf.plate_cases import blast_summary, run_blast_case
 
 snakemake = globals()["snakemake"]
 

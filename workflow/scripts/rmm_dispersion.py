@@ -4,8 +4,8 @@ import logging
 from pathlib import Path
 
 from rmm.cli import write_table
-from rmm.workflow import dispersion_table
 from stf.lammps_run import fail_cleanly
+from stf.plate_cases import dispersion_table
 
 snakemake = globals()["snakemake"]
 

@@ -1,12 +1,12 @@
-"""Rule rmm_response: one frequency-response table of the plate (rmm.workflow case)."""
+"""Rule rmm_response: one frequency-response table of the plate (stf.plate_cases case)."""
 
 import logging
 import time
 from pathlib import Path
 
 from rmm.cli import write_table
-from rmm.workflow import run_response_case
 from stf.lammps_run import fail_cleanly
+from stf.plate_cases import run_response_case
 
 snakemake = globals()["snakemake"]
 

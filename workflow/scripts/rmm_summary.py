@@ -2,8 +2,8 @@
 
 import logging
 
-from rmm.summary import case_paths, summarise, write_summary
 from stf.lammps_run import fail_cleanly
+from stf.plate_summary import case_paths, summarise, write_summary
 
 snakemake = globals()["snakemake"]
 

@@ -20,8 +20,8 @@ class ConfigError(ValueError):
     """The configuration breaks the schema; the message lists every offending key."""
 
 
-def _key_path(path: Any) -> str:
-    parts: list[str] = []
+def _key_path(path: Any, prefix: str = "") -> str:
+    parts: list[str] = [prefix] if prefix else []
     for item in path:
         if isinstance(item, int):
             parts.append(f"[{item}]")
@@ -61,8 +61,8 @@ def _allowed(schema: Mapping[str, Any]) -> str:
     return ", ".join(bits)
 
 
-def _message(error: jsonschema.ValidationError) -> str:
-    key = _key_path(error.absolute_path)
+def _message(error: jsonschema.ValidationError, prefix: str = "") -> str:
+    key = _key_path(error.absolute_path, prefix)
     if error.validator == "additionalProperties":
         allowed = sorted(error.schema.get("properties", {}))
         extra = (
@@ -98,12 +98,17 @@ def check_config(config: Mapping[str, Any], schema_path: str | Path) -> dict[str
 
     Raises :class:`ConfigError` naming every offending key and its allowed range.
     """
-    schema = load_schema(schema_path)
-    checked = copy.deepcopy(dict(config))
+    return check_section(config, load_schema(schema_path))
+
+
+def check_section(section: Mapping[str, Any], schema: Mapping[str, Any], key: str = "") -> dict:
+    """Validated copy of ``section`` against ``schema`` (the whole config's or one key's
+    sub-schema, e.g. rmm.workflow), defaults filled; errors name ``key``.sub.keys."""
+    checked = copy.deepcopy(dict(section))
     _fill_defaults(checked, schema)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(checked), key=lambda e: list(e.absolute_path))
     if errors:
-        lines = [_message(e) for e in errors]
+        lines = [_message(e, key) for e in errors]
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(lines))
     return checked

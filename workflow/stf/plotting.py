@@ -58,7 +58,6 @@ STYLE: dict[str, Any] = {
 }
 
 #: the original study's fit, eta = c0 + c1 gd + c2 gd^2 (Pa s, gd in 1/s)
-ORIGINAL_QUADRATIC = {"c0": 1.992, "c1": -0.0015, "c2": 4e-5}
 
 
 @contextmanager
@@ -109,9 +108,15 @@ def _positive(values: Any) -> np.ndarray:
     return v[np.isfinite(v) & (v > 0)]
 
 
-def quadratic(gd: np.ndarray, c0: float, c1: float, c2: float) -> np.ndarray:
-    """The original study's law eta = c0 + c1 gd + c2 gd^2 (Pa s)."""
-    return c0 + c1 * gd + c2 * gd**2
+def law_label(law: Mapping[str, Any]) -> str:
+    """Formula of an inline law: 'c0 - c1 gd + c2 gd^2' for a quadratic, else its model."""
+    p = law["parameters"]
+    if law["model"] != "quadratic":
+        return law["model"]
+    num = lambda v: f"{abs(v):g}".replace("e-0", "e-")  # noqa: E731  (4e-5, not 4e-05)
+    sign = lambda v: "-" if v < 0 else "+"  # noqa: E731
+    c0, c1, c2 = p["c0"], p["c1"], p["c2"]
+    return f"{c0:g} {sign(c1)} {num(c1)} gd {sign(c2)} {num(c2)} gd$^2$"
 
 
 # ---- 1. eta(gd) --------------------------------------------------------------------------
@@ -145,7 +150,7 @@ def viscosity_figure(
     reference: pd.DataFrame | None = None,
     *,
     fluid_viscosity_pa_s: float,
-    original: Mapping[str, float] = ORIGINAL_QUADRATIC,
+    original: Mapping[str, Any],
     reference_label: str = "reference data",
 ) -> Figure:
     """eta vs gd on log axes (the original study's Figure 7, extended).
@@ -157,7 +162,8 @@ def viscosity_figure(
     stage's models.csv (``model``, ``converged``, ``selected``, ``parameters_json``); ``law``:
     the selected law's dict (law.json; gives the fitted range and Wyart-Cates context);
     ``reference``: user data (``shear_rate_1_per_s``/``gd``, ``viscosity_pa_s``/``eta``,
-    optional errors and ``source``).
+    optional errors and ``source``); ``original``: the original study's law as an inline law
+    (config rmm.workflow.comparison_law), drawn dotted.
     """
     from stf.law import law_from_dict
 
@@ -245,9 +251,9 @@ def viscosity_figure(
         if law is not None and law.get("shear_rate_range_1_per_s"):
             r0, r1 = law["shear_rate_range_1_per_s"]
             ax.axvspan(r0, r1, color="0.92", zorder=0, lw=0, label="fitted range")
-        q = quadratic(gd, original["c0"], original["c1"], original["c2"])
+        q = np.asarray(law_from_dict(dict(original), extrapolation="extrapolate")(gd), float)
         ax.plot(gd, np.where(q > 0, q, np.nan), ":", color="0.3", lw=1.5,
-                label="original study: 1.992 - 0.0015 gd + 4e-5 gd$^2$")  # fmt: skip
+                label=f"original study: {law_label(original)}")  # fmt: skip
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlim(lo, hi)

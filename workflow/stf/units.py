@@ -42,31 +42,31 @@ class ReducedUnits:
     particle_density_kg_m3: float  #: rho_p
     fluid_density_kg_m3: float  #: rho_f
     solid_fraction: float  #: phi
-    radius_ratio: float = 1.4  #: large / small radius
-    repulsion_length_m: float = float("nan")  #: lambda (Debye / steric length)
-    cone_radius_m: float = 12.5e-3  #: R_c of the user's rheometer cone
-    cone_angle_rad: float = 0.1  #: alpha of the user's rheometer cone
+    radius_ratio: float  #: large / small radius
+    repulsion_length_m: float  #: lambda (Debye / steric length)
+    cone_radius_m: float  #: R_c of the user's rheometer cone
+    cone_angle_rad: float  #: alpha of the user's rheometer cone
 
     # ---- construction ---------------------------------------------------------------
     @classmethod
     def from_config(cls, config: Mapping[str, Any]) -> ReducedUnits:
-        """Units from a validated workflow config (sections suspension, interactions,
-        and the rheometer geometry in cone_plate when present)."""
+        """Units from a validated workflow config or a run's spec (sections suspension,
+        interactions and cone_plate's rheometer_* keys; their defaults are the schema's)."""
         sus = config["suspension"]
-        inter = config.get("interactions", {})
-        cone = config.get("cone_plate", {}) or {}
+        inter = config["interactions"]
+        cone = config["cone_plate"]
         radius = 0.5 * float(sus["particle_diameter_m"])
         return cls(
             radius_m=radius,
-            repulsion_force_n=float(inter.get("repulsion_force_n", 1.5e-10)),
+            repulsion_force_n=float(inter["repulsion_force_n"]),
             fluid_viscosity_pa_s=float(sus["fluid_viscosity_pa_s"]),
             particle_density_kg_m3=float(sus["particle_density_kg_m3"]),
             fluid_density_kg_m3=float(sus["fluid_density_kg_m3"]),
             solid_fraction=float(sus["solid_fraction"]),
-            radius_ratio=float(sus.get("radius_ratio", 1.4)),
-            repulsion_length_m=float(inter.get("repulsion_length_a", 0.02)) * radius,
-            cone_radius_m=float(cone.get("rheometer_cone_radius_m", 12.5e-3)),
-            cone_angle_rad=float(cone.get("rheometer_cone_angle_rad", 0.1)),
+            radius_ratio=float(sus["radius_ratio"]),
+            repulsion_length_m=float(inter["repulsion_length_a"]) * radius,
+            cone_radius_m=float(cone["rheometer_cone_radius_m"]),
+            cone_angle_rad=float(cone["rheometer_cone_angle_rad"]),
         )
 
     # ---- the unit system ------------------------------------------------------------

@@ -1,13 +1,16 @@
-"""The workflow's RMM cases (used by workflow/scripts/rmm_*.py).
+"""The workflow's plate cases (used by workflow/rules/rmm.smk and workflow/scripts/rmm_*.py).
 
-Cases built from the validated ``rmm:`` section (cfg):
+``plate_settings(section, suspension)`` validates the workflow's ``rmm:`` section: its plate
+keys with rmm's own schema (rmm.config.validate_plate_config), its ``workflow:`` keys (the
+cases' parameters) with their part of workflow/schemas/config.schema.yaml. Cases built from
+that validated section (cfg):
 
 - ``bonded``: every interface bonded, the configured load;
 - ``stf_unit`` / ``stf_thick``: the configured interfaces (the fitted law) at the configured
   load amplitude and at the thickening load (``thickening_amplitude``);
 - ``newtonian_unit`` / ``newtonian_thick``: each STF film replaced by a Newtonian film of
   the law's low-rate viscosity eta(initial_rate) (separates thickening from viscous slip);
-- ``quadratic_thick``: the STF films with ``workflow.comparison_law`` (default: the
+- ``quadratic_thick``: the STF films with ``workflow.comparison_law`` (config.yaml: the
   original study's quadratic) at the thickening load;
 - blast cases ``bonded``, ``stf``, ``newtonian``.
 """
@@ -16,9 +19,17 @@ from __future__ import annotations
 
 import copy
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from rmm.config import build_model, frequency_list, validate_plate_config
+from stf.config import check_section, load_schema
+from stf.plate_summary import thickening_onset
+from stf.plate_uncertainty import enabled, law_variations, nan_bands
+
+SCHEMA = Path(__file__).resolve().parents[1] / "schemas" / "config.schema.yaml"
 
 RESPONSE_CASES = (
     "bonded",
@@ -29,6 +40,22 @@ RESPONSE_CASES = (
     "quadratic_thick",
 )
 BLAST_CASES = ("bonded", "stf", "newtonian")
+
+
+def plate_settings(
+    section: Mapping[str, Any], suspension: Mapping[str, Any] | None = None
+) -> dict[str, Any]:
+    """The validated ``rmm:`` section: the plate keys normalised by rmm (one ValueError line
+    naming the key), plus ``workflow`` with its defaults filled and its frequencies listed."""
+    plate = {k: v for k, v in section.items() if k != "workflow"}
+    cfg = validate_plate_config(plate, suspension=suspension)
+    node = load_schema(SCHEMA)["properties"]["rmm"]["properties"]["workflow"]
+    wf = check_section(section.get("workflow", {}), node, "rmm.workflow")
+    disp = wf["dispersion"]["frequencies_hz"]
+    wf["dispersion"]["frequencies_hz"] = frequency_list(
+        disp, "rmm.workflow.dispersion.frequencies_hz"
+    )
+    return {**cfg, "workflow": wf}
 
 
 def _newtonian_overrides(cfg: Mapping[str, Any], model: dict) -> dict[int, Any]:
@@ -43,8 +70,6 @@ def _newtonian_overrides(cfg: Mapping[str, Any], model: dict) -> dict[int, Any]:
 
 def case_model(cfg: Mapping[str, Any], case: str, blast: bool = False) -> dict:
     """Solver objects (rmm.config.build_model) for a workflow case."""
-    from rmm.config import build_model
-
     c = copy.deepcopy(dict(cfg))
     name = case
     if not blast and case.endswith("_thick"):
@@ -79,9 +104,7 @@ def thickening_amplitude(cfg: Mapping[str, Any]) -> dict[str, Any]:
     F = thickening_rate_factor * gd_on / gd_1 (the sampled frequencies then see
     gd_eff >= factor * gd_on at the low-rate C; gd_1 varies by ~20 % over 100 Hz-20 kHz).
     """
-    from rmm.config import build_model
     from rmm.response import frequency_response
-    from rmm.summary import thickening_onset
 
     wf = cfg["workflow"]
     if wf["thickening_amplitude_n_per_m"] != "auto":
@@ -159,9 +182,7 @@ def _response_columns(m: dict) -> dict[str, np.ndarray]:
 
 def _law_runs(cfg: Mapping[str, Any], m: dict, run) -> tuple[Any, list]:
     """(LawVariations or None, run(model) per variation): the STF interfaces sharing the first
-    STF interface's law get each varied law of workflow.uncertainty (rmm.uncertainty)."""
-    from rmm.uncertainty import law_variations
-
+    STF interface's law get each varied law of workflow.uncertainty (stf.plate_uncertainty)."""
     itfs = m["plate"].interfaces
     first = next(i for i, itf in enumerate(itfs) if itf.kind == "stf")
     law = itfs[first].law
@@ -189,10 +210,8 @@ BAND_COLUMNS = ("response_per_power_m_per_w", "flexural_loss_factor")
 
 def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
     """Response table of a case; STF cases listed in workflow.uncertainty.cases get the
-    law-covariance band of BAND_COLUMNS (rmm.uncertainty: ``_lo``/``_hi``, and ``_sd`` for
+    law-covariance band of BAND_COLUMNS (stf.plate_uncertainty: ``_lo``/``_hi``, and ``_sd`` for
     the linearised method)."""
-    from rmm.uncertainty import enabled, nan_bands
-
     m = case_model(cfg, case)
     cols = _response_columns(m)
     unc = cfg["workflow"]["uncertainty"]
@@ -247,20 +266,18 @@ def run_design_map(cfg: Mapping[str, Any]) -> tuple[dict[str, list], dict[str, l
     """design_map.csv and design_map_c_sweep.csv rows (rmm.design) for the configured STF law;
     its covariance (workflow.uncertainty) bands the STF rows."""
     from rmm.design import design_map
-    from rmm.uncertainty import enabled, law_variations
 
     stf_i = next(i for i, d in enumerate(cfg["interfaces"]) if d["type"] == "stf")
     law = case_model(cfg, "stf_unit")["plate"].interfaces[stf_i].law
     unc = cfg["workflow"]["uncertainty"]
     variations = law_variations(law, unc, f"rmm.interfaces[{stf_i}].law") if enabled(unc) else None
-    return design_map(cfg, law, variations)
+    return design_map(cfg, cfg["workflow"]["design_map"], law, variations)
 
 
 def dispersion_table(cfg: Mapping[str, Any]) -> dict[str, list]:
     """Rows (case, source, family, frequency_hz, wavenumber_rad_per_m, phase_velocity_m_per_s,
     rl_relative_difference) for the bonded and the fully slipping stack; the Rayleigh-Lamb
     roots are those of one layer of the total thickness (meaningful for identical layers)."""
-    from rmm.config import build_model
     from rmm.dispersion import determinant_roots, rayleigh_lamb_roots
     from rmm.plate import Interface, Layer, Plate
 

@@ -9,8 +9,10 @@ from typing import Any
 
 import numpy as np
 
+from rmm.cli import json_safe
+
 QUOTE_FREQUENCIES_HZ = (100.0, 1000.0, 5000.0, 20000.0)
-#: plate properties quoted beside the windowed dissipated fraction (rmm.workflow)
+#: plate properties quoted beside the windowed dissipated fraction (stf.plate_cases)
 INTRINSIC_COLUMNS = ("flexural_loss_factor", "flexural_decay_length_m", "half_absorption_time_s")
 
 
@@ -99,17 +101,6 @@ def summarise(
     for case, path in blasts.items():
         out["blasts"][case] = json.loads(Path(path).read_text())
     return out
-
-
-def json_safe(obj: Any) -> Any:
-    """Non-finite floats -> None (strict JSON; inf C_eq = bonded, NaN = not applicable)."""
-    if isinstance(obj, float):
-        return obj if np.isfinite(obj) else None
-    if isinstance(obj, Mapping):
-        return {k: json_safe(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_safe(v) for v in obj]
-    return obj
 
 
 def write_summary(summary: Mapping[str, Any], path: str | Path) -> None:

@@ -8,7 +8,7 @@ Methods (``workflow.uncertainty.method``):
   var y = J S J^T. Columns ``{key}_sd`` = sqrt(var y) and ``{key}_lo``, ``{key}_hi`` =
   y -/+ 1.645 sd, the 5-95 % interval of the linearised (Gaussian) output. Cost: one run per
   parameter with S_kk > 0. A zero covariance gives a zero width.
-- ``sampling``: ``samples`` laws drawn from N(p, S) (stf.law.ViscosityLaw.sample), each run
+- ``sampling``: ``samples`` laws drawn from N(p, S) (the law's ``sample``), each run
   through the same computation; ``{key}_lo``, ``{key}_hi`` are the 5 % and 95 % quantiles
   over the draws (linear interpolation; with few draws this is close to their min and max,
   the spread of those draws rather than a confidence interval).
@@ -100,8 +100,6 @@ def linearised_bands(
 def perturbed_laws(law) -> tuple[list, np.ndarray, np.ndarray]:
     """One law per parameter with S_kk > 0, parameter k moved by h_k = sqrt(S_kk) (by -h_k
     if +h_k gives an invalid law); returns (laws, steps, S over those parameters)."""
-    from stf.law import ViscosityLaw
-
     cov = np.asarray(law.covariance, dtype=float)
     laws, steps, kept = [], [], []
     for k, name in enumerate(law.parameter_names):
@@ -111,7 +109,7 @@ def perturbed_laws(law) -> tuple[list, np.ndarray, np.ndarray]:
             d = law.to_dict()
             d["parameters"] = {**d["parameters"], name: law.parameters[name] + h}
             try:
-                varied = ViscosityLaw(d, law.extrapolation)
+                varied = type(law)(d, law.extrapolation)
                 lo, hi = law.shear_rate_range or (1.0, 1.0)
                 varied.formula(np.array([max(lo, 1e-12), hi]))
             except ValueError:

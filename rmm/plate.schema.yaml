@@ -1,0 +1,147 @@
+# JSON schema (draft 2020-12) of a plate configuration: a PLATE.yaml file of `python -m rmm`
+# or the plate keys of the workflow's `rmm:` section. The only place where a plate default,
+# unit and range is written; rmm.config validates with it and fills its defaults.
+$schema: https://json-schema.org/draft/2020-12/schema
+title: plate configuration of the reverberation-matrix model (SI units)
+type: object
+additionalProperties: false
+properties:
+  layers:
+    description: elastic layers from bottom to top (SI units)
+    type: array
+    minItems: 1
+    default: [{thickness_m: 0.02, youngs_modulus_pa: 2.0e+11, poisson_ratio: 0.3, density_kg_m3: 7850.0, loss_factor: 0.0}]
+    items:
+      type: object
+      additionalProperties: false
+      required: [thickness_m, youngs_modulus_pa, poisson_ratio, density_kg_m3]
+      properties:
+        thickness_m: {description: "layer thickness in m", type: number, exclusiveMinimum: 0}
+        youngs_modulus_pa: {description: "Young's modulus in Pa", type: number, exclusiveMinimum: 0}
+        poisson_ratio: {description: "Poisson's ratio (dimensionless)", type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5}
+        density_kg_m3: {description: "density in kg/m^3", type: number, exclusiveMinimum: 0}
+        loss_factor: {description: "material loss factor eta_m (mu* = mu (1 - i eta_m))", type: number, minimum: 0, exclusiveMaximum: 1, default: 0.0}
+  layer_count:
+    description: number of layers when a single layer is listed (repeated); must equal the list length otherwise
+    type: integer
+    minimum: 1
+    maximum: 200
+    default: 5
+  interfaces:
+    description: "one entry for all interfaces or one per interface: {type: bonded}, {type: slip}, {type: viscous, c_eq_pa_s_per_m}, {type: stf, film_thickness_m, law, film_density_kg_m3}"
+    type: array
+    default: [{type: stf, film_thickness_m: 1.0e-3, law: results/fit/law.json}]
+    items:
+      type: object
+      required: [type]
+      properties:
+        type: {description: "interface kind", enum: [bonded, slip, viscous, stf]}
+        c_eq_pa_s_per_m: {description: "viscous interface coefficient C in sigma_xz = C d(Delta u_x)/dt (Pa s/m)", type: number, minimum: 0}
+        film_thickness_m: {description: "STF film thickness h_f in m (C_eq = eta / h_f)", type: number, exclusiveMinimum: 0}
+        law:
+          description: "viscosity law eta(gd): path of a law JSON or an inline {model, parameters, ...}"
+          anyOf:
+            - {type: string, minLength: 1, pattern: "\\S"}
+            - $ref: "#/$defs/inline_law"
+        film_density_kg_m3:
+          description: "stf film density in kg/m^3 for the inertial film impedance C = eta q coth(q h_f), q = sqrt(-i w rho/eta); 'suspension' = phi rho_p + (1-phi) rho_f of the config's suspension section; null = no inertia (C = eta/h_f)"
+          anyOf:
+            - {type: number, exclusiveMinimum: 0}
+            - {const: suspension}
+            - {type: "null"}
+      allOf:
+        - if: {properties: {type: {enum: [bonded, slip]}}}
+          then: {propertyNames: {enum: [type]}}
+        - if: {properties: {type: {const: viscous}}}
+          then: {required: [c_eq_pa_s_per_m], propertyNames: {enum: [type, c_eq_pa_s_per_m]}}
+        - if: {properties: {type: {const: stf}}}
+          then:
+            required: [film_thickness_m, law]
+            propertyNames: {enum: [type, film_thickness_m, law, film_density_kg_m3]}
+            properties: {film_density_kg_m3: {default: null}}
+  load:
+    description: normal load pushing into the plate
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      type: {description: "line (F delta(x)) or strip (F / width_m over the width)", enum: [line, strip], default: line}
+      amplitude_n_per_m: {description: "total force per unit length F in N/m", type: number, exclusiveMinimum: 0, default: 1.0}
+      face: {description: "loaded face (a line load must be on the bottom; the response is read on the top face)", enum: [bottom, top], default: bottom}
+      width_m: {description: "strip width in m (strip only)", type: number, exclusiveMinimum: 0}
+    allOf:
+      - if: {properties: {type: {const: strip}}}
+        then: {required: [width_m]}
+        else: {propertyNames: {enum: [type, amplitude_n_per_m, face]}}
+  frequencies_hz:
+    description: "frequencies in Hz (> 0): a list, or {start, stop, count, spacing: log|linear}"
+    default: {start: 100.0, stop: 20000.0, count: 40, spacing: log}
+    $ref: "#/$defs/frequencies"
+  observation_half_width_m:
+    description: half-width X (m) of the plate section over which interface dissipation and slip-rate statistics are taken
+    type: number
+    exclusiveMinimum: 0
+    default: 0.5
+  numerics:
+    description: contour k-integration and batching
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dip_nodes: {description: "Gauss nodes on the dipped contour segment [0, K1]", type: integer, minimum: 8, maximum: 100000, default: 320}
+      tail_nodes: {description: "Gauss nodes on the real segment [K1, K2] (minimum; more when needed to resolve x <= X)", type: integer, minimum: 8, maximum: 100000, default: 320}
+      delta_per_thickness: {description: "contour depth delta times the plate thickness H (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 5, default: 0.2}
+      k1_factor: {description: "K1 over the largest wavenumber of a propagating mode (dimensionless)", type: number, exclusiveMinimum: 1, exclusiveMaximum: 100, default: 1.5}
+      k2_factor: {description: "K2 times the thinnest layer thickness (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 200, default: 20.0}
+      x_points: {description: "x samples on [0, X] of the slip synthesis", type: integer, minimum: 3, maximum: 100000, default: 201}
+      chunk_systems: {description: "(w, k) systems per batched solve (bounds memory)", type: integer, minimum: 1, maximum: 10000000, default: 4096}
+      dip_node_factor: {description: "dip nodes >= this x (K1 H)(K1/delta): the count grows with the number of propagating modes and the panels per contour depth (dimensionless)", type: number, minimum: 0, exclusiveMaximum: 100, default: 0.65}
+      max_dip_growth: {description: "bound on delta X (X = observation_half_width_m): the dip amplifies the quadrature error of the x-synthesis like exp(delta X); delta is lowered to this / X (and the dip nodes grow)", type: number, exclusiveMinimum: 0, maximum: 20, default: 2.0}
+      solver: {description: "compiled (O(N) layer recursion, banded LU with partial pivoting, as a numba kernel; default), recursion (the same vectorised with numpy, fallback) or dense (batched dense LU, the reference)", enum: [compiled, recursion, dense], default: compiled}
+      memory_limit_bytes: {description: "a run whose estimated memory (bytes) exceeds this is refused before any solve", type: number, exclusiveMinimum: 0, maximum: 1.0e+13, default: 2.0e+9}
+  stf_iteration:
+    description: equivalent-linear iteration of the STF films
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      effective_rate: {description: "film viscosity: energy_equivalent (<eta(gd) gd^2>/<gd^2> over the cycle and |x| <= X), or eta at a rate-amplitude statistic over |x| <= X: dissipation_weighted (int gd^3 / int gd^2), max, rms", enum: [energy_equivalent, dissipation_weighted, max, rms], default: energy_equivalent}
+      relaxation: {description: "step r in log C (halved automatically when the residual grows)", type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
+      tolerance: {description: "convergence when |C_target/C - 1| < tolerance", type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 1.0e-4}
+      max_iterations: {description: "iteration cap (then converged = false)", type: integer, minimum: 1, maximum: 10000, default: 40}
+      initial_rate_1_per_s: {description: "starting shear rate in 1/s (C_0 = eta(rate)/h_f); also the rate defining the Newtonian film's viscosity", type: number, exclusiveMinimum: 0, default: 1.0e-3}
+      threshold_strain: {description: "strain amplitude |Delta u_x|/h_f below which the film keeps its low-rate viscosity; null = off", type: [number, "null"], exclusiveMinimum: 0, default: null}
+  blast:
+    description: Friedlander pulse P_s (1 - t/t*) exp(-b t/t*) over a strip of the loaded face, by frequency synthesis
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      peak_pressure_pa: {description: "peak overpressure P_s in Pa", type: number, exclusiveMinimum: 0, default: 1.0e+7}
+      positive_duration_s: {description: "positive-phase duration t* in s", type: number, exclusiveMinimum: 0, default: 1.0e-3}
+      decay: {description: "decay coefficient b (dimensionless)", type: number, minimum: 0, default: 1.0}
+      width_m: {description: "loaded width in m", type: number, exclusiveMinimum: 0, default: 0.5}
+      window_s: {description: "synthesis window T in s (energy series over [0, T), totals at energy_window_fraction T)", type: number, exclusiveMinimum: 0, default: 0.02}
+      time_samples: {description: "samples in T (even)", type: integer, minimum: 16, maximum: 1048576, multipleOf: 2, default: 128}
+      shift_factor: {description: "complex-frequency shift eps T (dimensionless)", type: number, exclusiveMinimum: 0, exclusiveMaximum: 50, default: 3.0}
+      energy_window_fraction: {description: "energy totals are taken at t_e = this x window_s (the synthesis error grows like exp(2 eps t) towards the end of the window)", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.5}
+$defs:
+  frequencies:
+    anyOf:
+      - type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      - type: object
+        additionalProperties: false
+        required: [start, stop, count]
+        properties:
+          start: {type: number, exclusiveMinimum: 0}
+          stop: {type: number, exclusiveMinimum: 0}
+          count: {type: integer, minimum: 1, maximum: 100000}
+          spacing: {enum: [log, linear], default: log}
+  inline_law:
+    type: object
+    required: [model, parameters]
+    properties:
+      model: {description: "law model name, e.g. quadratic", type: string}
+      parameters: {description: "mapping name -> value", type: object, additionalProperties: {type: number}}
