@@ -8,6 +8,11 @@ min_version("9.0")
 configfile: "config.yaml"
 
 
+# No rule names a conda environment or container (snakemake --lint asks for one): every rule
+# runs in the project's virtualenv, installed from requirements.lock (pinned LAMMPS wheel, mpich,
+# numba), plus Debian's yade for the cross-check; one locked environment for the whole workflow.
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/plugin.smk"
 include: "workflow/rules/packing.smk"

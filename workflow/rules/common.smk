@@ -1,4 +1,5 @@
-# Shared by every rule file: config validation (before any job starts), paths, targets.
+# Shared by every rule file - config validation (before any job starts), paths, targets, and the
+# helper functions of the rule files (the stage files hold rules only).
 # The workflow's Python package `stf` is the installed project (pip install -e .), one import path.
 from pathlib import Path
 
@@ -16,3 +17,31 @@ PLUGIN_SO = "results/plugin/lubricate_stf_plugin.so"
 
 # Each rule file appends the files its stage contributes to the default target.
 FINAL_TARGETS = []
+
+
+# ---- helpers of the stage files ------------------------------------------------------------------
+def rule_defined(*names):
+    """True if every named rule is part of this workflow (rules.X raises if X is not)."""
+    for name in names:
+        try:
+            getattr(rules, name)
+        except Exception:
+            return False
+    return True
+
+
+def periodic_files(phi, seed, name, state, rates):
+    """Files ``name`` (an output of rule periodic_shear) of one solid fraction and seed."""
+    pattern = getattr(rules.periodic_shear.output, name)
+    return expand(pattern, state=state, phi=phi, seed=seed, rate=rates)
+
+
+def figure_outputs(name, category, subcategory=None):
+    """PNG (in the report, caption workflow/report/<name>.rst) and SVG of a figure."""
+    kw = {"caption": f"../report/{name}.rst", "category": category}
+    if subcategory:
+        kw["subcategory"] = subcategory
+    return {
+        "png": report(f"results/figures/{name}.png", **kw),
+        "svg": f"results/figures/{name}.svg",
+    }

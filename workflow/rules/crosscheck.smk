@@ -22,27 +22,24 @@ _XC_PRODUCTION = {
 _XC_DIR = "results/crosscheck"
 
 
-def _xc_matched_runs(kind):
-    """Summary files of every matched state and rate of one engine ('lammps_matched', 'yade')."""
-    return [
+# summary files of every matched state and rate, per engine
+_XC_MATCHED_RUNS = {
+    kind: [
         f"{_XC_DIR}/{kind}/{s}/rate_{r}/summary.json"
         for s in _XC_STATES
         for r in _XC_RATES_OF[s]
     ]
-
-
-def _xc_production_runs():
-    """Production summaries: each production state on its matched states' packings and rates."""
-    runs = {
+    for kind in ("lammps_matched", "yade")
+}
+# production summaries: each production state on its matched states' packings and rates
+_XC_PRODUCTION_RUNS = sorted(
+    {
         f"{_XC_DIR}/lammps_production/{_XC_PACK_OF[m]}/{p}/rate_{r}/summary.json"
         for m, p in _XC_PRODUCTION.items()
         for r in _XC_RATES_OF[m]
     }
-    return sorted(runs)
-
-
-def _xc_packing(w, ext):
-    return f"{_XC_DIR}/packing/{_XC_PACK_OF[w.xc_state]}.{ext}"
+)
+_XC_PACKING = f"{_XC_DIR}/packing/{{pack}}.{{ext}}"
 
 
 wildcard_constraints:
@@ -80,7 +77,7 @@ rule crosscheck_packing:
 
 rule crosscheck_lammps_matched:
     input:
-        packing=lambda w: _xc_packing(w, "data"),
+        packing=lambda w: _XC_PACKING.format(pack=_XC_PACK_OF[w.xc_state], ext="data"),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
         forcefield=LMP_INPUTS / "forcefield.in",
@@ -129,8 +126,10 @@ rule crosscheck_lammps_production:
 
 rule crosscheck_yade:
     input:
-        packing=lambda w: _xc_packing(w, "csv"),
-        packing_summary=lambda w: _xc_packing(w, "json"),
+        packing=lambda w: _XC_PACKING.format(pack=_XC_PACK_OF[w.xc_state], ext="csv"),
+        packing_summary=lambda w: _XC_PACKING.format(
+            pack=_XC_PACK_OF[w.xc_state], ext="json"
+        ),
         script=str(ROOT / "workflow" / "yade" / "shear_periodic.py"),
         stats=str(ROOT / "workflow" / "yade" / "contact_stats.py"),
         potential=str(ROOT / "workflow" / "yade" / "potential.py"),
@@ -158,16 +157,16 @@ rule crosscheck_yade:
 
 rule crosscheck_table:
     input:
-        lammps=_xc_matched_runs("lammps_matched"),
-        yade=_xc_matched_runs("yade"),
+        lammps=_XC_MATCHED_RUNS["lammps_matched"],
+        yade=_XC_MATCHED_RUNS["yade"],
         lammps_series=[
             f.replace("summary.json", "series.csv")
-            for f in _xc_matched_runs("lammps_matched")
+            for f in _XC_MATCHED_RUNS["lammps_matched"]
         ],
         yade_series=[
-            f.replace("summary.json", "series.csv") for f in _xc_matched_runs("yade")
+            f.replace("summary.json", "series.csv") for f in _XC_MATCHED_RUNS["yade"]
         ],
-        production=_xc_production_runs(),
+        production=_XC_PRODUCTION_RUNS,
         code=import_closure("workflow/scripts/crosscheck_table.py"),
     output:
         table=f"{_XC_DIR}/crosscheck.csv",

@@ -16,58 +16,29 @@ _FIG_PARTICLE_RATE = _fig_rate_label(
 )
 
 
-def _fig_has(*names):
-    """True if every named rule is part of this workflow (rules.X raises if X is not)."""
-    for name in names:
-        try:
-            getattr(rules, name)
-        except Exception:
-            return False
-    return True
-
-
-def _fig_periodic(name, state, rates):
-    """Files ``name`` (an output of rule periodic_shear) of the first phi and seed."""
-    pattern = getattr(rules.periodic_shear.output, name)
-    return expand(pattern, state=state, phi=_FIG_PHI, seed=_FIG_SEED, rate=rates)
-
-
-def _fig_outputs(name, category, subcategory=None):
-    caption = f"../report/{name}.rst"
-    kw = {"caption": caption, "category": category}
-    if subcategory:
-        kw["subcategory"] = subcategory
-    return {
-        "png": report(f"{_FIG_DIR}/{name}.png", **kw),
-        "svg": f"{_FIG_DIR}/{name}.svg",
-    }
-
-
 # ---- eta(gd): LAMMPS periodic + cone-plate, YADE, the fitted laws, the original quadratic -------
-def _fig_viscosity_inputs(wildcards):
-    inputs = {}
-    if _fig_has("periodic_table"):
-        inputs["periodic"] = rules.periodic_table.output.table
-    if _fig_has("cone_plate_table"):
-        inputs["cone_plate"] = rules.cone_plate_table.output.table
-    if _fig_has("crosscheck_table") and config["crosscheck"]["enabled"]:
-        inputs["crosscheck"] = rules.crosscheck_table.output.table
-    if _fig_has("fit_viscosity"):
-        inputs["models"] = rules.fit_viscosity.output.models
-        inputs["law"] = rules.fit_viscosity.output.law
-    if config["fit"].get("reference_data"):
-        inputs["reference"] = config["fit"]["reference_data"]
-    return inputs
+_FIG_VISCOSITY_INPUTS = {}
+if rule_defined("periodic_table"):
+    _FIG_VISCOSITY_INPUTS["periodic"] = rules.periodic_table.output.table
+if rule_defined("cone_plate_table"):
+    _FIG_VISCOSITY_INPUTS["cone_plate"] = rules.cone_plate_table.output.table
+if rule_defined("crosscheck_table") and config["crosscheck"]["enabled"]:
+    _FIG_VISCOSITY_INPUTS["crosscheck"] = rules.crosscheck_table.output.table
+if rule_defined("fit_viscosity"):
+    _FIG_VISCOSITY_INPUTS["models"] = rules.fit_viscosity.output.models
+    _FIG_VISCOSITY_INPUTS["law"] = rules.fit_viscosity.output.law
+if config["fit"].get("reference_data"):
+    _FIG_VISCOSITY_INPUTS["reference"] = config["fit"]["reference_data"]
 
 
-if _fig_has("periodic_table"):
+if rule_defined("periodic_table"):
 
     rule figure_viscosity:
         input:
-            unpack(_fig_viscosity_inputs),
+            **_FIG_VISCOSITY_INPUTS,
             code=import_closure("workflow/scripts/figure_viscosity.py"),
         output:
-            **_fig_outputs("viscosity", "Micro-rheology"),
+            **figure_outputs("viscosity", "Micro-rheology"),
         log:
             "logs/figures/viscosity.log",
         threads: 1
@@ -85,17 +56,19 @@ if _fig_has("periodic_table"):
 
 
 # ---- particle configuration before shear and at steady shear -------------------------------------
-if _fig_has("periodic_shear"):
+if rule_defined("periodic_shear"):
 
     rule figure_particles:
         input:
-            particles=_fig_periodic("final_particles", _FIG_STATE, _FIG_PARTICLE_RATE)[
-                0
-            ],
-            pairs=_fig_periodic("final_pairs", _FIG_STATE, _FIG_PARTICLE_RATE)[0],
+            particles=periodic_files(
+                _FIG_PHI, _FIG_SEED, "final_particles", _FIG_STATE, _FIG_PARTICLE_RATE
+            )[0],
+            pairs=periodic_files(
+                _FIG_PHI, _FIG_SEED, "final_pairs", _FIG_STATE, _FIG_PARTICLE_RATE
+            )[0],
             code=import_closure("workflow/scripts/figure_particles.py"),
         output:
-            **_fig_outputs("particles", "Micro-rheology"),
+            **figure_outputs("particles", "Micro-rheology"),
         log:
             "logs/figures/particles.log",
         threads: 1
@@ -113,31 +86,33 @@ if _fig_has("periodic_shear"):
 
 
 # ---- stress (periodic) and torque (cone-plate) time series with the averaging window ------------
-def _fig_timeseries_inputs(wildcards):
-    inputs = {}
-    inputs["periodic_series"] = _fig_periodic("series", _FIG_STATE, _FIG_RATES)
-    inputs["periodic_summaries"] = _fig_periodic("summary", _FIG_STATE, _FIG_RATES)
-    if _fig_has("cone_plate_shear", "cone_plate_table"):
-        cone = config["cone_plate"]
-        rates = [_fig_rate_label(r) for r in cone["shear_rates_1_per_s"]]
-        out = rules.cone_plate_shear.output
-        inputs["cone_plate_series"] = expand(
-            out.series, state=cone["state"], rate=rates
-        )
-        inputs["cone_plate_summaries"] = expand(
-            out.summary, state=cone["state"], rate=rates
-        )
-    return inputs
-
-
-if _fig_has("periodic_shear"):
+if rule_defined("periodic_shear"):
+    _FIG_TIMESERIES_INPUTS = {
+        "periodic_series": periodic_files(
+            _FIG_PHI, _FIG_SEED, "series", _FIG_STATE, _FIG_RATES
+        ),
+        "periodic_summaries": periodic_files(
+            _FIG_PHI, _FIG_SEED, "summary", _FIG_STATE, _FIG_RATES
+        ),
+    }
+    if rule_defined("cone_plate_shear", "cone_plate_table"):
+        _fig_cone_rates = [
+            _fig_rate_label(r) for r in config["cone_plate"]["shear_rates_1_per_s"]
+        ]
+        for _key, _pattern in (
+            ("cone_plate_series", rules.cone_plate_shear.output.series),
+            ("cone_plate_summaries", rules.cone_plate_shear.output.summary),
+        ):
+            _FIG_TIMESERIES_INPUTS[_key] = expand(
+                _pattern, state=config["cone_plate"]["state"], rate=_fig_cone_rates
+            )
 
     rule figure_timeseries:
         input:
-            unpack(_fig_timeseries_inputs),
+            **_FIG_TIMESERIES_INPUTS,
             code=import_closure("workflow/scripts/figure_timeseries.py"),
         output:
-            **_fig_outputs("timeseries", "Micro-rheology"),
+            **figure_outputs("timeseries", "Micro-rheology"),
         log:
             "logs/figures/timeseries.log",
         threads: 1
@@ -170,7 +145,7 @@ _FIG_BLAST = {"bonded": "bonded", "stf": "STF film", "newtonian": "Newtonian fil
 # the rmm section as validated (defaults filled) by the rmm stage, for the captions
 _FIG_RMM = globals().get("_RMM", config["rmm"])
 
-if _fig_has("rmm_response"):
+if rule_defined("rmm_response"):
 
     rule figure_plate_response:
         input:
@@ -180,7 +155,7 @@ if _fig_has("rmm_response"):
             ),
             code=import_closure("workflow/scripts/figure_plate_response.py"),
         output:
-            **_fig_outputs("plate_response", "Plate model"),
+            **figure_outputs("plate_response", "Plate model"),
         log:
             "logs/figures/plate_response.log",
         threads: 1
@@ -198,7 +173,7 @@ if _fig_has("rmm_response"):
     )
 
 
-if _fig_has("rmm_blast"):
+if rule_defined("rmm_blast"):
 
     rule figure_blast:
         input:
@@ -206,7 +181,7 @@ if _fig_has("rmm_blast"):
             summaries=expand(rules.rmm_blast.output.summary, case=list(_FIG_BLAST)),
             code=import_closure("workflow/scripts/figure_blast.py"),
         output:
-            **_fig_outputs("blast", "Plate model"),
+            **figure_outputs("blast", "Plate model"),
         log:
             "logs/figures/blast.log",
         threads: 1
@@ -222,7 +197,7 @@ if _fig_has("rmm_blast"):
     FINAL_TARGETS.extend([f"{_FIG_DIR}/blast.png", f"{_FIG_DIR}/blast.svg"])
 
 
-if _fig_has("rmm_design_map"):
+if rule_defined("rmm_design_map"):
 
     rule figure_design_map:
         input:
@@ -230,7 +205,7 @@ if _fig_has("rmm_design_map"):
             sweep=rules.rmm_design_map.output.sweep,
             code=import_closure("workflow/scripts/figure_design_map.py"),
         output:
-            **_fig_outputs("design_map", "Plate model"),
+            **figure_outputs("design_map", "Plate model"),
         log:
             "logs/figures/design_map.log",
         threads: 1
@@ -245,14 +220,14 @@ if _fig_has("rmm_design_map"):
     FINAL_TARGETS.extend([f"{_FIG_DIR}/design_map.png", f"{_FIG_DIR}/design_map.svg"])
 
 
-if _fig_has("rmm_dispersion"):
+if rule_defined("rmm_dispersion"):
 
     rule figure_dispersion:
         input:
             table=rules.rmm_dispersion.output.table,
             code=import_closure("workflow/scripts/figure_dispersion.py"),
         output:
-            **_fig_outputs("dispersion", "Plate model", "Validation"),
+            **figure_outputs("dispersion", "Plate model", "Validation"),
         log:
             "logs/figures/dispersion.log",
         threads: 1

@@ -826,7 +826,7 @@ properties:
         description: parameters of the workflow's plate cases (stf.plate_cases; not plate settings, skipped by python -m rmm)
         type: object
         additionalProperties: false
-        required: [comparison_law]
+        default: {}
         properties:
           thickening_amplitude_n_per_m:
             description: "load amplitude F of the *_thick cases in N/m, or auto: F = thickening_rate_factor x (rate where the STF law departs 10 % from its low-rate value) / (slip rate per N/m at the low-rate C)"
@@ -836,8 +836,9 @@ properties:
             default: auto
           thickening_rate_factor: {description: "auto thickening load: target slip rate over the 10 % onset rate (dimensionless)", type: number, exclusiveMinimum: 1, exclusiveMaximum: 1.0e+6, default: 3.0}
           comparison_law:
-            description: "inline law {model, parameters} of the quadratic_thick case and of the viscosity figure's comparison curve: the original study's quadratic, written once, in config.yaml"
+            description: "inline law {model, parameters} of the quadratic_thick case and of the viscosity figure's comparison curve; config.yaml gives the original study's quadratic, the default keeps a configuration that replaces config.yaml (tests/config/tiny.yaml) on the same law"
             type: object
+            default: {model: quadratic, parameters: {c0: 1.992, c1: -0.0015, c2: 4.0e-5}}
             required: [model, parameters]
             properties:
               model: {type: string}
