@@ -46,7 +46,7 @@ def plugin_so(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture(scope="session")
 def tiny_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Folder of the session's complete tiny workflow run (results/, logs/)."""
-    from figures_helpers import tiny_reference
+    from workflow_helpers import tiny_reference
 
     shared = session_dir(tmp_path_factory, "tiny")
     with (shared / "run.lock").open("w") as lock:

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from workflow_helpers import comparison_law
+from workflow_helpers import comparison_law, figure_data, series
 
 from stf import plotting
 
@@ -231,36 +231,26 @@ def test_save_figure_pdf_has_no_creation_date(tmp_path: Path) -> None:
     assert b"CreationDate" not in a.read_bytes()
 
 
-def _line(fig, label_start: str):
-    for ax in fig.axes:
-        for line in ax.get_lines():
-            if line.get_label().startswith(label_start):
-                return ax, line
-    raise AssertionError(f"no line labelled {label_start!r}")
-
-
 def test_viscosity_figure_draws_the_original_quadratic_and_the_fits_on_log_axes() -> None:
-    fig = all_figures()["viscosity"]()
-    ax, line = _line(fig, "original study: 1.992 - 0.0015 gd + 4e-5 gd$^2$")
-    gd, eta = (np.asarray(v, float) for v in line.get_data())
-    assert ax.get_xscale() == "log" and ax.get_yscale() == "log"
-    np.testing.assert_allclose(eta, 1.992 - 0.0015 * gd + 4e-5 * gd**2, rtol=1e-12)
+    data = figure_data(all_figures()["viscosity"]())
+    orig = series(data, "original study: 1.992 - 0.0015 gd + 4e-5 gd$^2$", "line")
+    gd, eta = orig["x"].to_numpy(), orig["y"].to_numpy()
+    assert set(orig["x_scale"]) == {"log"} and set(orig["y_scale"]) == {"log"}
+    np.testing.assert_allclose(eta, 1.992 - 0.0015 * gd + 4e-5 * gd**2, rtol=1e-9)
     # the selected fit (quadratic, same coefficients) lies on it; the power law is K gd^(n-1)
-    _, sel = _line(fig, "fit: quadratic (selected)")
-    np.testing.assert_allclose(np.asarray(sel.get_ydata(), float), eta, rtol=1e-12)
-    _, pl = _line(fig, "fit: power_law")
-    x, y = (np.asarray(v, float) for v in pl.get_data())
-    np.testing.assert_allclose(y, 2.0 * x**0.1, rtol=1e-12)
-    labels = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert not any("cross" in t for t in labels), "a model that did not converge is drawn"
-    assert "reference data: rheometer" in labels
+    sel = series(data, "fit: quadratic (selected)", "line")
+    np.testing.assert_allclose(sel["y"], eta, rtol=1e-9)
+    pl = series(data, "fit: power_law", "line")
+    np.testing.assert_allclose(pl["y"], 2.0 * pl["x"] ** 0.1, rtol=1e-9)
+    drawn = set(data["series"])
+    assert not any("cross" in t for t in drawn), "a model that did not converge is drawn"
+    ref = series(data, "reference data: rheometer", "errorbar")
+    np.testing.assert_allclose(ref[["x", "y"]], [[5.0, 2.0], [50.0, 2.1]])
     # YADE points are eta_r * eta_f
-    yade = [c for c in ax.containers if c.get_label().startswith("YADE, matched laws (frictional")]
-    y = np.asarray(yade[0].lines[0].get_ydata(), float)
-    np.testing.assert_allclose(y, np.array([31.0, 58.0]) * ETA_F)
+    yade = series(data, "YADE, matched laws (frictional)", "errorbar")
+    np.testing.assert_allclose(yade["y"], np.array([31.0, 58.0]) * ETA_F)
     # the x range covers every plotted rate
-    lo, hi = ax.get_xlim()
-    assert lo <= 1.0 and hi >= 1000.0
+    assert orig["x_min"].iloc[0] <= 1.0 and orig["x_max"].iloc[0] >= 1000.0
 
 
 def test_contact_force_counts_only_touching_pairs() -> None:
@@ -274,56 +264,63 @@ def test_contact_force_counts_only_touching_pairs() -> None:
 def test_particles_figure_colours_circles_by_force_and_cuts_the_slab() -> None:
     p = particles()
     f = np.array([1.0, 2.0, 4.0, 8.0])
-    fig = plotting.particles_figure([("steady", p, f)], slab_half_width=1.5)
-    coll = fig.axes[0].collections[0]
-    # all four centres lie within their radius of the mid-plane (z spread 0.1)
-    np.testing.assert_allclose(coll.get_array(), f)
-    assert coll.norm.vmax == pytest.approx(8.0)
+    data = figure_data(plotting.particles_figure([("steady", p, f)], slab_half_width=1.5))
+    circles = data[(data["panel"] == 0) & (data["kind"] == "patches")]
+    np.testing.assert_allclose(circles["value"], f)  # coloured by the contact force
+    # all four lie within the slab (z spread 0.1): drawn at their (x, y) with the radius of
+    # their cut through the mid-plane z = 0.05, sqrt(r^2 - (z - 0.05)^2)
+    np.testing.assert_allclose(circles[["x", "y"]], p[["x", "y"]], atol=1e-9)
+    r_cut = np.sqrt(p["radius"] ** 2 - (p["z"] - 0.05) ** 2)
+    np.testing.assert_allclose((circles["y_hi"] - circles["y_lo"]) / 2, r_cut, rtol=1e-6)
 
 
 def test_timeseries_figure_marks_window_and_its_mean() -> None:
     df = series_table(2.0)
-    fig = plotting.timeseries_figure([("shear_stress_pa", "tau", [("run", df, (1.5, 4.0))])])
-    ax = fig.axes[0]
-    spans = [p for p in ax.patches]
-    assert spans, "no averaging window drawn"
-    box = spans[0].get_bbox()  # data coordinates of the span
-    assert box.x0 == pytest.approx(1.5) and box.x1 == pytest.approx(4.0)
-    mean_line = ax.collections[0].get_segments()[0]
+    data = figure_data(
+        plotting.timeseries_figure([("shear_stress_pa", "tau", [("run", df, (1.5, 4.0))])])
+    )
+    span = data[data["kind"] == "rectangle"]
+    np.testing.assert_allclose(span["x"], [1.5, 4.0])  # the averaging window
+    mean = data[data["kind"] == "segment"]
     inside = df[(df.strain >= 1.5) & (df.strain <= 4.0)]["shear_stress_pa"].mean()
-    assert mean_line[0][1] == pytest.approx(inside)
+    np.testing.assert_allclose(mean["x"], [1.5, 4.0])
+    np.testing.assert_allclose(mean["y"], inside, rtol=1e-9)
+    np.testing.assert_allclose(series(data, "run", "line")["y"], df["shear_stress_pa"])
 
 
 def test_plate_response_and_blast_plot_the_table_values() -> None:
-    fig = all_figures()["plate_response"]()
-    ax, line = _line(fig, "STF unit load")
-    np.testing.assert_allclose(line.get_ydata(), rmm_table(0.5)["response_per_power_m_per_w"])
-    assert ax.get_title() == "unit load"
+    data = figure_data(all_figures()["plate_response"]())
+    unit = series(data, "STF unit load", "line")
+    unit = unit[unit["panel"] == 0]  # the response row (the loss-factor row repeats the label)
+    np.testing.assert_allclose(unit["y"], rmm_table(0.5)["response_per_power_m_per_w"])
+    assert set(unit["title"]) == {"unit load"}
     # one column per load, the dissipated fraction below the response
-    assert len(fig.axes) == 4
-    frac = [ln for ln in fig.axes[3].get_lines() if ln.get_label() == "STF"][0]
-    np.testing.assert_allclose(frac.get_ydata(), rmm_table(0.2)["dissipated_fraction"])
-    fig = all_figures()["blast"]()
-    ax_u, u = _line(fig, "STF")
-    np.testing.assert_allclose(u.get_ydata(), blast_table(1.0)["uz_top_m"] * 1e3)  # mm
-    ax_e, line = _line(fig, "absorbed: STF (0.25 of input)")  # the summary's fraction
-    assert ax_e is not ax_u and ax_e.get_yscale() == "log"  # two panels: response, energies
-    absorbed = blast_table(1.0)["absorbed_energy_j_per_m"].to_numpy()
-    np.testing.assert_allclose(line.get_ydata(), np.where(absorbed > 0, absorbed, np.nan))
-    np.testing.assert_allclose(line.get_xdata(), blast_table(1.0)["time_s"] * 1e3)
-    ax_i, inp = _line(fig, "input: STF")
-    assert ax_i is ax_e
-    np.testing.assert_allclose(inp.get_ydata()[1:], blast_table(1.0)["input_energy_j_per_m"][1:])
-    ax_p, pulse = _line(fig, "pulse")  # right-hand axis of the response panel, MPa
-    assert ax_p.bbox.bounds == ax_u.bbox.bounds
-    np.testing.assert_allclose(pulse.get_ydata(), blast_table(1.0)["pressure_pa"] / 1e6)
+    assert sorted(data["panel"].unique()) == [0, 1, 2, 3]
+    frac = series(data, "STF", "line")
+    frac = frac[frac["panel"] == 3]
+    np.testing.assert_allclose(frac["y"], rmm_table(0.2)["dissipated_fraction"])
+    data = figure_data(all_figures()["blast"]())
+    u = series(data, "STF", "line")
+    u = u[u["panel"] == 0]  # the response panel
+    np.testing.assert_allclose(u["y"], blast_table(1.0)["uz_top_m"] * 1e3)  # mm
+    absorbed = series(data, "absorbed: STF (0.25 of input)", "line")  # the summary's fraction
+    assert set(absorbed["panel"]) != set(u["panel"])  # two panels: response, energies
+    assert set(absorbed["y_scale"]) == {"log"}
+    e = blast_table(1.0)["absorbed_energy_j_per_m"].to_numpy()
+    np.testing.assert_allclose(absorbed["y"], np.where(e > 0, e, np.nan))
+    np.testing.assert_allclose(absorbed["x"], blast_table(1.0)["time_s"] * 1e3)
+    inp = series(data, "input: STF", "line")
+    assert set(inp["panel"]) == set(absorbed["panel"])
+    np.testing.assert_allclose(inp["y"][1:], blast_table(1.0)["input_energy_j_per_m"][1:])
+    pulse = series(data, "pulse p(t) (right axis)", "line")  # MPa
+    np.testing.assert_allclose(pulse["y"], blast_table(1.0)["pressure_pa"] / 1e6)
 
 
 def test_blast_figure_bonded_absorbs_nothing_and_needs_the_energy_columns() -> None:
-    fig = all_figures()["blast_bonded_zero"]()
-    _, line = _line(fig, "absorbed: bonded (0 of input)")  # fraction from the table
-    assert np.all(np.isnan(line.get_ydata()))  # 0 J/m: nothing on the log axis
-    lo, hi = fig.axes[1].get_ylim()
+    data = figure_data(all_figures()["blast_bonded_zero"]())
+    line = series(data, "absorbed: bonded (0 of input)", "line")  # fraction from the table
+    assert line["y"].isna().all()  # 0 J/m: nothing on the log axis
+    lo = line["y_min"].iloc[0]
     assert lo == pytest.approx(1e-4 * blast_table(1.0)["absorbed_energy_j_per_m"].iloc[-1])
     old = blast_table(1.0).drop(columns=["absorbed_energy_j_per_m", "input_energy_j_per_m"])
     with pytest.raises(ValueError, match="input_energy_j_per_m, absorbed_energy_j_per_m"):
@@ -331,13 +328,11 @@ def test_blast_figure_bonded_absorbs_nothing_and_needs_the_energy_columns() -> N
 
 
 def test_dispersion_figure_puts_determinant_roots_on_rayleigh_lamb() -> None:
-    fig = plotting.dispersion_figure(dispersion_table())
-    ax = fig.axes[0]
-    lines = {ln.get_label(): ln for ln in ax.get_lines()}
-    assert set(lines) == {"Rayleigh-Lamb antisymmetric", "bonded, rmm determinant",
-                          "slip, rmm determinant"}  # fmt: skip
-    np.testing.assert_allclose(lines["bonded, rmm determinant"].get_xdata(),
-                               dispersion_table().frequency_hz[:20:3] / 1e3)  # fmt: skip
+    data = figure_data(plotting.dispersion_figure(dispersion_table()))
+    assert set(data["series"]) == {"Rayleigh-Lamb antisymmetric", "bonded, rmm determinant",
+                                   "slip, rmm determinant"}  # fmt: skip
+    bonded = series(data, "bonded, rmm determinant", "line")
+    np.testing.assert_allclose(bonded["x"], dispersion_table().frequency_hz[:20:3] / 1e3)
 
 
 def test_missing_column_is_named() -> None:
@@ -349,11 +344,10 @@ def test_missing_column_is_named() -> None:
 def test_timeseries_figure_draws_the_reported_mean_and_error() -> None:
     df = series_table(2.0)
     run = ("run", df, (1.0, 4.0), (1.9, 0.1))
-    fig = plotting.timeseries_figure([("shear_stress_pa", "tau", [run])], logy=True)
-    ax = fig.axes[0]
-    assert ax.get_yscale() == "log"
-    assert ax.collections[0].get_segments()[0][0][1] == pytest.approx(1.9)
-    band = ax.collections[1].get_paths()[0].vertices[:, 1]
+    data = figure_data(plotting.timeseries_figure([("shear_stress_pa", "tau", [run])], logy=True))
+    assert set(data["y_scale"]) == {"log"}
+    np.testing.assert_allclose(data[data["kind"] == "segment"]["y"], 1.9)
+    band = data[data["kind"] == "band"]["y"]
     assert band.min() == pytest.approx(1.8) and band.max() == pytest.approx(2.0)
 
 

@@ -9,8 +9,14 @@ from pathlib import Path
 
 import pytest
 import yaml
-from figures_helpers import JOB_FINISHED, compare_trees, result_files, run_args, smk
-from workflow_helpers import copy_workflow
+from workflow_helpers import (
+    JOB_FINISHED,
+    compare_trees,
+    copy_workflow,
+    result_files,
+    snakemake,
+    tiny_args,
+)
 
 pytestmark = pytest.mark.slow
 
@@ -33,7 +39,7 @@ def test_packing_from_the_same_seed_is_identical(tmp_path: Path) -> None:
     targets = ["results/packing/packing.data", "results/packing/packing.json"]
     for name in ("a", "b"):
         copy_workflow(tmp_path / name)
-        smk(tmp_path / name, *targets, *run_args(1))
+        snakemake(tmp_path / name, *targets, *tiny_args(1))
     files = result_files(tmp_path / "a" / "results")
     assert set(files) == {"packing/packing.data", "packing/packing.json"}
     assert compare_trees(tmp_path / "a" / "results", tmp_path / "b" / "results") == []
@@ -55,7 +61,7 @@ def test_rerun_of_the_figures_and_the_fit_is_byte_identical(
 
     # 1. the figures (leaves of the DAG: nothing else reruns)
     mtime_only = ("--rerun-triggers", "mtime")
-    proc = smk(work, *run_args(2), *mtime_only, "--forcerun", *present)
+    proc = snakemake(work, *tiny_args(2), *mtime_only, "--forcerun", *present)
     ran = set(JOB_FINISHED.findall(proc.stdout + proc.stderr))
     assert ran <= {*present, "all"} and set(present) <= ran, ran
     for png in figures:
@@ -64,8 +70,8 @@ def test_rerun_of_the_figures_and_the_fit_is_byte_identical(
             assert f.read_bytes() == (work / rel).read_bytes(), f"{rel} changed"
 
     # 2. the fit, alone (--until: its dependants are left out of date in this copy)
-    proc = smk(
-        work, *run_args(2), *mtime_only, "--forcerun", "fit_viscosity", "--until", "fit_viscosity"
+    proc = snakemake(
+        work, *tiny_args(2), *mtime_only, "--forcerun", "fit_viscosity", "--until", "fit_viscosity"
     )
     assert set(JOB_FINISHED.findall(proc.stdout + proc.stderr)) == {"fit_viscosity"}
     for name in ("law.json", "models.csv"):
@@ -79,7 +85,7 @@ def test_report_has_every_figure_with_captions_from_the_config(
 ) -> None:
     work = tmp_path / "report"
     shutil.copytree(reference, work, symlinks=True)
-    smk(work, *run_args(2), "--report", "results/report.html")
+    snakemake(work, *tiny_args(2), "--report", "results/report.html")
     html = (work / "results" / "report.html").read_text()
     assert "{{" not in html and "{%" not in html, "unrendered Jinja in a caption"
     for png in sorted((reference / "results" / "figures").glob("*.png")):

@@ -24,17 +24,17 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
-from figures_helpers import (
+from workflow_helpers import (
     JOB_FINISHED,
     JOB_STARTED,
+    SNAKEMAKE,
     compare_trees,
-    copy_sources,
-    run_args,
+    copy_workflow,
     scratch_files,
-    smk,
+    snakemake,
     snapshot_env,
+    tiny_args,
 )
-from workflow_helpers import SNAKEMAKE
 
 pytestmark = pytest.mark.slow
 
@@ -53,7 +53,7 @@ def _default_sigint() -> None:
 def start(workdir: Path, log: Path, *extra: str) -> subprocess.Popen:
     fh = log.open("w")
     proc = subprocess.Popen(
-        [SNAKEMAKE, *extra, *run_args(2)],
+        [SNAKEMAKE, *extra, *tiny_args(2)],
         cwd=workdir,
         stdout=fh,
         stderr=subprocess.STDOUT,
@@ -124,7 +124,7 @@ def mtimes(root: Path) -> dict[str, int]:
 
 
 def test_killed_run_resumes_without_redoing_jobs(reference: Path, tmp_path: Path) -> None:
-    work = copy_sources(reference, tmp_path / "work")  # the reference's code, not the repo's
+    work = copy_workflow(tmp_path / "work", reference)  # the reference's code, not the repo's
     results, ref_results = work / "results", reference / "results"
 
     # 1. Ctrl-C while jobs run
@@ -163,7 +163,7 @@ def test_killed_run_resumes_without_redoing_jobs(reference: Path, tmp_path: Path
     after_kill = {n: m for n, m in mtimes(results).items() if f"results/{n}" not in marked}
 
     # 3. unlock, resume to the end
-    smk(work, "--unlock", *run_args(2))
+    snakemake(work, "--unlock", *tiny_args(2))
     log3 = tmp_path / "run3.log"
     proc = start(work, log3, "--rerun-incomplete")
     assert proc.wait(timeout=1800) == 0, log3.read_text()[-3000:]
@@ -174,7 +174,7 @@ def test_killed_run_resumes_without_redoing_jobs(reference: Path, tmp_path: Path
     problems = compare_trees(results, ref_results, timings=timings)
     assert not problems, problems
     # nothing left to do, and the three runs together ran each job about once
-    dry = smk(work, "-n", *run_args(2))
+    dry = snakemake(work, "-n", *tiny_args(2))
     assert "Nothing to be done" in dry.stdout + dry.stderr
     ref_log = reference / "reference.log"
     ran = Counter(finished1 + rerun2 + JOB_FINISHED.findall(text3))

@@ -8,6 +8,7 @@ matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from workflow_helpers import figure_data, series  # noqa: E402
 
 from stf import plotting  # noqa: E402
 
@@ -29,12 +30,18 @@ def _response(scale: float) -> pd.DataFrame:
 
 def test_plate_response_figure_has_loss_factor_row_bands_and_window():
     fig = plotting.plate_response_figure({"unit": {"a": _response(1.0), "b": _response(2.0)}})
-    axes = fig.axes
-    assert len(axes) == 3
-    eta = axes[1].get_lines()[1].get_ydata()
-    np.testing.assert_allclose(eta, 4e-4)
-    assert len(axes[0].collections) == 2  # one band per case
-    assert "|x| <= 0.5 m" in axes[2].get_ylabel()
+    data = figure_data(fig)
+    assert sorted(data["panel"].unique()) == [0, 1, 2]
+    eta = series(data, "b", "line")
+    np.testing.assert_allclose(eta[eta["panel"] == 1]["y"], 4e-4)  # the loss-factor row
+    n = _response(1.0)["frequency_hz"].size
+    bands = data[(data["panel"] == 0) & (data["kind"] == "band")]
+    ratio = bands["y"] * bands["x"]  # the band edges are 0.9 and 1.1 x scale / f
+    for scale in (1.0, 2.0):  # one lo-hi band per case
+        for edge in (0.9, 1.1):
+            assert np.isclose(ratio, edge * scale, rtol=1e-8).sum() >= n
+    labels = set(data[data["panel"] == 2]["y_label"])
+    assert labels == {"fraction of input power\ndissipated within |x| <= 0.5 m"}
     assert plotting.window_label("dissipated_fraction_x0p25m") == "|x| <= 0.25 m"
 
 
@@ -65,13 +72,18 @@ def test_design_map_figure_draws_sweep_optimum_and_estimate():
             "blast_window_s": 0.01,
         }
     )
-    fig = plotting.design_map_figure(table, sweep)
-    ax_c, ax_b = fig.axes
-    np.testing.assert_allclose(ax_c.get_lines()[0].get_ydata(), sweep["loss_factor"])
-    assert ax_c.get_lines()[1].get_xdata()[0] == 1e7  # the optimum marker
-    assert ax_c.get_lines()[2].get_xdata()[0] == 1.4e7  # the impedance estimate
-    assert "|x| <= 0.5 m, t <= 10 ms" in ax_b.get_ylabel()
-    stf = ax_b.get_lines()[0]
-    np.testing.assert_allclose(stf.get_ydata(), [0.5, 3e-4])
-    band = ax_b.collections[0].get_segments()  # the STF rows' lo-hi bars
-    np.testing.assert_allclose([seg[:, 1] for seg in band], [[0.4, 0.6], [2e-4, 4e-4]])
+    data = figure_data(plotting.design_map_figure(table, sweep))
+    curve = series(data, "steel: viscous film", "line")
+    np.testing.assert_allclose(curve["y"], sweep["loss_factor"])
+    np.testing.assert_allclose(series(data, "unlabelled 1")[["x", "y"]], [[1e7, 0.5]])  # optimum
+    assert series(data, "unlabelled 2")["x"].tolist() == [1.4e7, 1.4e7]  # impedance estimate
+    np.testing.assert_allclose(
+        series(data, "steel: stf films")[["x", "y"]], [[1e7, 0.5], [4e3, 4e-4]]
+    )
+    blast = data[data["panel"] == 1]
+    assert set(blast["y_label"]) == {"blast energy absorbed\nwithin |x| <= 0.5 m, t <= 10 ms"}
+    np.testing.assert_allclose(series(data, "steel: stf", "line")["y"], [0.5, 3e-4])
+    bars = blast[blast["kind"] == "segment"]  # the STF rows' lo-hi bars
+    np.testing.assert_allclose(
+        bars[["x", "y"]], [[1e-6, 0.4], [1e-6, 0.6], [1e-3, 2e-4], [1e-3, 4e-4]]
+    )

@@ -83,6 +83,6 @@ if [[ $submitted -lt 1 ]]; then
   exit 1
 fi
 
-"$python" "$repo/tests/figures_helpers.py" "$reference" "$work/slurm/results"
+"$python" "$repo/tests/workflow_helpers.py" "$reference" "$work/slurm/results"
 echo "timings (s): cluster up $((t_up - t0)), local run $t_local, SLURM run $t_slurm," \
   "total $(($(date +%s) - t0)) (uptime: $(uptime | sed 's/.*load average/load average/'))"

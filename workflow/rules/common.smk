@@ -37,11 +37,13 @@ def periodic_files(phi, seed, name, state, rates):
 
 
 def figure_outputs(name, category, subcategory=None):
-    """PNG (in the report, caption workflow/report/<name>.rst) and SVG of a figure."""
+    """PNG (in the report, caption workflow/report/<name>.rst), SVG and the CSV of the plotted
+    numbers (stf.plotting.plotted_data) of a figure."""
     kw = {"caption": f"../report/{name}.rst", "category": category}
     if subcategory:
         kw["subcategory"] = subcategory
     return {
         "png": report(f"results/figures/{name}.png", **kw),
         "svg": f"results/figures/{name}.svg",
+        "csv": f"results/figures/{name}.csv",
     }

@@ -19,4 +19,6 @@ with fail_cleanly(snakemake.log[0]):
         with open(summary) as fh:
             cases[label] = (pd.read_csv(table), json.load(fh))
     fig = plotting.blast_figure(cases)
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )

@@ -13,4 +13,6 @@ with fail_cleanly(snakemake.log[0]):
     fig = plotting.design_map_figure(
         pd.read_csv(snakemake.input.table), pd.read_csv(snakemake.input.sweep)
     )
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )

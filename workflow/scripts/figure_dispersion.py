@@ -9,4 +9,10 @@ snakemake = globals()["snakemake"]
 
 with fail_cleanly(snakemake.log[0]):
     fig = plotting.dispersion_figure(pd.read_csv(snakemake.input.table))
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=snakemake.params.dpi)
+    plotting.save_figure(
+        fig,
+        snakemake.output.png,
+        snakemake.output.svg,
+        dpi=snakemake.params.dpi,
+        data=snakemake.output.csv,
+    )

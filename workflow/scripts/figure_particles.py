@@ -23,4 +23,6 @@ with fail_cleanly(snakemake.log[0]):
         slab_half_width=p.slab_half_width,
         suptitle=f"periodic cell, state {p.state}, {p.shear_rate:g} 1/s",
     )
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )

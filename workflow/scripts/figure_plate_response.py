@@ -35,4 +35,6 @@ with fail_cleanly(snakemake.log[0]):
             curves[label] = table
         loads[title] = curves
     fig = plotting.plate_response_figure(loads)
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )

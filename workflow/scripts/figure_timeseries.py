@@ -44,4 +44,6 @@ with fail_cleanly(snakemake.log[0]):
             cp = runs(inputs["cone_plate_series"], inputs["cone_plate_summaries"], "torque_n_m")
         panels.append((col, f"cone-plate: torque on the cone\n({unit})", cp))
     fig = plotting.timeseries_figure(panels, logy=True)
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )

@@ -24,6 +24,8 @@ with fail_cleanly(snakemake.log[0]):
         fluid_viscosity_pa_s=p.fluid_viscosity,
         original=p.comparison_law,
     )
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )
     with open(snakemake.log[0], "a") as fh:
         fh.write(f"inputs: {sorted(inputs)} -> {snakemake.output.png}, {snakemake.output.svg}\n")
