@@ -25,8 +25,14 @@ def test_packing_summary(tiny_run: Path) -> None:
 
 @pytest.mark.parametrize("geometry", ["periodic", "cone_plate"])
 def test_viscosity_tables_are_finite(tiny_run: Path, geometry: str) -> None:
+    import yaml
+
     table = pd.read_csv(tiny_run / f"results/micro/{geometry}/viscosity.csv")
-    assert len(table) >= 1
+    tiny = yaml.safe_load((tiny_run / "tests/config/tiny.yaml").read_text())[geometry]
+    rates = sorted(float(r) for r in tiny["shear_rates_1_per_s"])
+    states = len(tiny["states"]) if geometry == "periodic" else 1  # cone-plate: one state
+    assert len(table) == states * len(rates)  # one row per run of the tiny config
+    assert sorted(table["shear_rate_1_per_s"].unique()) == pytest.approx(rates)
     for column in ("shear_rate_1_per_s", "viscosity_pa_s", "viscosity_err_pa_s", "phi"):
         assert np.all(np.isfinite(table[column])), column
     assert np.all(table["viscosity_pa_s"] > 0)

@@ -59,26 +59,111 @@ def test_validate_normalises_without_touching_files():
 
 
 @pytest.mark.parametrize(
-    ("path", "value", "field"),
+    ("path", "value", "message"),
     [
-        ("layers.0.poisson_ratio", 0.5, "rmm.layers[0].poisson_ratio"),
-        ("layers.0.poisson_ratio", -1.0, "rmm.layers[0].poisson_ratio"),
-        ("layers.0.thickness_m", 0.0, "rmm.layers[0].thickness_m"),
-        ("layers.0.thickness_m", -0.02, "rmm.layers[0].thickness_m"),
-        ("frequencies_hz", [100, 0.0], "rmm.frequencies_hz[1]"),
-        ("frequencies_hz", [-5.0], "rmm.frequencies_hz[0]"),
-        ("frequencies_hz", {"start": 0, "stop": 10, "count": 3}, "rmm.frequencies_hz.start"),
-        ("interfaces.0.film_thickness_m", -1e-3, "rmm.interfaces[0].film_thickness_m"),
-        ("interfaces.0.type", "glue", "rmm.interfaces[0].type"),
-        ("load.face", "side", "rmm.load.face"),
-        ("layer_count", 3.5, "rmm.layer_count"),
-        ("load.colour", "red", "rmm.load"),
+        (
+            "layers.0.poisson_ratio",
+            0.5,
+            "rmm.layers[0].poisson_ratio = 0.5 is invalid: must be a number in (-1, 0.5)",
+        ),
+        (
+            "layers.0.poisson_ratio",
+            -1.0,
+            "rmm.layers[0].poisson_ratio = -1.0 is invalid: must be a number in (-1, 0.5)",
+        ),
+        (
+            "layers.0.thickness_m",
+            0.0,
+            "rmm.layers[0].thickness_m = 0.0 is invalid: must be a number > 0",
+        ),
+        (
+            "layers.0.thickness_m",
+            -0.02,
+            "rmm.layers[0].thickness_m = -0.02 is invalid: must be a number > 0",
+        ),
+        (
+            "frequencies_hz",
+            [100, 0.0],
+            "rmm.frequencies_hz[1] = 0.0 is invalid: must be a number > 0",
+        ),
+        ("frequencies_hz", [-5.0], "rmm.frequencies_hz[0] = -5.0 is invalid: must be a number > 0"),
+        (
+            "frequencies_hz",
+            {"start": 0, "stop": 10, "count": 3},
+            "rmm.frequencies_hz.start = 0 is invalid: must be a number > 0",
+        ),
+        (
+            "frequencies_hz",
+            {"start": 20, "stop": 10, "count": 3},
+            "rmm.frequencies_hz.stop = 10 is invalid: must be >= start (20)",
+        ),
+        (
+            "interfaces.0.film_thickness_m",
+            -1e-3,
+            "rmm.interfaces[0].film_thickness_m = -0.001 is invalid: must be a number > 0",
+        ),
+        (
+            "interfaces.0.type",
+            "glue",
+            "rmm.interfaces[0].type = 'glue' is invalid: must be one of 'bonded', "
+            "'slip', 'viscous', 'stf'",
+        ),
+        (
+            "interfaces.0.type",
+            "viscous",
+            "rmm.interfaces[0].c_eq_pa_s_per_m is required for type 'viscous'",
+        ),
+        (
+            "interfaces",
+            [{"type": "bonded", "law": "x.json"}],
+            "rmm.interfaces[0]: unknown key 'law' for type 'bonded'; allowed: type",
+        ),
+        (
+            "interfaces",
+            [{"type": "slip"}] * 2,
+            "rmm.interfaces has 2 entries: 5 layers need one entry or 4 entries",
+        ),
+        ("load.face", "side", "rmm.load.face = 'side' is invalid: must be one of 'bottom', 'top'"),
+        (
+            "load.face",
+            "top",
+            "rmm.load.face = 'top' is invalid: a line load on the top face makes "
+            "u_z(top, x=0) log-divergent; use type: strip",
+        ),
+        ("load.type", "strip", "rmm.load.width_m is required for type 'strip'"),
+        ("layer_count", 3.5, "rmm.layer_count = 3.5 is invalid: must be an integer in [1, 200]"),
+        ("layer_count", 201, "rmm.layer_count = 201 is invalid: must be an integer in [1, 200]"),
+        (
+            "load.colour",
+            "red",
+            "rmm.load: unknown key 'colour' for type 'line'; allowed: type, "
+            "amplitude_n_per_m, face",
+        ),
+        (
+            "colour",
+            "red",
+            "rmm: unknown key(s) 'colour'; allowed: layers, layer_count, "
+            "interfaces, load, frequencies_hz, observation_half_width_m, numerics, "
+            "stf_iteration, blast",
+        ),
+        (
+            "numerics",
+            {"solver": "lu"},
+            "rmm.numerics.solver = 'lu' is invalid: must be one of 'compiled', "
+            "'recursion', 'dense'",
+        ),
+        (
+            "blast",
+            {"time_samples": 33},
+            "rmm.blast.time_samples = 33 is invalid: must be an even integer in [16, 1048576]",
+        ),
     ],
 )
-def test_bad_values_name_the_field(path, value, field):
+def test_bad_values_name_the_field_and_the_allowed_range(path, value, message):
+    """One line: the key, the value and what the schema allows (ranges from the schema)."""
     with pytest.raises(ValueError) as exc:
         validate_plate_config(_with(path, value))
-    assert field in str(exc.value)
+    assert str(exc.value) == message
 
 
 def _run(tmp_path, cfg, *extra):
@@ -91,15 +176,20 @@ def _run(tmp_path, cfg, *extra):
 def test_cli_bad_input_messages(tmp_path, capsys):
     rc, out = _run(tmp_path, _with("layers.0.poisson_ratio", 0.55))
     assert rc == 2 and not out.exists()
-    assert "rmm.layers[0].poisson_ratio" in capsys.readouterr().err
+    assert capsys.readouterr().err == (
+        "error: rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)\n"
+    )
     rc, out = _run(tmp_path, GOOD)  # law file results/fit/law.json missing (cwd = tmp)
     err = capsys.readouterr().err
     assert rc == 2 and not out.exists()
-    assert "rmm.interfaces[0].law" in err and "does not exist" in err
+    assert err == (
+        "error: rmm.interfaces[0].law = 'results/fit/law.json': law file does not exist\n"
+    )
     rc, _ = _run(tmp_path, _with("frequencies_hz", [0.0]))
-    assert rc == 2 and "rmm.frequencies_hz[0]" in capsys.readouterr().err
-    rc, _ = _run(tmp_path, _with("layers.0.thickness_m", -1))
-    assert rc == 2 and "rmm.layers[0].thickness_m" in capsys.readouterr().err
+    assert rc == 2
+    assert capsys.readouterr().err == (
+        "error: rmm.frequencies_hz[0] = 0.0 is invalid: must be a number > 0\n"
+    )
 
 
 def test_cli_response_table(tmp_path, monkeypatch):
