@@ -154,13 +154,21 @@ def _dot4(mat, row, x, j, s) -> complex:
 
 
 @numba.njit(cache=True)
+def _workspace(n):
+    """Scratch of one system's recursion: LU stages, node block, top block, amplitudes."""
+    return (
+        np.empty((max(n - 1, 1), 4, 9), dtype=np.complex128),
+        np.empty((6, 9), dtype=np.complex128),
+        np.empty((4, 5), dtype=np.complex128),
+        np.empty((4, n), dtype=np.complex128),
+    )
+
+
+@numba.njit(cache=True)
 def amplitudes(bot, top, lid, omega, c, pz, px, face_top, zs, out) -> None:
     """Amplitudes out (4, N, S) of every system."""
     n = lid.size
-    stages = np.empty((max(n - 1, 1), 4, 9), dtype=np.complex128)
-    m = np.empty((6, 9), dtype=np.complex128)
-    tm = np.empty((4, 5), dtype=np.complex128)
-    x = np.empty((4, n), dtype=np.complex128)
+    stages, m, tm, x = _workspace(n)
     for s in range(omega.size):
         _solve_one(bot, top, lid, omega, c, pz, px, face_top, zs, s, stages, m, tm, x)
         out[:, :, s] = x
@@ -170,10 +178,7 @@ def amplitudes(bot, top, lid, omega, c, pz, px, face_top, zs, out) -> None:
 def fields(bot, top, lid, omega, c, pz, px, face_top, zs, w_bot, w_top) -> None:
     """State vectors w_bot, w_top (4, N, S) at the bottom / top of every layer."""
     n = lid.size
-    stages = np.empty((max(n - 1, 1), 4, 9), dtype=np.complex128)
-    m = np.empty((6, 9), dtype=np.complex128)
-    tm = np.empty((4, 5), dtype=np.complex128)
-    x = np.empty((4, n), dtype=np.complex128)
+    stages, m, tm, x = _workspace(n)
     for s in range(omega.size):
         _solve_one(bot, top, lid, omega, c, pz, px, face_top, zs, s, stages, m, tm, x)
         for j in range(n):
@@ -186,10 +191,7 @@ def fields(bot, top, lid, omega, c, pz, px, face_top, zs, w_bot, w_top) -> None:
 def displacements(bot, top, lid, omega, c, pz, px, face_top, zs, uz_bot, uz_top, slip) -> None:
     """u_z at the bottom and top faces (S,) and the interface slips (N-1, S)."""
     n = lid.size
-    stages = np.empty((max(n - 1, 1), 4, 9), dtype=np.complex128)
-    m = np.empty((6, 9), dtype=np.complex128)
-    tm = np.empty((4, 5), dtype=np.complex128)
-    x = np.empty((4, n), dtype=np.complex128)
+    stages, m, tm, x = _workspace(n)
     for s in range(omega.size):
         _solve_one(bot, top, lid, omega, c, pz, px, face_top, zs, s, stages, m, tm, x)
         uz_bot[s] = _dot4(bot[lid[0]], 1, x, 0, s)

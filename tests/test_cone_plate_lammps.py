@@ -109,6 +109,9 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     # the plate rests
     assert np.allclose(p[["vx", "vy", "vz"]].to_numpy(), 0.0)
     assert p[["x", "y", "z"]].to_numpy() == pytest.approx(plate, abs=1e-9)
+    # the pair dump names its columns; the walls' own pairs are excluded from the pair lists
+    step, pairs = read_dump(tmp_path / "pairs.txt")[0]
+    assert step == 0 and list(pairs.columns) == ["dist", "type1", "type2"] and len(pairs) == 0
 
 
 @pytest.fixture(scope="module")
@@ -121,6 +124,37 @@ def tiny_cell(tiny_config, tmp_path_factory):
         spec, pack, folder / "cell.data", folder / "cell.json", folder / "fill.log"
     )
     return folder, summary
+
+
+def test_pair_dump_of_the_tiny_cell_is_read_by_column_names(
+    tiny_cell, tiny_config, tmp_path, plugin_so
+):
+    """The template's pair dump (dump local, OVITO-ready) names its columns dist, type1,
+    type2; at step 0 each row is a pair of the cell's data file at its centre distance, and
+    its suspension pairs closer than a surface gap of 0.1 a (inside the lubrication range
+    0.25 a_m, so in the pair list) are exactly the data file's."""
+    from stf.lammps_io import read_sphere_data
+
+    folder, _ = tiny_cell
+    spec = cr.run_spec(tiny_config, 100.0)
+    spec["run"]["strain"] = 20.0 / cr.periodic.numerics_for(spec).steps_per_strain
+    variables, _, _ = cr.template_variables(spec, folder / "cell.data", tmp_path)
+    run_lammps(cr.TEMPLATE, tmp_path / "log.lammps", variables, plugin=plugin_so)
+    step, pairs = read_dump(tmp_path / "pairs.txt")[0]
+    assert step == 0 and list(pairs.columns) == ["dist", "type1", "type2"]
+    data = read_sphere_data(folder / "cell.data")
+    iu = np.triu_indices(len(data.radii), 1)
+    dist = np.linalg.norm(data.positions[iu[0]] - data.positions[iu[1]], axis=1)
+    ordered = np.sort(dist)
+    at = np.searchsorted(ordered, pairs["dist"]).clip(1, dist.size - 1)
+    nearest = np.minimum(abs(ordered[at] - pairs["dist"]), abs(ordered[at - 1] - pairs["dist"]))
+    assert nearest.max() < 1e-7  # each dumped distance is one of the data file's
+    susp = (data.types[iu[0]] <= cp.TYPE_LARGE) & (data.types[iu[1]] <= cp.TYPE_LARGE)
+    touch = susp & (dist <= data.radii[iu[0]] + data.radii[iu[1]] + 0.1)
+    radius = {t: data.radii[data.types == t][0] for t in (cp.TYPE_SMALL, cp.TYPE_LARGE)}
+    rows = pairs[(pairs["type1"] <= cp.TYPE_LARGE) & (pairs["type2"] <= cp.TYPE_LARGE)]
+    reach = rows["type1"].map(radius) + rows["type2"].map(radius) + 0.1
+    assert touch.sum() > 0 and int((rows["dist"] <= reach).sum()) == int(touch.sum())
 
 
 def test_fill_of_the_tiny_cell(tiny_cell, tiny_config):

@@ -288,17 +288,13 @@ def test_cli_blast_outputs(tmp_path):
     assert main(["blast", str(plate), "--out", str(out), "--summary", str(summary)]) == 0
     import pandas as pd
 
-    df = pd.read_csv(out)
-    assert list(df.columns[:6]) == [
-        "time_s",
-        "pressure_pa",
-        "uz_top_m",
-        "vz_top_m_per_s",
-        "input_energy_j_per_m",
-        "absorbed_energy_j_per_m",
-    ]  # then absorbed_energy_i_j_per_m (tests/test_rmm_blast_energy.py)
+    df = pd.read_csv(out)  # columns: tests/test_rmm_blast_energy.py
     assert len(df) == 16
     s = json.loads(summary.read_text())
+    # the JSON totals are the table's row at energy_time_s (T/2), to the CSV's 10 digits
+    row = df[np.isclose(df["time_s"], s["energy_time_s"], rtol=1e-9)]
+    assert s["energy_time_s"] == pytest.approx(0.004) and len(row) == 1
+    assert row["input_energy_j_per_m"].iloc[0] == pytest.approx(s["input_energy_j_per_m"], 1e-9)
     assert s["input_energy_j_per_m"] > 0 and len(s["absorbed_energy_j_per_m"]) == 4
     assert s["shear_rate_eff_1_per_s"] == [None] * 4  # a viscous interface has no film rate
 
@@ -440,25 +436,12 @@ def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, 
     # one the node count exceeds the bound
     cfg = _viscous_cfg()
     cfg["observation_half_width_m"] = 30.0
-    cfg["numerics"]["x_points"] = 201
     cfg["frequencies_hz"] = {"start": 100.0, "stop": 20000.0, "count": 40}
-    plate.write_text(yaml.safe_dump(cfg))
-    _fails_cleanly(
-        tmp_path,
-        capsys,
-        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
-        "rmm.numerics.x_points = 201",
-        "observation_half_width_m = 30",
-    )
-    cfg["numerics"]["x_points"] = 4001
-    plate.write_text(yaml.safe_dump(cfg))
-    _fails_cleanly(
-        tmp_path,
-        capsys,
-        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
-        "memory_limit_bytes",
-        "observation_half_width_m = 30",
-    )
+    for x_points, cause in ((201, "rmm.numerics.x_points = 201"), (4001, "memory_limit_bytes")):
+        cfg["numerics"]["x_points"] = x_points
+        plate.write_text(yaml.safe_dump(cfg))
+        argv = ["response", str(plate), "--out", str(tmp_path / "t.csv")]
+        _fails_cleanly(tmp_path, capsys, argv, cause, "observation_half_width_m = 30")
 
 
 def _project_config_for_cli(tmp_path, monkeypatch, keep_suspension: bool):
