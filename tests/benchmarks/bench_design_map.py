@@ -1,6 +1,6 @@
 """Cost of the default design map (not a test): ``python tests/benchmarks/bench_design_map.py``.
 
-Runs rmm.workflow.run_design_map on config.yaml's rmm section (suspension density resolved)
+Runs stf.plate_cases.run_design_map on config.yaml's rmm section (suspension density resolved)
 with a law JSON (``--law``; default: the power law of the tiny configuration's fit, K = 0.5
 Pa s^n, n = 1.617, fitted 10-1000 1/s, relative standard errors 5 % on K and 1 % on n) and
 prints the CPU seconds of this process (time.process_time), the wall time, the map's rows and
@@ -23,8 +23,7 @@ import numpy as np
 import yaml
 
 import rmm
-from rmm.config import validate_plate_config
-from rmm.workflow import run_design_map
+from stf.plate_cases import plate_settings, run_design_map
 
 ROOT = Path(rmm.__file__).resolve().parents[1]  # the checkout whose rmm is imported
 TINY_LAW = {
@@ -58,7 +57,7 @@ def main() -> None:
     for itf in rmm["interfaces"]:
         if itf.get("type") == "stf":
             itf["law"] = law
-    cfg = validate_plate_config(rmm, suspension=full["suspension"])
+    cfg = plate_settings(rmm, suspension=full["suspension"])
     prof = cProfile.Profile() if args.profile else None
     cpu0, wall0 = time.process_time(), time.perf_counter()
     if prof:

@@ -29,7 +29,7 @@ import yaml
 
 import rmm.system
 from rmm.blast import blast_response
-from rmm.config import STUDY_QUADRATIC_LAW, build_model, validate_plate_config
+from rmm.config import build_model, validate_plate_config
 from rmm.contour import contour
 from rmm.response import frequency_response
 from rmm.system import (
@@ -42,11 +42,13 @@ from rmm.system import (
 )
 
 ROOT = Path(__file__).resolve().parents[2]
+#: the study's quadratic law, as config.yaml gives it (rmm.workflow.comparison_law)
+STUDY_LAW = yaml.safe_load((ROOT / "config.yaml").read_text())["rmm"]["workflow"]["comparison_law"]
 
 
 def _default_cfg(law) -> dict:
     full = yaml.safe_load((ROOT / "config.yaml").read_text())
-    section = dict(full["rmm"])
+    section = {k: v for k, v in full["rmm"].items() if k != "workflow"}
     section["interfaces"] = [
         dict(itf, law=law) if itf.get("type") == "stf" else itf for itf in section["interfaces"]
     ]
@@ -92,7 +94,7 @@ def bench_grid(n_freq: int, repeat: int, loop_systems: int) -> dict:
     """Every round times each method once (the loop on its own slice of ``loop_systems //
     repeat`` systems, scaled to the grid), so a change of machine load hits all methods of
     a round alike; the ratios are taken per round (median and range reported)."""
-    cfg = _default_cfg(STUDY_QUADRATIC_LAW)
+    cfg = _default_cfg(STUDY_LAW)
     m = build_model(cfg)
     plate = m["plate"]
     f = np.geomspace(100.0, 20000.0, n_freq)
@@ -164,7 +166,7 @@ def bench_bounds(n_freq: int, repeat: int) -> dict:
     solved with the elimination replaced by its arithmetic alone (free pivoting) and by
     nothing (everything but the elimination); ratios to the dense solve per round. Timing
     only: the answers of both variants are wrong."""
-    cfg = _default_cfg(STUDY_QUADRATIC_LAW)
+    cfg = _default_cfg(STUDY_LAW)
     m = build_model(cfg)
     plate = m["plate"]
     om = 2 * np.pi * np.geomspace(100.0, 20000.0, n_freq)
@@ -197,7 +199,7 @@ def _ratio(r: np.ndarray) -> str:
 
 
 def bench_sweep(repeat: int) -> dict:
-    cfg = _default_cfg(STUDY_QUADRATIC_LAW)
+    cfg = _default_cfg(STUDY_LAW)
     out = {}
     for solver in ("compiled", "recursion", "dense"):
         for name, itf in (("bonded", {"type": "bonded"}), ("stf_unit", None)):
