@@ -8,7 +8,7 @@ the checks a schema cannot express (layer and interface counts, a line load on t
 face, ``stop >= start``, the ``suspension`` film density); it opens no file and raises
 ValueError with one line naming the key and its allowed range, e.g.
 ``rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)``.
-``build_model(cfg)`` turns a validated section into solver objects; ``load_law`` is the one
+``build_model(cfg)`` turns a validated section into solver objects; ``law_callable`` is the one
 place where a law file or an inline law becomes a callable eta(gd).
 """
 
@@ -307,9 +307,9 @@ def law_files(cfg: Mapping[str, Any]) -> list[str]:
     return seen
 
 
-def load_law(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "."):
+def law_callable(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "."):
     """Callable eta(gd) from a path or an inline dict (via stf.law); names ``field`` on error."""
-    from stf import law as stf_law  # lazy: only needed for STF interfaces
+    from stf.law import law_from_dict, load_law  # lazy: STF interfaces only
 
     if isinstance(spec, str):
         path = Path(spec)
@@ -318,11 +318,11 @@ def load_law(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "
         if not path.is_file():
             raise ValueError(f"{field} = {spec!r}: law file does not exist ({path})")
         try:
-            return stf_law.load_law(path)
+            return load_law(path)
         except (ValueError, KeyError, json.JSONDecodeError) as exc:
             raise ValueError(f"{field} = {spec!r}: {exc}") from exc
     try:
-        return stf_law.law_from_dict(dict(spec))
+        return law_from_dict(dict(spec))
     except (ValueError, KeyError) as exc:
         raise ValueError(f"{field}: {exc}") from exc
 
@@ -350,7 +350,7 @@ def build_model(cfg: Mapping[str, Any], base_dir: str | Path = ".", laws: Mappin
             else:
                 key = json.dumps(d["law"], sort_keys=True)
                 if key not in cache:
-                    cache[key] = load_law(d["law"], f"rmm.interfaces[{i}].law", base_dir)
+                    cache[key] = law_callable(d["law"], f"rmm.interfaces[{i}].law", base_dir)
                 law = cache[key]
                 name = d["law"] if isinstance(d["law"], str) else d["law"]["model"]
             rho = d.get("film_density_kg_m3")

@@ -31,7 +31,7 @@ def summarise(
 ) -> dict[str, Any]:
     import pandas as pd
 
-    from rmm.config import load_law
+    from rmm.config import law_callable
 
     out: dict[str, Any] = {"responses": {}, "blasts": {}}
     n_if = len(cfg["interfaces"])
@@ -65,7 +65,7 @@ def summarise(
         }
     stf_law = next((itf["law"] for itf in cfg["interfaces"] if itf["type"] == "stf"), None)
     if stf_law is not None and "stf_unit" in tables:
-        law = load_law(stf_law, "rmm.interfaces.law")
+        law = law_callable(stf_law, "rmm.interfaces.law")
         hf = next(itf["film_thickness_m"] for itf in cfg["interfaces"] if itf["type"] == "stf")
         eta_low = float(
             np.asarray(law(np.array([cfg["stf_iteration"]["initial_rate_1_per_s"]])))[0]
