@@ -61,19 +61,20 @@ import numpy as np
 from rmm.plan import SweepPlan
 from rmm.plate import Plate
 from rmm.response import Load, Numerics, StfOptions, harmonic_solve
+from rmm.schema import default
 
 
 @dataclass(frozen=True)
 class BlastSpec:
-    peak_pressure_pa: float = 1.0e7
-    positive_duration_s: float = 1.0e-3
-    decay: float = 1.0
-    width_m: float = 0.5
-    window_s: float = 0.02
-    time_samples: int = 128
-    shift_factor: float = 3.0
-    face: str = "bottom"
-    energy_window_fraction: float = 0.5
+    peak_pressure_pa: float = default("blast.peak_pressure_pa")
+    positive_duration_s: float = default("blast.positive_duration_s")
+    decay: float = default("blast.decay")
+    width_m: float = default("blast.width_m")
+    window_s: float = default("blast.window_s")
+    time_samples: int = default("blast.time_samples")
+    shift_factor: float = default("blast.shift_factor")
+    face: str = default("load.face")
+    energy_window_fraction: float = default("blast.energy_window_fraction")
 
     def __post_init__(self) -> None:
         for name in ("peak_pressure_pa", "positive_duration_s", "width_m", "window_s"):

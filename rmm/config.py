@@ -15,25 +15,16 @@ place where a law file or an inline law becomes a callable eta(gd).
 from __future__ import annotations
 
 import copy
-import functools
 import json
 import math
 from collections.abc import Mapping
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import jsonschema
 import numpy as np
-import yaml
 
-SCHEMA_FILE = "plate.schema.yaml"
-
-
-@functools.cache
-def plate_schema() -> dict[str, Any]:
-    """The plate schema (rmm/plate.schema.yaml, shipped with the package)."""
-    return yaml.safe_load(resources.files("rmm").joinpath(SCHEMA_FILE).read_text())
+from rmm.schema import plate_schema
 
 
 def _resolve(node: Mapping[str, Any]) -> Mapping[str, Any]:

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rmm.plate import Plate
+from rmm.schema import default
 
 PANEL = 8  # Gauss-Legendre nodes per panel
 KX_PANEL = 9.0  # at most this many radians of k x_max per panel (synthesis at |x| <= x_max)
@@ -40,13 +41,13 @@ KX_PANEL = 9.0  # at most this many radians of k x_max per panel (synthesis at |
 class ContourSpec:
     """Numerical parameters of the k-integration (dimensionless factors)."""
 
-    dip_nodes: int = 320
-    tail_nodes: int = 320
-    delta_per_thickness: float = 0.2
-    k1_factor: float = 1.5
-    k2_factor: float = 20.0
-    dip_node_factor: float = 0.65
-    max_dip_growth: float = 2.0
+    dip_nodes: int = default("numerics.dip_nodes")
+    tail_nodes: int = default("numerics.tail_nodes")
+    delta_per_thickness: float = default("numerics.delta_per_thickness")
+    k1_factor: float = default("numerics.k1_factor")
+    k2_factor: float = default("numerics.k2_factor")
+    dip_node_factor: float = default("numerics.dip_node_factor")
+    max_dip_growth: float = default("numerics.max_dip_growth")
 
     def __post_init__(self) -> None:
         if self.dip_nodes < PANEL or self.tail_nodes < PANEL:

@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rmm.schema import default
+
 ViscosityLaw = Callable[[np.ndarray], np.ndarray]
 
 INTERFACE_TYPES = ("bonded", "slip", "viscous", "stf")
@@ -31,7 +33,7 @@ class Layer:
     youngs_modulus_pa: float
     poisson_ratio: float
     density_kg_m3: float
-    loss_factor: float = 0.0
+    loss_factor: float = default("layers[].loss_factor")
 
     def __post_init__(self) -> None:
         if not self.thickness_m > 0:

@@ -30,6 +30,7 @@ from rmm.contour import ContourSpec
 from rmm.film import energy_equivalent_viscosity
 from rmm.plan import Group, SweepPlan, block_frequencies, check_memory, check_x_sampling
 from rmm.plate import Plate
+from rmm.schema import default
 from rmm.system import DEFAULT_CHUNK, SOLVERS, solve_displacements
 
 EFFECTIVE_RATES = ("energy_equivalent", "dissipation_weighted", "max", "rms")
@@ -42,9 +43,9 @@ class Load:
     amplitude_n_per_m is the total force per unit length F (N/m) in both cases.
     """
 
-    kind: str = "line"
-    amplitude_n_per_m: float = 1.0
-    face: str = "bottom"
+    kind: str = default("load.type")
+    amplitude_n_per_m: float = default("load.amplitude_n_per_m")
+    face: str = default("load.face")
     width_m: float | None = None
 
     def __post_init__(self) -> None:
@@ -87,12 +88,12 @@ class StfOptions:
     low-rate viscosity (None: off).
     """
 
-    effective_rate: str = "energy_equivalent"
-    relaxation: float = 1.0
-    tolerance: float = 1e-4
-    max_iterations: int = 40
-    initial_rate_1_per_s: float = 1e-3
-    threshold_strain: float | None = None
+    effective_rate: str = default("stf_iteration.effective_rate")
+    relaxation: float = default("stf_iteration.relaxation")
+    tolerance: float = default("stf_iteration.tolerance")
+    max_iterations: int = default("stf_iteration.max_iterations")
+    initial_rate_1_per_s: float = default("stf_iteration.initial_rate_1_per_s")
+    threshold_strain: float | None = default("stf_iteration.threshold_strain")
 
     def __post_init__(self) -> None:
         if self.effective_rate not in EFFECTIVE_RATES:
@@ -113,11 +114,11 @@ class Numerics:
     ``recursion``, or the ``dense`` reference) and the memory bound of a sweep (bytes)."""
 
     contour: ContourSpec = field(default_factory=ContourSpec)
-    observation_half_width_m: float = 0.5
-    x_points: int = 201
+    observation_half_width_m: float = default("observation_half_width_m")
+    x_points: int = default("numerics.x_points")
     chunk: int = DEFAULT_CHUNK
-    solver: str = "compiled"
-    memory_limit_bytes: float = 2.0e9
+    solver: str = default("numerics.solver")
+    memory_limit_bytes: float = default("numerics.memory_limit_bytes")
 
     def __post_init__(self) -> None:
         if self.solver not in SOLVERS:

@@ -22,9 +22,10 @@ from __future__ import annotations
 import numpy as np
 
 from rmm.plate import Layer, Plate
+from rmm.schema import default
 
 #: systems solved per batched call (bounds memory: a 20x20 complex system is 6.4 kB)
-DEFAULT_CHUNK = 4096
+DEFAULT_CHUNK = default("numerics.chunk_systems")
 
 
 def _sqrt_up(z: np.ndarray) -> np.ndarray:
