@@ -97,3 +97,22 @@ def test_snakemake_stops_before_any_job(tmp_path: Path, default_config: dict) ->
     assert "suspension.fluid_viscosity_pa_s" in output
     assert "in (0, 1000]" in output
     assert "Job stats" not in output
+
+
+def test_snakemake_stops_on_a_bad_plate_value_naming_it(tmp_path: Path, default_config: dict):
+    """A plate key (rmm's own schema, checked when the rules are parsed) stops the run before
+    any job, with the key, the value and the schema's range on one line."""
+    bad = copy.deepcopy(default_config)
+    bad["rmm"]["layers"][0]["poisson_ratio"] = 0.55
+    configfile = tmp_path / "bad.yaml"
+    configfile.write_text(yaml.safe_dump(bad))
+    proc = subprocess.run(
+        [str(Path(sys.executable).parent / "snakemake"), "-n", "--configfile", str(configfile)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    output = proc.stdout + proc.stderr
+    assert proc.returncode != 0 and "Job stats" not in output
+    line = "rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)"
+    assert [ln for ln in output.splitlines() if line in ln], output
