@@ -81,19 +81,24 @@ def test_unknown_section_is_rejected(default_config: dict) -> None:
         check_config(bad, SCHEMA)
 
 
-def test_snakemake_stops_before_any_job(tmp_path: Path, default_config: dict) -> None:
-    bad = copy.deepcopy(default_config)
-    bad["suspension"]["fluid_viscosity_pa_s"] = -1.0
+def _dry_run(tmp_path: Path, config: dict) -> tuple[int, str]:
+    """Exit status and output of ``snakemake -n`` with ``config`` as the config file."""
     configfile = tmp_path / "bad.yaml"
-    configfile.write_text(yaml.safe_dump(bad))
+    configfile.write_text(yaml.safe_dump(config))
     proc = subprocess.run(
         [str(Path(sys.executable).parent / "snakemake"), "-n", "--configfile", str(configfile)],
         cwd=ROOT,
         capture_output=True,
         text=True,
     )
-    assert proc.returncode != 0
-    output = proc.stdout + proc.stderr
+    return proc.returncode, proc.stdout + proc.stderr
+
+
+def test_snakemake_stops_before_any_job(tmp_path: Path, default_config: dict) -> None:
+    bad = copy.deepcopy(default_config)
+    bad["suspension"]["fluid_viscosity_pa_s"] = -1.0
+    returncode, output = _dry_run(tmp_path, bad)
+    assert returncode != 0
     assert "suspension.fluid_viscosity_pa_s" in output
     assert "in (0, 1000]" in output
     assert "Job stats" not in output
@@ -104,15 +109,7 @@ def test_snakemake_stops_on_a_bad_plate_value_naming_it(tmp_path: Path, default_
     any job, with the key, the value and the schema's range on one line."""
     bad = copy.deepcopy(default_config)
     bad["rmm"]["layers"][0]["poisson_ratio"] = 0.55
-    configfile = tmp_path / "bad.yaml"
-    configfile.write_text(yaml.safe_dump(bad))
-    proc = subprocess.run(
-        [str(Path(sys.executable).parent / "snakemake"), "-n", "--configfile", str(configfile)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
-    output = proc.stdout + proc.stderr
-    assert proc.returncode != 0 and "Job stats" not in output
+    returncode, output = _dry_run(tmp_path, bad)
+    assert returncode != 0 and "Job stats" not in output
     line = "rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)"
     assert [ln for ln in output.splitlines() if line in ln], output
