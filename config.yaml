@@ -56,10 +56,19 @@ numerics:
 
 # ---- Periodic Lees-Edwards shear cell (the bulk reference) -----------------------------------
 periodic:
-  shear_rates_1_per_s: [3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]  # one LAMMPS job per rate and state
-  states:                        # named variants; each key overrides interactions/numerics
+  shear_rates_1_per_s: [10.0, 30.0, 100.0, 300.0, 1000.0]  # rate control: one LAMMPS job per rate and state ([] = none)
+  shear_stresses_pa: [50.0, 500.0, 3000.0]  # stress control: imposed total shear stress (Pa), one job each, through the onset ([] = none)
+  stress_control:                # the feedback loop of the stress-controlled runs (docs/periodic-cell.md)
+    relaxation_strain: 0.1       # d ln gd/d strain = -(sigma - tau)/(tau x 0.1): a stress error relaxes over 0.1 strain
+    interval_steps: 10           # controller update every 10 time steps
+    tolerance: 0.05              # fail if the steady-window mean stress is off the imposed one by > 5 %
+    relative_viscosity_guess: 50.0  # initial rate tau/(eta_f x 50) when the state has no rate runs (else interpolated from them)
+    max_step_factor: 4.0         # fail if the strain needs more than 4x the steps of the initial rate
+  states:                        # named variants; each key overrides interactions/numerics (or sets its own
+                                 # shear_rates_1_per_s / shear_stresses_pa)
     frictional: {}               # production: the settings above
-    frictionless: {friction_coefficient: 0.0, contact_force_per_rate: 300.0}  # control: no friction (40x lower stress, softer contacts)
+    frictionless:                # control: no friction (40x lower stress, softer contacts), three rates, rate control only
+      {friction_coefficient: 0.0, contact_force_per_rate: 300.0, shear_rates_1_per_s: [10.0, 100.0, 1000.0], shear_stresses_pa: []}
   solid_fractions: []            # phi values to run; [] = suspension.solid_fraction
   seeds: []                      # packing seeds; [] = packing.seed
   strain: 2.5                    # total strain of each run
@@ -123,7 +132,7 @@ crosscheck:
                                  # friction, numerics, roughness_a, solid_fraction and n_particles (own
                                  # packing), shear_rates_1_per_s; profiles/study/crosscheck.yaml adds an N = 300 state
     matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [100.0]}  # lubrication branch
-    matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
+                                 # (matched_frictional, mu of interactions with few contacts, is in the study overlay)
     matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)
       solid_fraction: 0.58       # own, denser packing (same N, seed and relaxation)
       roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
@@ -132,7 +141,6 @@ crosscheck:
       shear_rates_1_per_s: [1000.0]
   production_states:             # matched state -> production periodic state compared with it (same packing)
     matched_frictionless: frictionless
-    matched_frictional: frictional
     matched_dense: frictional
   roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (docs/crosscheck.md)
   lubrication_max_gap_a: 0.25    # lubrication range h_max / a_mean in both engines (also the repulsion cut)
@@ -161,14 +169,22 @@ crosscheck:
     frictional_fraction: 0.3     # and this fraction of the contacts at the Coulomb limit
     window_strain: 0.5           # strain bins of the table's network-window comparison
 # ---- Viscosity law fit (docs/viscosity-fit.md) ------------------------------------------
-# Fits quadratic, power_law, cross, carreau_yasuda and wyart_cates laws to the micro table,
-# weighted by its standard errors, and hands one law to the plate model (results/fit/law.json,
-# every model's parameters/errors/AIC/BIC in results/fit/models.csv).
+# Fits quadratic, power_law, cross, carreau_yasuda (one phi, rate space) and wyart_cates_stress
+# (stress space, every phi and both control modes of the state) to the micro tables, weighted by
+# their standard errors, and hands one law that follows its data to the plate model
+# (results/fit/law.json; every law's parameters/errors/scores/check in results/fit/models.csv).
 fit:
   geometry: periodic             # table to fit: periodic (bulk reference, no walls) | cone_plate (simulated rheometer)
   state: frictional              # the production state of periodic.states; controls are not fitted
-  solid_fraction: null           # phi of the rows to fit; null = suspension.solid_fraction
-  model: auto                    # auto (lowest criterion among converged models) | quadratic | power_law | cross | carreau_yasuda | wyart_cates
+  solid_fraction: null           # the plate's phi (one-curve fits, the check; the stress law takes every phi); null = suspension.solid_fraction
+  # law handed to the plate; it must follow its data (each row at solid_fraction within 25 % or 2
+  # standard errors) or the stage fails: auto (lowest criterion among the laws that do) |
+  # wyart_cates_stress (joint fit over every phi and control mode) | quadratic | power_law | cross | carreau_yasuda
+  model: auto
+  stress_law:                    # wyart_cates_stress: eta_r = A (1 - phi/phi_J)^-2, phi_J = phi_0 (1-f) + phi_mu f - delta/(1 + sigma/sigma_r), f = exp(-(sigma_star/sigma)^beta)
+    prefactor: 1.0               # A (dimensionless): a number fixes it; null fits it (needs two or more phi)
+    beta: 1.0                    # exponent of f (dimensionless): a number fixes it; null fits it
+    repulsion: true              # fit the low-stress (repulsion) term delta, sigma_r [Pa]; false: delta = 0
   criterion: aic                 # auto's score: aic | aicc (small-sample) | bic
   plausibility_factor: 2.0       # auto skips laws leaving [min eta / 2, 2 max eta] between the data points; null = off
   extrapolation: clamp           # outside the fitted rates: clamp (hold end values) | extrapolate (formula); warns once

@@ -256,7 +256,7 @@ def viscosity_figure(
     optional errors and ``source``); ``original``: the original study's law as an inline law
     (config rmm.workflow.comparison_law), drawn dotted.
     """
-    from stf.law import law_from_dict
+    from rheology.law import law_from_dict
 
     rates: list[np.ndarray] = []
     with style():
@@ -311,7 +311,8 @@ def viscosity_figure(
         gd = np.geomspace(lo, hi, 200)
         context = {}
         if law is not None:
-            context = {k: law[k] for k in ("phi", "fluid_viscosity_pa_s", "branch") if k in law}
+            keys = ("phi", "fluid_viscosity_pa_s", "branch_switch_rate_1_per_s")
+            context = {k: law[k] for k in keys if k in law}
         if models is not None and len(models):
             import json
 
