@@ -114,7 +114,7 @@ def law_files(cfg: Mapping[str, Any]) -> list[str]:
 
 
 def law_callable(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "."):
-    """Callable eta(gd) from a path or an inline dict (via rheology.law); names ``field`` on error."""
+    """Callable eta(gd) from a path or an inline dict (rheology.law); names ``field`` on error."""
     from rheology.law import law_from_dict, load_law  # lazy: STF interfaces only
 
     if isinstance(spec, str):
