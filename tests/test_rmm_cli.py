@@ -59,26 +59,111 @@ def test_validate_normalises_without_touching_files():
 
 
 @pytest.mark.parametrize(
-    ("path", "value", "field"),
+    ("path", "value", "message"),
     [
-        ("layers.0.poisson_ratio", 0.5, "rmm.layers[0].poisson_ratio"),
-        ("layers.0.poisson_ratio", -1.0, "rmm.layers[0].poisson_ratio"),
-        ("layers.0.thickness_m", 0.0, "rmm.layers[0].thickness_m"),
-        ("layers.0.thickness_m", -0.02, "rmm.layers[0].thickness_m"),
-        ("frequencies_hz", [100, 0.0], "rmm.frequencies_hz[1]"),
-        ("frequencies_hz", [-5.0], "rmm.frequencies_hz[0]"),
-        ("frequencies_hz", {"start": 0, "stop": 10, "count": 3}, "rmm.frequencies_hz.start"),
-        ("interfaces.0.film_thickness_m", -1e-3, "rmm.interfaces[0].film_thickness_m"),
-        ("interfaces.0.type", "glue", "rmm.interfaces[0].type"),
-        ("load.face", "side", "rmm.load.face"),
-        ("layer_count", 3.5, "rmm.layer_count"),
-        ("load.colour", "red", "rmm.load"),
+        (
+            "layers.0.poisson_ratio",
+            0.5,
+            "rmm.layers[0].poisson_ratio = 0.5 is invalid: must be a number in (-1, 0.5)",
+        ),
+        (
+            "layers.0.poisson_ratio",
+            -1.0,
+            "rmm.layers[0].poisson_ratio = -1.0 is invalid: must be a number in (-1, 0.5)",
+        ),
+        (
+            "layers.0.thickness_m",
+            0.0,
+            "rmm.layers[0].thickness_m = 0.0 is invalid: must be a number > 0",
+        ),
+        (
+            "layers.0.thickness_m",
+            -0.02,
+            "rmm.layers[0].thickness_m = -0.02 is invalid: must be a number > 0",
+        ),
+        (
+            "frequencies_hz",
+            [100, 0.0],
+            "rmm.frequencies_hz[1] = 0.0 is invalid: must be a number > 0",
+        ),
+        ("frequencies_hz", [-5.0], "rmm.frequencies_hz[0] = -5.0 is invalid: must be a number > 0"),
+        (
+            "frequencies_hz",
+            {"start": 0, "stop": 10, "count": 3},
+            "rmm.frequencies_hz.start = 0 is invalid: must be a number > 0",
+        ),
+        (
+            "frequencies_hz",
+            {"start": 20, "stop": 10, "count": 3},
+            "rmm.frequencies_hz.stop = 10 is invalid: must be >= start (20)",
+        ),
+        (
+            "interfaces.0.film_thickness_m",
+            -1e-3,
+            "rmm.interfaces[0].film_thickness_m = -0.001 is invalid: must be a number > 0",
+        ),
+        (
+            "interfaces.0.type",
+            "glue",
+            "rmm.interfaces[0].type = 'glue' is invalid: must be one of 'bonded', "
+            "'slip', 'viscous', 'stf'",
+        ),
+        (
+            "interfaces.0.type",
+            "viscous",
+            "rmm.interfaces[0].c_eq_pa_s_per_m is required for type 'viscous'",
+        ),
+        (
+            "interfaces",
+            [{"type": "bonded", "law": "x.json"}],
+            "rmm.interfaces[0]: unknown key 'law' for type 'bonded'; allowed: type",
+        ),
+        (
+            "interfaces",
+            [{"type": "slip"}] * 2,
+            "rmm.interfaces has 2 entries: 5 layers need one entry or 4 entries",
+        ),
+        ("load.face", "side", "rmm.load.face = 'side' is invalid: must be one of 'bottom', 'top'"),
+        (
+            "load.face",
+            "top",
+            "rmm.load.face = 'top' is invalid: a line load on the top face makes "
+            "u_z(top, x=0) log-divergent; use type: strip",
+        ),
+        ("load.type", "strip", "rmm.load.width_m is required for type 'strip'"),
+        ("layer_count", 3.5, "rmm.layer_count = 3.5 is invalid: must be an integer in [1, 200]"),
+        ("layer_count", 201, "rmm.layer_count = 201 is invalid: must be an integer in [1, 200]"),
+        (
+            "load.colour",
+            "red",
+            "rmm.load: unknown key 'colour' for type 'line'; allowed: type, "
+            "amplitude_n_per_m, face",
+        ),
+        (
+            "colour",
+            "red",
+            "rmm: unknown key(s) 'colour'; allowed: layers, layer_count, "
+            "interfaces, load, frequencies_hz, observation_half_width_m, numerics, "
+            "stf_iteration, blast",
+        ),
+        (
+            "numerics",
+            {"solver": "lu"},
+            "rmm.numerics.solver = 'lu' is invalid: must be one of 'compiled', "
+            "'recursion', 'dense'",
+        ),
+        (
+            "blast",
+            {"time_samples": 33},
+            "rmm.blast.time_samples = 33 is invalid: must be an even integer in [16, 1048576]",
+        ),
     ],
 )
-def test_bad_values_name_the_field(path, value, field):
+def test_bad_values_name_the_field_and_the_allowed_range(path, value, message):
+    """One line: the key, the value and what the schema allows (ranges from the schema)."""
     with pytest.raises(ValueError) as exc:
         validate_plate_config(_with(path, value))
-    assert field in str(exc.value)
+    assert str(exc.value) == message
 
 
 def _run(tmp_path, cfg, *extra):
@@ -91,15 +176,20 @@ def _run(tmp_path, cfg, *extra):
 def test_cli_bad_input_messages(tmp_path, capsys):
     rc, out = _run(tmp_path, _with("layers.0.poisson_ratio", 0.55))
     assert rc == 2 and not out.exists()
-    assert "rmm.layers[0].poisson_ratio" in capsys.readouterr().err
+    assert capsys.readouterr().err == (
+        "error: rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)\n"
+    )
     rc, out = _run(tmp_path, GOOD)  # law file results/fit/law.json missing (cwd = tmp)
     err = capsys.readouterr().err
     assert rc == 2 and not out.exists()
-    assert "rmm.interfaces[0].law" in err and "does not exist" in err
+    assert err == (
+        "error: rmm.interfaces[0].law = 'results/fit/law.json': law file does not exist\n"
+    )
     rc, _ = _run(tmp_path, _with("frequencies_hz", [0.0]))
-    assert rc == 2 and "rmm.frequencies_hz[0]" in capsys.readouterr().err
-    rc, _ = _run(tmp_path, _with("layers.0.thickness_m", -1))
-    assert rc == 2 and "rmm.layers[0].thickness_m" in capsys.readouterr().err
+    assert rc == 2
+    assert capsys.readouterr().err == (
+        "error: rmm.frequencies_hz[0] = 0.0 is invalid: must be a number > 0\n"
+    )
 
 
 def test_cli_response_table(tmp_path, monkeypatch):
@@ -137,18 +227,44 @@ def test_cli_response_table(tmp_path, monkeypatch):
     np.testing.assert_allclose(ratio, df["response_per_power_m_per_w"], rtol=1e-8)
 
 
-def test_schema_defaults_agree_with_validate_plate_config():
-    """config.schema.yaml's rmm defaults and rmm.config.DEFAULTS describe the same plate."""
+def test_the_workflow_config_validates_with_the_plate_schema():
+    """config.yaml's rmm section: its plate keys pass rmm's own schema unchanged (the
+    film density resolved from its suspension section) and the workflow's cases keep the
+    comparison law config.yaml writes."""
     from pathlib import Path
 
-    from stf.config import check_config
+    from stf.plate_cases import plate_settings
 
-    root = Path(__file__).resolve().parents[1]
-    cfg = yaml.safe_load((root / "config.yaml").read_text())
-    filled = check_config({**cfg, "rmm": {}}, root / "workflow" / "schemas" / "config.schema.yaml")
-    assert validate_plate_config(filled["rmm"]) == validate_plate_config({})
-    # and config.yaml's own section validates
-    validate_plate_config(check_config(cfg, root / "workflow/schemas/config.schema.yaml")["rmm"])
+    full = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())
+    cfg = plate_settings(full["rmm"], suspension=full["suspension"])
+    assert cfg["layer_count"] == len(cfg["layers"]) == 5
+    assert cfg["interfaces"][3]["film_density_kg_m3"] == pytest.approx(1737.75)
+    assert len(cfg["frequencies_hz"]) == 40
+    assert cfg["workflow"]["comparison_law"] == full["rmm"]["workflow"]["comparison_law"]
+    assert len(cfg["workflow"]["dispersion"]["frequencies_hz"]) == 25
+    with pytest.raises(ValueError, match=r"rmm: unknown key\(s\) 'workflow'"):
+        validate_plate_config(full["rmm"])  # the workflow's cases are not plate settings
+
+
+def test_import_rmm_and_a_viscous_plate_run_import_no_stf_module(tmp_path):
+    """rmm stands alone: importing it and running the CLI on a viscous plate load nothing of
+    the workflow's stf package (only an STF law file or inline law needs a law loader)."""
+    import subprocess
+    import sys
+
+    plate = tmp_path / "plate.yaml"
+    plate.write_text(yaml.safe_dump(_viscous_cfg()))
+    code = (
+        "import sys, rmm\n"
+        "from rmm.cli import main\n"
+        f"rc = main(['response', {str(plate)!r}, '--out', {str(tmp_path / 't.csv')!r}])\n"
+        "print(rc, sorted(m for m in sys.modules if m == 'stf' or m.startswith('stf.')))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=tmp_path
+    )
+    assert out.stdout.strip() == "0 []", out.stdout + out.stderr
+    assert (tmp_path / "t.csv").read_text().count("\n") == 2  # header + one frequency
 
 
 def test_validate_is_idempotent():
@@ -172,17 +288,13 @@ def test_cli_blast_outputs(tmp_path):
     assert main(["blast", str(plate), "--out", str(out), "--summary", str(summary)]) == 0
     import pandas as pd
 
-    df = pd.read_csv(out)
-    assert list(df.columns[:6]) == [
-        "time_s",
-        "pressure_pa",
-        "uz_top_m",
-        "vz_top_m_per_s",
-        "input_energy_j_per_m",
-        "absorbed_energy_j_per_m",
-    ]  # then absorbed_energy_i_j_per_m (tests/test_rmm_blast_energy.py)
+    df = pd.read_csv(out)  # columns: tests/test_rmm_blast_energy.py
     assert len(df) == 16
     s = json.loads(summary.read_text())
+    # the JSON totals are the table's row at energy_time_s (T/2), to the CSV's 10 digits
+    row = df[np.isclose(df["time_s"], s["energy_time_s"], rtol=1e-9)]
+    assert s["energy_time_s"] == pytest.approx(0.004) and len(row) == 1
+    assert row["input_energy_j_per_m"].iloc[0] == pytest.approx(s["input_energy_j_per_m"], 1e-9)
     assert s["input_energy_j_per_m"] > 0 and len(s["absorbed_energy_j_per_m"]) == 4
     assert s["shear_rate_eff_1_per_s"] == [None] * 4  # a viscous interface has no film rate
 
@@ -312,7 +424,7 @@ def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, 
     )
     assert time.perf_counter() - t0 < 30  # refused from the estimate, not after a solve
     # the same sweep is accepted under a larger bound (estimate only; not run here)
-    from rmm.config import build_model, validate_plate_config
+    from rmm.config import build_model
     from rmm.plan import check_memory
 
     m = build_model(validate_plate_config(cfg))
@@ -324,25 +436,12 @@ def test_cli_request_above_the_memory_bound_is_refused_before_solving(tmp_path, 
     # one the node count exceeds the bound
     cfg = _viscous_cfg()
     cfg["observation_half_width_m"] = 30.0
-    cfg["numerics"]["x_points"] = 201
     cfg["frequencies_hz"] = {"start": 100.0, "stop": 20000.0, "count": 40}
-    plate.write_text(yaml.safe_dump(cfg))
-    _fails_cleanly(
-        tmp_path,
-        capsys,
-        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
-        "rmm.numerics.x_points = 201",
-        "observation_half_width_m = 30",
-    )
-    cfg["numerics"]["x_points"] = 4001
-    plate.write_text(yaml.safe_dump(cfg))
-    _fails_cleanly(
-        tmp_path,
-        capsys,
-        ["response", str(plate), "--out", str(tmp_path / "t.csv")],
-        "memory_limit_bytes",
-        "observation_half_width_m = 30",
-    )
+    for x_points, cause in ((201, "rmm.numerics.x_points = 201"), (4001, "memory_limit_bytes")):
+        cfg["numerics"]["x_points"] = x_points
+        plate.write_text(yaml.safe_dump(cfg))
+        argv = ["response", str(plate), "--out", str(tmp_path / "t.csv")]
+        _fails_cleanly(tmp_path, capsys, argv, cause, "observation_half_width_m = 30")
 
 
 def _project_config_for_cli(tmp_path, monkeypatch, keep_suspension: bool):

@@ -22,7 +22,10 @@ with fail_cleanly(snakemake.log[0]):
         law,
         plotting.read_table(inputs.get("reference")),
         fluid_viscosity_pa_s=p.fluid_viscosity,
+        original=p.comparison_law,
     )
-    plotting.save_figure(fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi)
+    plotting.save_figure(
+        fig, snakemake.output.png, snakemake.output.svg, dpi=p.dpi, data=snakemake.output.csv
+    )
     with open(snakemake.log[0], "a") as fh:
         fh.write(f"inputs: {sorted(inputs)} -> {snakemake.output.png}, {snakemake.output.svg}\n")

@@ -9,8 +9,10 @@ from typing import Any
 
 import numpy as np
 
+from rmm.cli import json_safe
+
 QUOTE_FREQUENCIES_HZ = (100.0, 1000.0, 5000.0, 20000.0)
-#: plate properties quoted beside the windowed dissipated fraction (rmm.workflow)
+#: plate properties quoted beside the windowed dissipated fraction (stf.plate_cases)
 INTRINSIC_COLUMNS = ("flexural_loss_factor", "flexural_decay_length_m", "half_absorption_time_s")
 
 
@@ -29,7 +31,7 @@ def summarise(
 ) -> dict[str, Any]:
     import pandas as pd
 
-    from rmm.config import load_law
+    from rmm.config import law_callable
 
     out: dict[str, Any] = {"responses": {}, "blasts": {}}
     n_if = len(cfg["interfaces"])
@@ -63,7 +65,7 @@ def summarise(
         }
     stf_law = next((itf["law"] for itf in cfg["interfaces"] if itf["type"] == "stf"), None)
     if stf_law is not None and "stf_unit" in tables:
-        law = load_law(stf_law, "rmm.interfaces.law")
+        law = law_callable(stf_law, "rmm.interfaces.law")
         hf = next(itf["film_thickness_m"] for itf in cfg["interfaces"] if itf["type"] == "stf")
         eta_low = float(
             np.asarray(law(np.array([cfg["stf_iteration"]["initial_rate_1_per_s"]])))[0]
@@ -99,17 +101,6 @@ def summarise(
     for case, path in blasts.items():
         out["blasts"][case] = json.loads(Path(path).read_text())
     return out
-
-
-def json_safe(obj: Any) -> Any:
-    """Non-finite floats -> None (strict JSON; inf C_eq = bonded, NaN = not applicable)."""
-    if isinstance(obj, float):
-        return obj if np.isfinite(obj) else None
-    if isinstance(obj, Mapping):
-        return {k: json_safe(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_safe(v) for v in obj]
-    return obj
 
 
 def write_summary(summary: Mapping[str, Any], path: str | Path) -> None:
