@@ -36,8 +36,8 @@ def write_json(path: Path, data: dict) -> Path:
 
 def random_packing(n: int, phi: float, seed: int, gap: float):
     """A relaxed bidisperse periodic packing (radii 1 and 1.4, equal volumes) for tests."""
-    from stf import crosscheck as cc
-    from stf.packing import species_counts
+    from stf.crosscheck import packing as xc_packing
+    from stf.geometry.packing import species_counts
 
     n_small, n_large = species_counts(n, 1.4, 1.0)
     radii = np.array([1.0] * n_small + [1.4] * n_large)
@@ -45,5 +45,5 @@ def random_packing(n: int, phi: float, seed: int, gap: float):
     rng = np.random.default_rng(seed)
     pos = rng.uniform(0.0, box, size=(n, 3))
     types = np.array([1] * n_small + [2] * n_large)
-    p = cc.Packing(np.arange(1, n + 1), types, radii, pos, np.array([box] * 3))
-    return cc.relax_packing(p, gap)
+    p = xc_packing.Packing(np.arange(1, n + 1), types, radii, pos, np.array([box] * 3))
+    return xc_packing.relax_packing(p, gap)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from stf.packing import make_packing
+from stf.geometry.packing import make_packing
 
 ROOT = Path(__file__).resolve().parents[1]
 TEMPLATE = ROOT / "lammps_inputs" / "packing.in"
@@ -21,7 +21,7 @@ def small_packing(
     **options: int,
 ) -> tuple[Path, dict[str, object]]:
     """(data file, summary) of a packing in ``folder`` (overlap bound 1 % of a);
-    ``options`` go to :func:`stf.packing.make_packing` (e.g. ``compress_steps``)."""
+    ``options`` go to :func:`stf.geometry.packing.make_packing` (e.g. ``compress_steps``)."""
     data = Path(folder) / "packing.data"
     summary = make_packing(
         TEMPLATE,

@@ -12,8 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stf import lammps_io
-from stf.lammps_run import LammpsError, run_lammps
+from stf.io import lammps as lammps_io
+from stf.run.lammps import LammpsError, run_lammps
 
 DUMP_COLUMNS = ("id type radius x y z vx vy vz omegax omegay omegaz fx fy fz tqx tqy tqz").split()
 

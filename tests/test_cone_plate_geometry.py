@@ -8,9 +8,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from stf import cone_plate as cp
-from stf import cone_plate_run as cr
-from stf import runs, units
+from stf import units
+from stf.geometry import cone_plate as cp
+from stf.geometry import cone_plate_run as cr
+from stf.run import shared as runs
 
 
 def test_ideal_cone_formula_in_the_no_truncation_limit():

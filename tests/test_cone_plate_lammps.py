@@ -12,11 +12,11 @@ import pandas as pd
 import pytest
 import yaml
 
-from stf import cone_plate as cp
-from stf import cone_plate_run as cr
 from stf.config import check_config
-from stf.lammps_io import read_ave_time, read_dump
-from stf.lammps_run import run_lammps
+from stf.geometry import cone_plate as cp
+from stf.geometry import cone_plate_run as cr
+from stf.io.lammps import read_ave_time, read_dump
+from stf.run.lammps import run_lammps
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -97,7 +97,7 @@ def test_torque_bookkeeping_and_cone_kinematics(tiny_config, tmp_path, plugin_so
     assert walls["v_ff_ux"].to_numpy() == pytest.approx(walls["vx"].to_numpy(), abs=1e-9)
     assert walls["v_ff_uy"].to_numpy() == pytest.approx(walls["vy"].to_numpy(), abs=1e-9)
     assert np.abs(walls[walls["type"] == cp.TYPE_CONE]["vx"]).max() > 0.1 * omega
-    # ... and the template's fluid spin and gap fraction are those of stf.cone_plate
+    # ... and the template's fluid spin and gap fraction are those of stf.geometry.cone_plate
     xyz = [walls[c].to_numpy() for c in ("x", "y", "z")]
     spin = cp.imposed_fluid_spin(*xyz, omega, cell)
     for comp, ref in zip(("v_ff_wx", "v_ff_wy", "v_ff_wz"), spin, strict=True):
@@ -133,7 +133,7 @@ def test_pair_dump_of_the_tiny_cell_is_read_by_column_names(
     type2; at step 0 each row is a pair of the cell's data file at its centre distance, and
     its suspension pairs closer than a surface gap of 0.1 a (inside the lubrication range
     0.25 a_m, so in the pair list) are exactly the data file's."""
-    from stf.lammps_io import read_sphere_data
+    from stf.io.lammps import read_sphere_data
 
     folder, _ = tiny_cell
     spec = cr.run_spec(tiny_config, 100.0)
@@ -169,7 +169,7 @@ def test_fill_of_the_tiny_cell(tiny_cell, tiny_config):
     assert summary["max_overlap"] < tiny_config["packing"]["max_overlap"]
     assert summary["n_suspension"] > 100
     assert 0.2 < summary["n_large"] / summary["n_suspension"] < 0.35
-    from stf.packing import read_sphere_data
+    from stf.geometry.packing import read_sphere_data
 
     data = read_sphere_data(folder / "cell.data")
     cell = cr.cell_from_config(cr.cell_spec(tiny_config)["cell"])
@@ -270,7 +270,7 @@ def test_tiny_stress_controlled_run(tiny_cell, tiny_config, plugin_so, tmp_path)
     assert abs(row["shear_stress_pa"] / 30.0 - 1.0) < spec["run"]["stress_tolerance"]
     # rotor balance: I dOmega/dt = drive - solvent torque - suspension torque, on average
     # (I from the cone spheres' masses: sum m (x^2 + y^2) + 2/5 m a_w^2)
-    from stf.packing import read_sphere_data
+    from stf.geometry.packing import read_sphere_data
 
     cell = cr.cell_from_config(spec["cell"])
     nm = cr.periodic.numerics_for(spec)

@@ -21,15 +21,15 @@ OVERLAP = 0.004
 @pytest.fixture(scope="module")
 def spec_and_config() -> tuple[dict, dict]:
     """The tiny config's frictional matched state at 300 1/s (mu = 0.5)."""
-    from stf import crosscheck as cc
     from stf.config import check_config
+    from stf.crosscheck import matched as xc_matched
 
     cfg = check_config(
         yaml.safe_load((ROOT / "tests" / "config" / "tiny.yaml").read_text()),
         ROOT / "workflow" / "schemas" / "config.schema.yaml",
     )
     cfg["crosscheck"]["states"]["matched_frictional"] = {}
-    return cc.matched_spec(cfg, "matched_frictional", 300.0), cfg
+    return xc_matched.matched_spec(cfg, "matched_frictional", 300.0), cfg
 
 
 def test_frictional_mask_is_the_coulomb_limit():
@@ -62,9 +62,10 @@ run ${nsteps}
 
 
 def test_lammps_contact_statistics_of_constructed_pairs(tmp_path, spec_and_config, plugin_so):
-    from stf import crosscheck as cc
-    from stf import periodic
-    from stf.lammps_run import run_lammps
+    from stf.crosscheck import contacts as xc_contacts
+    from stf.crosscheck import packing as xc_packing
+    from stf.geometry import periodic
+    from stf.run.lammps import run_lammps
 
     spec, _ = spec_and_config
     nm = periodic.numerics_for(spec)
@@ -74,11 +75,13 @@ def test_lammps_contact_statistics_of_constructed_pairs(tmp_path, spec_and_confi
     radii = np.array([1.0, 1.0, rl, rl, 1.0, 1.0])
     x = [0.0, 2.0 - OVERLAP, 0.0, 2 * rl - OVERLAP, 0.0, 2.05]
     pos = np.array([[5.0 + xi, 5.0 + 8.0 * (k // 2), 5.0] for k, xi in enumerate(x)])
-    p = cc.Packing(np.arange(1, 7), np.array([1, 1, 2, 2, 1, 1]), radii, pos, np.full(3, 30.0))
-    cc.write_lammps_data(tmp_path / "pairs.data", p)
+    p = xc_packing.Packing(
+        np.arange(1, 7), np.array([1, 1, 2, 2, 1, 1]), radii, pos, np.full(3, 30.0)
+    )
+    xc_packing.write_lammps_data(tmp_path / "pairs.data", p)
     host = tmp_path / "host.in"
     host.write_text(HOST)
-    cc.contact_template(tmp_path / "contacts.in", host)
+    xc_contacts.contact_template(tmp_path / "contacts.in", host)
     (tmp_path / "forcefield.in").write_text(periodic.FORCEFIELD.read_text())
     nsteps, dt = 2000, 1e-3
     slide = 20 * OVERLAP  # mu k_n delta / k_t = 2 mu delta = 0.004 a
@@ -97,10 +100,10 @@ def test_lammps_contact_statistics_of_constructed_pairs(tmp_path, spec_and_confi
         },
         plugin=plugin_so,
     )
-    frames = periodic.read_dump_local_frames(tmp_path / cc.CONTACT_FILE)
+    frames = periodic.read_dump_local_frames(tmp_path / xc_contacts.CONTACT_FILE)
     assert [s for s, _ in frames] == [0, nsteps]
     rows = frames[-1][1]
-    z, f = cc.lammps_contact_frame(rows, rl, ff["ff_kn"], ff["ff_mu"], 0.01, 6)
+    z, f = xc_contacts.lammps_contact_frame(rows, rl, ff["ff_kn"], ff["ff_mu"], 0.01, 6)
     assert z == pytest.approx(2 * 2 / 6) and f == pytest.approx(0.5)
     # the tangential force column is real (not the zeros of forcefield.in's pair order):
     # mu k_n (-h) on the sliding pair (its overlap shrinks as it slides), zero at rest
@@ -110,16 +113,16 @@ def test_lammps_contact_statistics_of_constructed_pairs(tmp_path, spec_and_confi
     assert h[rest] == pytest.approx(-OVERLAP, rel=1e-6) and rows[rest, 1] < 1e-9
     assert rows[sliding, 1] == pytest.approx(ff["ff_mu"] * ff["ff_kn"] * -h[sliding], rel=1e-4)
     assert -h[sliding] == pytest.approx(2.0 - np.hypot(2.0 - OVERLAP, slide), rel=1e-4)
-    z0, f0 = cc.lammps_contact_frame(frames[0][1], rl, ff["ff_kn"], ff["ff_mu"], 0.01, 6)
+    z0, f0 = xc_contacts.lammps_contact_frame(frames[0][1], rl, ff["ff_kn"], ff["ff_mu"], 0.01, 6)
     assert z0 == pytest.approx(2 * 2 / 6) and f0 == 0.0  # nothing has slid yet
 
 
 @needs_yade
 def test_yade_contact_statistics_of_constructed_pairs(tmp_path, spec_and_config):
-    from stf import crosscheck as cc
+    from stf.crosscheck import matched as xc_matched
 
     spec, cfg = spec_and_config
-    params = write_json(tmp_path / "p.json", cc.yade_parameters(spec, cfg["crosscheck"]))
+    params = write_json(tmp_path / "p.json", xc_matched.yade_parameters(spec, cfg["crosscheck"]))
     proc = run_yade("pair_contacts.py", [params, tmp_path / "out.json"], timeout=120)
     assert proc.returncode == 0, proc.stderr
     out = json.loads((tmp_path / "out.json").read_text())

@@ -32,18 +32,19 @@ def test_surface_shift_puts_yade_contact_at_lammps_contact():
 
 
 def test_yade_parameters_reproduce_the_matched_lammps_numbers(config):
-    from stf import crosscheck as cc
-    from stf import periodic, units
+    from stf import units
+    from stf.crosscheck import matched as xc_matched
+    from stf.geometry import periodic
 
     cc_cfg = config["crosscheck"]
     for state in cc_cfg["states"]:
-        spec = cc.matched_spec(config, state, 1000.0)
+        spec = xc_matched.matched_spec(config, state, 1000.0)
         inter = spec["interactions"]
         assert inter["contact_model"] == "linear" and not inter["drag"]
         assert not inter["tangential_lubrication"] and inter["restitution_coefficient"] == 1.0
         nm = periodic.numerics_for(spec)
         ff = periodic.forcefield_variables(spec, nm)
-        y = cc.yade_parameters(spec, cc_cfg)
+        y = xc_matched.yade_parameters(spec, cc_cfg)
         s = y["radius_scale"]
         # static contact stiffness of YADE's series springs = LAMMPS Hooke k_n
         k_eff = y["kn"] * y["contact_alpha"] / (1 + y["contact_alpha"])
@@ -66,24 +67,24 @@ def test_yade_parameters_reproduce_the_matched_lammps_numbers(config):
 
 
 def test_relaxed_packing_keeps_phi_and_opens_every_gap():
-    from stf import crosscheck as cc
+    from stf.crosscheck import packing as xc_packing
 
     p = random_packing(60, 0.55, seed=7, gap=0.03)
-    assert cc.min_gap(p) >= 0.9 * 0.03
+    assert xc_packing.min_gap(p) >= 0.9 * 0.03
     assert p.solid_fraction == pytest.approx(0.55, rel=1e-12)
     with pytest.raises(ValueError, match="could not relax"):
-        cc.relax_packing(random_packing(40, 0.55, seed=1, gap=0.01), 0.4)
+        xc_packing.relax_packing(random_packing(40, 0.55, seed=1, gap=0.01), 0.4)
 
 
 def test_packing_files_round_trip(tmp_path):
-    from stf import crosscheck as cc
-    from stf.packing import read_sphere_data
+    from stf.crosscheck import packing as xc_packing
+    from stf.geometry.packing import read_sphere_data
 
     p = random_packing(30, 0.4, seed=2, gap=0.02)
-    cc.write_packing_csv(tmp_path / "p.csv", p)
-    cc.write_lammps_data(tmp_path / "p.data", p)
-    q = cc.read_packing_csv(tmp_path / "p.csv")
-    d = cc.from_sphere_data(read_sphere_data(tmp_path / "p.data"))
+    xc_packing.write_packing_csv(tmp_path / "p.csv", p)
+    xc_packing.write_lammps_data(tmp_path / "p.data", p)
+    q = xc_packing.read_packing_csv(tmp_path / "p.csv")
+    d = xc_packing.from_sphere_data(read_sphere_data(tmp_path / "p.data"))
     for other in (q, d):
         np.testing.assert_array_equal(other.positions, p.positions)
         np.testing.assert_array_equal(other.radii, p.radii)
@@ -112,7 +113,7 @@ def _row(state, rate, eta_r, err, pair, aps, engine):
 
 
 def test_agreement_table_and_deterministic_figure(tmp_path):
-    from stf import crosscheck as cc
+    from stf.crosscheck import table as xc_table
 
     lam = [
         _row("m_a", 100.0, 10.0, 0.5, 7.6, 5e5, "lammps"),
@@ -129,7 +130,7 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
         _row("prod", 100.0, 99.0, 1.0, 96.6, 4e5, "lammps") | {"phi": 0.585},  # other packing
     ]
     network = {"contact_number": 2.5, "frictional_fraction": 0.3}
-    t = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
+    t = xc_table.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
     a, b = t.iloc[0], t.iloc[1]
     assert bool(a["agree"]) and not bool(b["agree"])
     # the network flag needs both engines above both thresholds
@@ -137,7 +138,7 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
     assert b["contact_number_yade"] == 2.6 and b["contact_number_yade_err"] == 0.2
     assert b["frictional_fraction_lammps"] == 0.4 and a["frictional_fraction_yade_err"] == 0.02
     yade[1]["frictional_fraction"] = 0.29
-    t2 = cc.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
+    t2 = xc_table.build_table(lam, yade, prod, {"m_a": "prod"}, 0.15, network)
     assert not t2["frictional_network"].any()
     assert t2["network_strain"].isna().all()  # no series given: no window columns
     assert a["pair_ratio"] == pytest.approx(8.6 / 7.6)
@@ -145,20 +146,20 @@ def test_agreement_table_and_deterministic_figure(tmp_path):
     assert a["production_over_matched"] == pytest.approx(2.0)
     assert math.isnan(b["production_over_matched"])
     assert "yade_slowdown" not in t.columns  # timings live in benchmarks/, not in the table
-    timings = cc.timing_table(lam, yade)
+    timings = xc_table.timing_table(lam, yade)
     assert timings["yade_slowdown"].tolist() == pytest.approx([25.0, 25.0])
     outs = []
     for k in range(2):
         png, svg = tmp_path / f"f{k}.png", tmp_path / f"f{k}.svg"
-        cc.parity_figure(pd.DataFrame(t), png, svg, 0.15)
+        xc_table.parity_figure(pd.DataFrame(t), png, svg, 0.15)
         outs.append((png.read_bytes(), svg.read_bytes()))
     assert outs[0] == outs[1]
     assert b"Date" not in outs[0][1]
 
 
 def test_state_settings_override_the_stage_values(config):
-    from stf import crosscheck as cc
-    from stf import periodic
+    from stf.crosscheck import matched as xc_matched
+    from stf.geometry import periodic
 
     xc = dict(config["crosscheck"])
     xc["states"] = {
@@ -166,26 +167,31 @@ def test_state_settings_override_the_stage_values(config):
         "dense": {"solid_fraction": 0.585, "roughness_a": 0.03, "shear_rates_1_per_s": [1000.0]},
     }
     cfg = {**config, "crosscheck": xc}
-    assert cc.state_rates(xc, "plain") == [float(r) for r in xc["shear_rates_1_per_s"]]
-    assert cc.state_rates(xc, "dense") == [1000.0]
-    assert cc.state_solid_fraction(cfg, "plain") == config["suspension"]["solid_fraction"]
-    assert cc.state_solid_fraction(cfg, "dense") == 0.585
-    assert cc.packing_label(0.585) == "phi0.585" and cc.packing_label(0.57) == "phi0.57"
+    assert xc_matched.state_rates(xc, "plain") == [float(r) for r in xc["shear_rates_1_per_s"]]
+    assert xc_matched.state_rates(xc, "dense") == [1000.0]
+    assert xc_matched.state_solid_fraction(cfg, "plain") == config["suspension"]["solid_fraction"]
+    assert xc_matched.state_solid_fraction(cfg, "dense") == 0.585
+    assert (
+        xc_matched.packing_label(0.585) == "phi0.585"
+        and xc_matched.packing_label(0.57) == "phi0.57"
+    )
     for state, eps in (("plain", xc["roughness_a"]), ("dense", 0.03)):
-        spec = cc.matched_spec(cfg, state, 1000.0)
-        assert not set(cc.STATE_SETTINGS) & (set(spec["interactions"]) | set(spec["numerics"]))
+        spec = xc_matched.matched_spec(cfg, state, 1000.0)
+        assert not set(xc_matched.STATE_SETTINGS) & (
+            set(spec["interactions"]) | set(spec["numerics"])
+        )
         ff = periodic.forcefield_variables(spec, periodic.numerics_for(spec))
-        y = cc.yade_parameters(spec, xc)
-        assert y["roughness"] == eps and y["radius_scale"] == cc.surface_scale(eps)
-        assert ff["ff_hmin"] == pytest.approx(eps * cc.surface_scale(eps), rel=1e-12)
+        y = xc_matched.yade_parameters(spec, xc)
+        assert y["roughness"] == eps and y["radius_scale"] == xc_matched.surface_scale(eps)
+        assert ff["ff_hmin"] == pytest.approx(eps * xc_matched.surface_scale(eps), rel=1e-12)
     with pytest.raises(ValueError, match="unknown crosscheck state 'nope'"):
-        cc.state_rates(xc, "nope")
+        xc_matched.state_rates(xc, "nope")
 
 
 def test_state_particle_count_gets_its_own_packing(config):
     """A state's own n_particles names its own packing file; the stage's count keeps the
     short label, so the default states' files are unchanged."""
-    from stf import crosscheck as cc
+    from stf.crosscheck import matched as xc_matched
 
     xc = dict(config["crosscheck"])
     n = int(xc["n_particles"])
@@ -196,10 +202,10 @@ def test_state_particle_count_gets_its_own_packing(config):
     }
     cfg = {**config, "crosscheck": xc}
     phi0 = float(config["suspension"]["solid_fraction"])
-    assert cc.state_packing(cfg, "plain") == (cc.packing_label(phi0), phi0, n)
-    assert cc.state_packing(cfg, "same_n") == ("phi0.58", 0.58, n)
-    assert cc.state_packing(cfg, "big") == (f"phi0.58_n{3 * n}", 0.58, 3 * n)
-    spec = cc.matched_spec(cfg, "big", 1000.0)
+    assert xc_matched.state_packing(cfg, "plain") == (xc_matched.packing_label(phi0), phi0, n)
+    assert xc_matched.state_packing(cfg, "same_n") == ("phi0.58", 0.58, n)
+    assert xc_matched.state_packing(cfg, "big") == (f"phi0.58_n{3 * n}", 0.58, 3 * n)
+    spec = xc_matched.matched_spec(cfg, "big", 1000.0)
     assert "n_particles" not in spec["interactions"] and "n_particles" not in spec["numerics"]
 
 
@@ -218,13 +224,13 @@ def _series(strain, burst, eta, eta_burst, z_burst):
 def test_same_window_and_network_window_comparison():
     """Both engines on the same strain windows: all of [start, end), and only the bins where
     both form a frictional network (a jamming burst at the same strain in both)."""
-    from stf import crosscheck as cc
+    from stf.crosscheck import table as xc_table
 
     strain = np.arange(0.0, 5.0, 0.01)
     lam = _series(strain, (2.0, 2.5), 10.0, 100.0, 3.0)
     yade = _series(strain, (2.0, 2.5), 11.0, 110.0, 2.8)
     net = {"contact_number": 2.5, "frictional_fraction": 0.3}
-    out = cc.window_comparison(lam, yade, 0.75, 5.0, 0.5, net, 0.15)
+    out = xc_table.window_comparison(lam, yade, 0.75, 5.0, 0.5, net, 0.15)
     assert out["network_strain"] == pytest.approx(0.5)
     assert out["pair_eta_r_lammps_network"] == pytest.approx(100.0)
     assert out["pair_eta_r_yade_network"] == pytest.approx(110.0)
@@ -235,7 +241,7 @@ def test_same_window_and_network_window_comparison():
     assert out["pair_eta_r_yade_fixed"] == pytest.approx(1.1 * fixed, rel=1e-9)
     # a burst in one engine only is not a network window
     yade_flowing = _series(strain, (2.0, 2.5), 11.0, 11.0, 1.0)
-    out = cc.window_comparison(lam, yade_flowing, 0.75, 5.0, 0.5, net, 0.15)
+    out = xc_table.window_comparison(lam, yade_flowing, 0.75, 5.0, 0.5, net, 0.15)
     assert out["network_strain"] == 0.0 and not out["network_agree"]
     assert math.isnan(out["pair_eta_r_yade_network"])
 
@@ -248,8 +254,8 @@ def test_study_overlay_adds_its_state_on_its_own_packing(config):
 
     from snakemake.utils import update_config
 
-    from stf import crosscheck as cc
     from stf.config import check_config
+    from stf.crosscheck import matched as xc_matched
 
     schema = ROOT / "workflow" / "schemas" / "config.schema.yaml"
     raw = yaml.safe_load((ROOT / "config.yaml").read_text())
@@ -260,8 +266,8 @@ def test_study_overlay_adds_its_state_on_its_own_packing(config):
     cfg = check_config(merged, schema)
     assert set(config["crosscheck"]["states"]) < set(cfg["crosscheck"]["states"])
     for state in config["crosscheck"]["states"]:
-        assert cc.state_packing(cfg, state) == cc.state_packing(config, state)
-    assert cc.state_packing(cfg, "matched_network") == ("phi0.585_n300", 0.585, 300)
+        assert xc_matched.state_packing(cfg, state) == xc_matched.state_packing(config, state)
+    assert xc_matched.state_packing(cfg, "matched_network") == ("phi0.585_n300", 0.585, 300)
     bad = copy.deepcopy(merged)
     bad["crosscheck"]["states"]["matched_network"]["n_particles"] = 5
     with pytest.raises(

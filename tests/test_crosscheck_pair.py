@@ -54,8 +54,8 @@ def yade_pairs(tmp_path_factory) -> dict[float, np.ndarray]:
 
 
 def plugin_squeeze(plugin_so, tmp_path, r1: float, r2: float, gaps: list[float]) -> dict:
-    from stf.lammps_run import run_lammps
-    from stf.paths import lmp_executable  # noqa: F401  (fails clearly without the wheel)
+    from stf.run.lammps import run_lammps
+    from stf.run.paths import lmp_executable  # noqa: F401  (fails clearly without the wheel)
 
     log = tmp_path / f"lmp_{r2}.log"
     text = run_lammps(

@@ -17,27 +17,27 @@ from crosscheck_helpers import ROOT, needs_yade, random_packing, run_yade, write
 @pytest.fixture(scope="module")
 def tiny_params() -> dict:
     """YADE parameters of the tiny config's matched state, through the workflow's mapping."""
-    from stf import crosscheck as cc
     from stf.config import check_config
+    from stf.crosscheck import matched as xc_matched
 
     cfg = check_config(
         yaml.safe_load((ROOT / "tests" / "config" / "tiny.yaml").read_text()),
         ROOT / "workflow" / "schemas" / "config.schema.yaml",
     )
     cfg["crosscheck"]["states"]["matched_frictional"] = {}
-    spec = cc.matched_spec(cfg, "matched_frictional", 1000.0)
-    params = cc.yade_parameters(spec, cfg["crosscheck"])
+    spec = xc_matched.matched_spec(cfg, "matched_frictional", 1000.0)
+    params = xc_matched.yade_parameters(spec, cfg["crosscheck"])
     params.update({"strain": 0.25, "samples_per_strain": 80, "timeout_s": 60.0})
     return params
 
 
 @pytest.fixture(scope="module")
 def packing_csv(tmp_path_factory) -> Path:
-    from stf import crosscheck as cc
+    from stf.crosscheck import packing as xc_packing
 
     p = random_packing(40, 0.50, seed=3, gap=0.02)
     path = tmp_path_factory.mktemp("pack") / "packing.csv"
-    cc.write_packing_csv(path, p)
+    xc_packing.write_packing_csv(path, p)
     return path
 
 
@@ -87,13 +87,15 @@ def test_pair_contacts_refuses_bad_arguments(tmp_path, tiny_params):
 
 @needs_yade
 def test_touching_packing_is_refused(tmp_path, tiny_params, packing_csv):
-    from stf import crosscheck as cc
+    from stf.crosscheck import packing as xc_packing
 
-    p = cc.read_packing_csv(packing_csv)
+    p = xc_packing.read_packing_csv(packing_csv)
     pos = p.positions.copy()
     pos[1] = pos[0] + np.array([p.radii[0] + p.radii[1] - 1e-3, 0.0, 0.0])  # overlap 1e-3 a
     touching = tmp_path / "touching.csv"
-    cc.write_packing_csv(touching, cc.Packing(p.ids, p.types, p.radii, pos % p.box, p.box))
+    xc_packing.write_packing_csv(
+        touching, xc_packing.Packing(p.ids, p.types, p.radii, pos % p.box, p.box)
+    )
     params = write_json(tmp_path / "p.json", tiny_params)
     proc = run_yade(
         "shear_periodic.py",

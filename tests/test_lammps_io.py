@@ -1,4 +1,4 @@
-"""stf.lammps_io: dump frames, fix ave/time series and data files, checked against LAMMPS."""
+"""stf.io.lammps: dump frames, fix ave/time series and data files, checked against LAMMPS."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stf import lammps_io
-from stf.lammps_run import run_lammps
+from stf.io import lammps as lammps_io
+from stf.run.lammps import run_lammps
 
 BOX = "ITEM: BOX BOUNDS xy xz yz pp pp pp\n0 10 0\n0 10 0\n0 10 0\n"
 

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from stf.lammps_run import LammpsError, diagnose_log, run_lammps
-from stf.paths import lammps_command, lmp_executable
+from stf.run.lammps import LammpsError, diagnose_log, run_lammps
+from stf.run.paths import lammps_command, lmp_executable
 
 BOX = "region box block 0 4 0 4 0 4\ncreate_box 1 box\nmass 1 1.0\n"
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from packing_helpers import small_packing
 
-from stf.packing import (
+from stf.geometry.packing import (
     SphereData,
     max_overlap,
     plan_packing,

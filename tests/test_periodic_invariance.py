@@ -16,8 +16,8 @@ import pytest
 import yaml
 from packing_helpers import small_packing
 
-from stf import periodic
 from stf.config import check_config
+from stf.geometry import periodic
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -1,4 +1,4 @@
-"""End-to-end periodic shear runs at tiny size (stf.periodic with the real LAMMPS + plugin)."""
+"""End-to-end periodic shear runs at tiny size (stf.geometry.periodic, real LAMMPS + plugin)."""
 
 from __future__ import annotations
 
@@ -13,10 +13,11 @@ import pytest
 import yaml
 from packing_helpers import small_packing
 
-from stf import periodic, plotting
+from stf import plotting
 from stf.config import check_config
-from stf.lammps_io import read_dump
-from stf.lammps_run import LammpsError
+from stf.geometry import periodic
+from stf.io.lammps import read_dump
+from stf.run.lammps import LammpsError
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"

@@ -21,9 +21,9 @@ from plugin_helpers import (
     write_sphere_data,
 )
 
-from stf import periodic
 from stf.config import check_config
-from stf.lammps_run import LammpsError, run_lammps
+from stf.geometry import periodic
+from stf.run.lammps import LammpsError, run_lammps
 
 ROOT = Path(__file__).resolve().parents[1]
 ETA = 1.0 / (6.0 * np.pi)
@@ -354,7 +354,7 @@ print "OVMAX $(c_ov[2]:%.15g)"
 def test_overlap_fix_stops_the_run_on_the_first_step_above_the_bound(plugin_so, tmp_path):
     """The bound 0.0205 is first exceeded on step 31 (overlap 0.021); below it the run goes on
     and c_ov[2] holds the largest overlap of every step; the error line is the one
-    stf.periodic turns into its one-line overlap message."""
+    stf.geometry.periodic turns into its one-line overlap message."""
     log = _approach_run(plugin_so, tmp_path, 25, 0.0205, "below").log
     assert float(re.search(r"^OVMAX (\S+)$", log, re.M).group(1)) == pytest.approx(0.015, abs=1e-12)
     with pytest.raises(LammpsError) as err:

@@ -19,8 +19,8 @@ from plugin_helpers import (
     write_sphere_data,
 )
 
-from stf import lammps_io
-from stf.lammps_run import LammpsError
+from stf.io import lammps as lammps_io
+from stf.run.lammps import LammpsError
 
 ETA = 1.0 / (6.0 * np.pi)  # reduced-unit fluid viscosity of the project
 SPACING = 20.0  # distance between independent test pairs
@@ -495,7 +495,7 @@ pair_style lubricate/stf 1.0 0.01 0.1
 run 0
 """
     )
-    from stf.lammps_run import run_lammps
+    from stf.run.lammps import run_lammps
 
     with pytest.raises(LammpsError, match="ERROR") as err:
         run_lammps(infile, tmp_path / "bad.log", plugin=plugin_so, cwd=tmp_path)

@@ -233,7 +233,7 @@ def test_the_workflow_config_validates_with_the_plate_schema():
     comparison law config.yaml writes."""
     from pathlib import Path
 
-    from stf.plate_cases import plate_settings
+    from stf.plate.cases import plate_settings
 
     full = yaml.safe_load((Path(__file__).parents[1] / "config.yaml").read_text())
     cfg = plate_settings(full["rmm"], suspension=full["suspension"])

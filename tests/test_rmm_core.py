@@ -240,7 +240,7 @@ def test_contour_at_complex_frequency_matches_real_axis():
 def test_dispersion_table_matches_rayleigh_lamb():
     from workflow_helpers import plate_cfg
 
-    from stf.plate_cases import dispersion_table
+    from stf.plate.cases import dispersion_table
 
     cfg = plate_cfg({"interfaces": [{"type": "bonded"}]}, dispersion={"frequencies_hz": [8000.0]})
     rows = dispersion_table(cfg)

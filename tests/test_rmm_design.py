@@ -8,8 +8,8 @@ from workflow_helpers import plate_cfg
 
 from rmm.config import build_model, validate_plate_config
 from rmm.flexural import flexural_wave, impedance_optimum
-from stf.plate_cases import run_design_map, run_response_case
-from stf.plate_uncertainty import Z95
+from stf.plate.cases import run_design_map, run_response_case
+from stf.plate.uncertainty import Z95
 
 POWER_LAW = {  # a shear-thickening power law eta = K gd^(n-1)
     "model": "power_law",

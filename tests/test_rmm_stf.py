@@ -146,7 +146,7 @@ def test_strip_load_limits_and_face_symmetry():
 def test_auto_thickening_load_makes_the_fluid_thicken():
     from workflow_helpers import comparison_law, plate_cfg
 
-    from stf.plate_cases import run_response_case, thickening_amplitude
+    from stf.plate.cases import run_response_case, thickening_amplitude
 
     cfg = plate_cfg(
         {

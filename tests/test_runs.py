@@ -1,4 +1,4 @@
-"""stf.runs: contact statistics, fix ave/time sampling and the scratch output folder."""
+"""stf.run.shared: contact statistics, fix ave/time sampling and the scratch output folder."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stf import runs
+from stf.run import shared as runs
 
 
 def test_contact_statistics_of_known_pairs() -> None:

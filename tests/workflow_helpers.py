@@ -217,9 +217,9 @@ def comparison_law() -> dict:
 
 
 def plate_cfg(section: dict, suspension: dict | None = None, **workflow) -> dict:
-    """The workflow's validated rmm section (stf.plate_cases.plate_settings) of ``section``
+    """The workflow's validated rmm section (stf.plate.cases.plate_settings) of ``section``
     with the ``workflow:`` keys given, config.yaml's comparison law unless given."""
-    from stf.plate_cases import plate_settings
+    from stf.plate.cases import plate_settings
 
     wf = {"comparison_law": comparison_law(), **workflow}
     return plate_settings({**section, "workflow": wf}, suspension=suspension)

@@ -4,7 +4,7 @@
 #
 # Use it as the *workflow* profile (it then replaces profiles/default/, whose mpiexec launcher
 # must not be used inside SLURM jobs). Every job becomes one sbatch job; LAMMPS jobs start
-# their MPI ranks with `srun` inside that allocation (stf.lammps_run.run_lammps gets
+# their MPI ranks with `srun` inside that allocation (stf.run.lammps.run_lammps gets
 # resources.mpi as its launcher). The MPICH wheel talks to srun through PMI-2, hence
 # `--mpi=pmi2` (drop it if your site sets MpiDefault=pmi2; without PMI-2 every rank would run
 # as its own 1-rank LAMMPS).

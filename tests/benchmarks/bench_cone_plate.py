@@ -19,8 +19,8 @@ from pathlib import Path
 
 import yaml
 
-from stf import cone_plate_run as cr
 from stf.config import check_config
+from stf.geometry import cone_plate_run as cr
 from stf.plugin_build import build_plugin
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -23,10 +23,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def main() -> None:
-    from stf import crosscheck as cc
-    from stf import periodic
     from stf.config import check_config
-    from stf.packing import make_packing, read_sphere_data
+    from stf.crosscheck import matched as xc_matched
+    from stf.crosscheck import packing as xc_packing
+    from stf.crosscheck import yade as xc_yade
+    from stf.geometry import periodic
+    from stf.geometry.packing import make_packing, read_sphere_data
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, nargs="+", default=[100, 500])
@@ -55,11 +57,13 @@ def main() -> None:
                 seed=cfg["crosscheck"]["seed"],
                 overlap_bound=0.05,
             )
-            pack = cc.relax_packing(cc.from_sphere_data(read_sphere_data(raw)), 0.02)
+            pack = xc_packing.relax_packing(
+                xc_packing.from_sphere_data(read_sphere_data(raw)), 0.02
+            )
             data, csv_path = tmp / f"p{n}.data", tmp / f"p{n}.csv"
-            cc.write_lammps_data(data, pack)
-            cc.write_packing_csv(csv_path, pack)
-            spec = cc.matched_spec(cfg, args.state, args.rate)
+            xc_packing.write_lammps_data(data, pack)
+            xc_packing.write_packing_csv(csv_path, pack)
+            spec = xc_matched.matched_spec(cfg, args.state, args.rate)
             spec["run"].update(
                 {
                     "strain": args.strain,
@@ -73,11 +77,11 @@ def main() -> None:
             rows.append(
                 ("lammps (matched)", n, row["n_steps"], row["wall_time_s"], row["atom_steps_per_s"])
             )
-            params = cc.yade_parameters(spec, cfg["crosscheck"])
+            params = xc_matched.yade_parameters(spec, cfg["crosscheck"])
             params["strain"] = args.strain
             (tmp / "y.json").write_text(json.dumps(params))
-            cc.run_yade(
-                cc.YADE_SCRIPT,
+            xc_yade.run_yade(
+                xc_yade.YADE_SCRIPT,
                 [tmp / "y.json", csv_path, tmp / "y.csv", tmp / "ys.json"],
                 tmp / "yade.log",
                 timeout_s=7200,

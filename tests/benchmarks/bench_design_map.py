@@ -1,6 +1,6 @@
 """Cost of the default design map (not a test): ``python tests/benchmarks/bench_design_map.py``.
 
-Runs stf.plate_cases.run_design_map on config.yaml's rmm section (suspension density resolved)
+Runs stf.plate.cases.run_design_map on config.yaml's rmm section (suspension density resolved)
 with a law JSON (``--law``; default: the power law of the tiny configuration's fit, K = 0.5
 Pa s^n, n = 1.617, fitted 10-1000 1/s, relative standard errors 5 % on K and 1 % on n) and
 prints the CPU seconds of this process (time.process_time), the wall time, the map's rows and
@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 
 import rmm
-from stf.plate_cases import plate_settings, run_design_map
+from stf.plate.cases import plate_settings, run_design_map
 
 ROOT = Path(rmm.__file__).resolve().parents[1]  # the checkout whose rmm is imported
 TINY_LAW = {

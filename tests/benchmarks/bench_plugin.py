@@ -29,9 +29,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from stf.lammps_run import LammpsError, run_lammps  # noqa: E402
-from stf.packing import make_packing  # noqa: E402
+from stf.geometry.packing import make_packing  # noqa: E402
 from stf.plugin_build import build_plugin  # noqa: E402
+from stf.run.lammps import LammpsError, run_lammps  # noqa: E402
 
 ETA = 1.0 / (6.0 * math.pi)
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -143,8 +143,8 @@ def count_instructions(workdir, plugin, data, variant, steps):
     import shutil
     import subprocess
 
-    from stf.lammps_run import lammps_arguments
-    from stf.paths import lmp_executable
+    from stf.run.lammps import lammps_arguments
+    from stf.run.paths import lmp_executable
 
     if shutil.which("valgrind") is None:
         return None

@@ -1,7 +1,8 @@
 """Where a step of the production periodic run goes (not a test; run as a script).
 
 For each shear rate: a short pre-shear of results/packing/packing.data with exactly the
-production variables (``stf.periodic.run_spec`` of the config, state ``frictional``) ends in a
+production variables (``stf.geometry.periodic.run_spec`` of the config, state
+``frictional``) ends in a
 data file (positions, box tilt); every profile variant then shears that sheared state for
 ``--steps`` steps with the production template (lammps_inputs/periodic_shear.in, a copy with
 ``timer full`` before its run) and one term or one output switched off. LAMMPS's timer breakdown
@@ -38,8 +39,8 @@ sys.path.insert(0, str(ROOT / "workflow"))
 
 from stf import periodic, runs  # noqa: E402
 from stf.config import check_config  # noqa: E402
-from stf.lammps_run import lammps_arguments, run_lammps  # noqa: E402
-from stf.paths import lmp_executable  # noqa: E402
+from stf.run.lammps import lammps_arguments, run_lammps  # noqa: E402
+from stf.run.paths import lmp_executable  # noqa: E402
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 SECTION = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$", re.MULTILINE)

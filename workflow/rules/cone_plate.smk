@@ -1,14 +1,14 @@
-# Rules of the cone_plate stage: the scaled cone-plate cell (stf.cone_plate, stf.cone_plate_run).
+# Rules of the cone_plate stage: the scaled cone-plate cell (stf.geometry.cone_plate, stf.geometry.cone_plate_run).
 # One fill job, one rate-controlled LAMMPS job per shear rate, one stress-controlled job per
 # imposed stress (after the rate-controlled ones, which set its numerics), the table
 # results/micro/cone_plate/viscosity.csv (the periodic table's columns plus torques, slip,
 # Omega and geometry) and the comparison with the periodic cell,
 # results/micro/cone_plate/consistency.csv.
-from stf.cone_plate_run import cell_spec as cone_cell_spec
-from stf.cone_plate_run import check_strains as cone_check_strains
-from stf.cone_plate_run import run_spec as cone_run_spec
-from stf.cone_plate_run import stress_run_spec as cone_stress_run_spec
-from stf.periodic import rate_label as cone_rate_label
+from stf.geometry.cone_plate_run import cell_spec as cone_cell_spec
+from stf.geometry.cone_plate_run import check_strains as cone_check_strains
+from stf.geometry.cone_plate_run import run_spec as cone_run_spec
+from stf.geometry.cone_plate_run import stress_run_spec as cone_stress_run_spec
+from stf.geometry.periodic import rate_label as cone_rate_label
 
 CONE = config["cone_plate"]
 cone_check_strains(CONE)

@@ -3,18 +3,18 @@
 # LAMMPS states on it.
 #   crosscheck_packing -> crosscheck_lammps_matched / crosscheck_lammps_production /
 #   crosscheck_yade (one job per state and shear rate) -> crosscheck_table
-from stf import crosscheck as XC
-from stf.periodic import rate_label as _xc_rate_label
+from stf.crosscheck import matched as xc_matched
+from stf.geometry.periodic import rate_label as _xc_rate_label
 
 _XC = config["crosscheck"]
 _XC_STATES = list(_XC["states"])
-_XC_PACK_OF = {s: XC.state_packing(config, s)[0] for s in _XC_STATES}
+_XC_PACK_OF = {s: xc_matched.state_packing(config, s)[0] for s in _XC_STATES}
 # packing label -> (solid fraction, particle count)
 _XC_PACKINGS = {
-    XC.state_packing(config, s)[0]: XC.state_packing(config, s)[1:] for s in _XC_STATES
+    xc_matched.state_packing(config, s)[0]: xc_matched.state_packing(config, s)[1:] for s in _XC_STATES
 }
 _XC_RATES_OF = {
-    s: [_xc_rate_label(r) for r in XC.state_rates(_XC, s)] for s in _XC_STATES
+    s: [_xc_rate_label(r) for r in xc_matched.state_rates(_XC, s)] for s in _XC_STATES
 }
 _XC_PRODUCTION = {
     m: p for m, p in _XC["production_states"].items() if m in _XC["states"]
@@ -94,7 +94,7 @@ rule crosscheck_lammps_matched:
     resources:
         tasks=_XC["mpi_tasks"],
     params:
-        spec=lambda w: XC.matched_spec(config, w.xc_state, float(w.xc_rate)),
+        spec=lambda w: xc_matched.matched_spec(config, w.xc_state, float(w.xc_rate)),
         coulomb_tolerance=_XC["coulomb_tolerance"],
     script:
         "../scripts/crosscheck_lammps.py"
@@ -118,7 +118,7 @@ rule crosscheck_lammps_production:
     resources:
         tasks=_XC["mpi_tasks"],
     params:
-        spec=lambda w: XC.production_spec(config, w.xc_state, float(w.xc_rate)),
+        spec=lambda w: xc_matched.production_spec(config, w.xc_state, float(w.xc_rate)),
         coulomb_tolerance=None,
     script:
         "../scripts/crosscheck_lammps.py"
@@ -147,9 +147,9 @@ rule crosscheck_yade:
         tasks=1,
         runtime=int(_XC["yade_timeout_s"] / 60) + 5,
     params:
-        spec=lambda w: XC.matched_spec(config, w.xc_state, float(w.xc_rate)),
-        yade=lambda w: XC.yade_parameters(
-            XC.matched_spec(config, w.xc_state, float(w.xc_rate)), config["crosscheck"]
+        spec=lambda w: xc_matched.matched_spec(config, w.xc_state, float(w.xc_rate)),
+        yade=lambda w: xc_matched.yade_parameters(
+            xc_matched.matched_spec(config, w.xc_state, float(w.xc_rate)), config["crosscheck"]
         ),
     script:
         "../scripts/crosscheck_yade.py"

@@ -2,7 +2,7 @@
 # under results/figures/, marked for `snakemake --report results/report.html` with a caption in
 # workflow/report/<name>.rst. A figure whose producing stage is not in the workflow (its rule is
 # not defined, or the stage is disabled in config.yaml) is left out, not faked.
-from stf.periodic import rate_label as _fig_rate_label
+from stf.geometry.periodic import rate_label as _fig_rate_label
 
 _FIG = config["figures"]
 _FIG_DIR = "results/figures"
@@ -128,7 +128,7 @@ if rule_defined("periodic_shear"):
 
 
 # ---- plate model: response per input power, blast, dispersion (rmm stage) ----------------------
-_FIG_RESPONSE = {  # panel -> case -> label (cases of stf.plate_cases.RESPONSE_CASES)
+_FIG_RESPONSE = {  # panel -> case -> label (cases of stf.plate.cases.RESPONSE_CASES)
     "unit": {
         "bonded": "bonded",
         "stf_unit": "STF film",

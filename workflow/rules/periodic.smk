@@ -1,11 +1,11 @@
 # Rules of the periodic stage: Lees-Edwards shear of the periodic cell (the bulk reference).
 # One LAMMPS job per (state, solid fraction, seed, shear rate) under rate control and per
-# (state, solid fraction, seed, shear stress) under stress control (stf.periodic_plan). The
+# (state, solid fraction, seed, shear stress) under stress control (stf.geometry.periodic_plan). The
 # seed-averaged tables results/micro/periodic/viscosity.csv (rate control) and
 # flow_curve_stress.csv (stress control) are what the fit, cone-plate, YADE and figures
 # stages read; viscosity_runs.csv holds every run's own row.
-from stf import periodic_plan
-from stf.periodic import run_spec, stress_run_spec
+from stf.geometry import periodic_plan
+from stf.geometry.periodic import run_spec, stress_run_spec
 
 PER = config["periodic"]
 PER_RUN = periodic_plan.RATE_RUN
@@ -83,7 +83,7 @@ rule periodic_shear:
 
 rule periodic_shear_stress:
     # The initial rate (numerics) comes from the rate-controlled runs of the same state,
-    # phi and seed (stf.periodic.with_estimated_rate).
+    # phi and seed (stf.geometry.periodic.with_estimated_rate).
     input:
         packing=lambda w: periodic_plan.packing_file(
             config, w.phi, w.seed, rules.make_packing.output.data

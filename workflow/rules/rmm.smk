@@ -1,6 +1,6 @@
 # Rules of the rmm stage: the reverberation-matrix model of the layered plate.
 #   rmm_response:   results/rmm/response_{case}.csv   (bonded, stf_unit, newtonian_unit,
-#                   stf_thick, newtonian_thick, quadratic_thick; see workflow/stf/plate_cases.py)
+#                   stf_thick, newtonian_thick, quadratic_thick; see workflow/stf/plate/cases.py)
 #   rmm_blast:      results/rmm/blast_{case}.csv + blast_{case}.json  (bonded, stf, newtonian)
 #   rmm_dispersion: results/rmm/dispersion.csv   (determinant zeros vs Rayleigh-Lamb roots)
 #   rmm_summary:    results/rmm/summary.json     (numbers quoted in the README)
@@ -10,9 +10,9 @@
 # law files config["rmm"]["interfaces"] names; the study's quadratic is the inline
 # comparison law config["rmm"]["workflow"]["comparison_law"].
 from rmm.config import law_files as _rmm_law_files
-from stf.plate_cases import BLAST_CASES as _RMM_BLAST_CASES
-from stf.plate_cases import RESPONSE_CASES as _RMM_RESPONSE_CASES
-from stf.plate_cases import plate_settings as _rmm_settings
+from stf.plate.cases import BLAST_CASES as _RMM_BLAST_CASES
+from stf.plate.cases import RESPONSE_CASES as _RMM_RESPONSE_CASES
+from stf.plate.cases import plate_settings as _rmm_settings
 
 _RMM = _rmm_settings(config["rmm"], suspension=config["suspension"])
 _RMM_LAWS = _rmm_law_files(_RMM)

@@ -382,7 +382,7 @@ properties:
         maximum: 4096
         default: 1
   cone_plate:
-    description: the scaled cone-plate cell (stf.cone_plate); lengths in units of the small radius a
+    description: the scaled cone-plate cell (stf.geometry.cone_plate); lengths in units of the small radius a
     type: object
     additionalProperties: false
     default: {}
@@ -886,12 +886,12 @@ properties:
         maximum: 1
         default: 0.05
   rmm:
-    description: "reverberation-matrix plate model (rmm/ package): the plate keys (layers, layer_count, interfaces, load, frequencies_hz, observation_half_width_m, numerics, stf_iteration, blast) follow rmm/plate.schema.yaml, the package's own schema with every plate default, unit and range, and are checked by rmm.config.validate_plate_config when the workflow is parsed; workflow: the workflow's plate cases (stf.plate_cases)"
+    description: "reverberation-matrix plate model (rmm/ package): the plate keys (layers, layer_count, interfaces, load, frequencies_hz, observation_half_width_m, numerics, stf_iteration, blast) follow rmm/plate.schema.yaml, the package's own schema with every plate default, unit and range, and are checked by rmm.config.validate_plate_config when the workflow is parsed; workflow: the workflow's plate cases (stf.plate.cases)"
     type: object
     default: {}
     properties:
       workflow:
-        description: parameters of the workflow's plate cases (stf.plate_cases; not plate settings, skipped by python -m rmm)
+        description: parameters of the workflow's plate cases (stf.plate.cases; not plate settings, skipped by python -m rmm)
         type: object
         additionalProperties: false
         default: {}
@@ -941,7 +941,7 @@ properties:
               contour_nodes: {description: "Gauss nodes per contour segment of the map's solves", type: integer, minimum: 8, default: 128}
               max_iterations: {description: "equivalent-linear steps per map point", type: integer, minimum: 1, default: 12}
           uncertainty:
-            description: propagation of the STF law's parameter covariance to the bands (stf.plate_uncertainty)
+            description: propagation of the STF law's parameter covariance to the bands (stf.plate.uncertainty)
             type: object
             additionalProperties: false
             default: {}

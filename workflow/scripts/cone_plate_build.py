@@ -1,7 +1,7 @@
 """Rule cone_plate_build: fill the scaled cone-plate cell; data file plus JSON summary."""
 
-from stf.cone_plate_run import build_cell
-from stf.lammps_run import fail_cleanly
+from stf.geometry.cone_plate_run import build_cell
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

@@ -2,8 +2,8 @@
 
 import pandas as pd
 
-from stf.cone_plate_run import consistency_table
-from stf.lammps_run import fail_cleanly
+from stf.geometry.cone_plate_run import consistency_table
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

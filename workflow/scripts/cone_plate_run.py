@@ -3,9 +3,10 @@
 A stress-controlled run (rule cone_plate_stress) starts the cone at the rate the rate-controlled
 rows give for its imposed stress (``rate_runs`` input)."""
 
-from stf.cone_plate_run import combine_rows, run_cone_plate, with_estimated_rate
-from stf.lammps_run import fail_cleanly
-from stf.runs import rule_run_arguments
+from rule_io import run_arguments
+
+from stf.geometry.cone_plate_run import combine_rows, run_cone_plate, with_estimated_rate
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
@@ -13,6 +14,4 @@ with fail_cleanly(snakemake.log[0]):
     spec = snakemake.params.spec
     if hasattr(snakemake.input, "rate_runs"):
         spec = with_estimated_rate(spec, combine_rows(list(snakemake.input.rate_runs)))
-    run_cone_plate(
-        spec, snakemake.input.data, snakemake.input.cell, **rule_run_arguments(snakemake)
-    )
+    run_cone_plate(spec, snakemake.input.data, snakemake.input.cell, **run_arguments(snakemake))

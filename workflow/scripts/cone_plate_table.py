@@ -1,7 +1,7 @@
 """Rule cone_plate_table: results/micro/cone_plate/viscosity.csv from the runs' summaries."""
 
-from stf.cone_plate_run import combine_rows
-from stf.lammps_run import fail_cleanly
+from stf.geometry.cone_plate_run import combine_rows
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

@@ -1,15 +1,17 @@
 """Rule crosscheck_lammps: one periodic LAMMPS run (matched or production state) on the
-cross-check packing, through the periodic stage's entry point stf.periodic.run_periodic_shear.
+cross-check packing, through the periodic stage's entry point
+stf.geometry.periodic.run_periodic_shear.
 
 Matched runs (params.coulomb_tolerance set) use periodic_shear.in with the cross-check contact
-block (stf.crosscheck.run_matched_lammps) and add the contact number and frictional fraction.
+block (stf.crosscheck.contacts.run_matched_lammps) and add the contact number and frictional
+fraction.
 """
 
 from pathlib import Path
 
-from stf import crosscheck as cc
-from stf.lammps_run import fail_cleanly
-from stf.periodic import run_periodic_shear
+from stf.crosscheck import contacts as xc_contacts
+from stf.geometry.periodic import run_periodic_shear
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params
@@ -25,4 +27,4 @@ with fail_cleanly(snakemake.log[0]):
     if p.coulomb_tolerance is None:
         run_periodic_shear(*args, snakemake.input.plugin, **kwargs)
     else:
-        cc.run_matched_lammps(*args, snakemake.input.plugin, p.coulomb_tolerance, **kwargs)
+        xc_contacts.run_matched_lammps(*args, snakemake.input.plugin, p.coulomb_tolerance, **kwargs)

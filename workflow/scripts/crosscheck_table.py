@@ -3,8 +3,8 @@
 import json
 import os
 
-from stf import crosscheck as cc
-from stf.lammps_run import fail_cleanly
+from stf.crosscheck import table as xc_table
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params
@@ -29,8 +29,8 @@ def windows(lammps, yade):
         gd = float(m["reduced_shear_rate"])
         run = m["spec"]["run"]
         out[key] = (
-            cc.engine_series(ls, "lammps", gd),
-            cc.engine_series(ys, "yade", gd),
+            xc_table.engine_series(ls, "lammps", gd),
+            xc_table.engine_series(ys, "yade", gd),
             float(run["transient_strain"]),
             float(run["strain"]),
         )
@@ -39,7 +39,7 @@ def windows(lammps, yade):
 
 with fail_cleanly(snakemake.log[0]):
     lammps, yade = rows(inp.lammps), rows(inp.yade)
-    table = cc.build_table(
+    table = xc_table.build_table(
         lammps,
         yade,
         rows(inp.production),
@@ -50,6 +50,6 @@ with fail_cleanly(snakemake.log[0]):
     )
     out = snakemake.output
     table.to_csv(out.table + ".tmp", index=False, float_format="%.6g")
-    cc.parity_figure(table, out.png, out.svg, p.tolerance)
-    cc.timing_table(lammps, yade).to_csv(out.timings, index=False, float_format="%.4g")
+    xc_table.parity_figure(table, out.png, out.svg, p.tolerance)
+    xc_table.timing_table(lammps, yade).to_csv(out.timings, index=False, float_format="%.4g")
     os.replace(out.table + ".tmp", out.table)

@@ -1,8 +1,8 @@
 """Rule crosscheck_yade: one YADE periodic shear run of a matched state, and its result row.
 
-Writes the reduced parameters (stf.crosscheck.yade_parameters) as JSON, runs
+Writes the reduced parameters (stf.crosscheck.matched.yade_parameters) as JSON, runs
 ``yade -n -x workflow/yade/shear_periodic.py`` headless, and turns the stress series into a
-row with the same analysis as the LAMMPS runs (stf.crosscheck.yade_row).
+row with the same analysis as the LAMMPS runs (stf.crosscheck.yade.yade_row).
 """
 
 import json
@@ -10,8 +10,8 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from stf import crosscheck as cc
-from stf.lammps_run import fail_cleanly
+from stf.crosscheck import yade as xc_yade
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 spec = snakemake.params.spec
@@ -26,7 +26,7 @@ with fail_cleanly(snakemake.log[0]):
         with open(tmp / "params.json", "w") as fh:
             json.dump(yade_params, fh, indent=2, sort_keys=True)
         try:
-            cc.run_yade(
+            xc_yade.run_yade(
                 snakemake.input.script,
                 [
                     tmp / "params.json",
@@ -38,10 +38,10 @@ with fail_cleanly(snakemake.log[0]):
                 threads=snakemake.threads,
                 timeout_s=yade_params["timeout_s"] + 120.0,
             )
-        except cc.YadeError as exc:
+        except xc_yade.YadeError as exc:
             raise ValueError(str(exc)) from exc
         phi = json.loads(Path(snakemake.input.packing_summary).read_text())["solid_fraction"]
-        row, _ = cc.yade_row(spec, tmp / "series.csv", tmp / "yade.json", phi)
+        row, _ = xc_yade.yade_row(spec, tmp / "series.csv", tmp / "yade.json", phi)
         yade_info = json.loads((tmp / "yade.json").read_text())
         with open(tmp / "summary.json", "w") as fh:
             json.dump(

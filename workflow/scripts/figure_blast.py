@@ -6,7 +6,7 @@ import json
 import pandas as pd
 
 from stf import plotting
-from stf.lammps_run import fail_cleanly
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params

@@ -4,7 +4,7 @@ layer material (results/rmm/design_map.csv and design_map_c_sweep.csv)."""
 import pandas as pd
 
 from stf import plotting
-from stf.lammps_run import fail_cleanly
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params

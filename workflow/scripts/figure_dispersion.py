@@ -3,7 +3,7 @@
 import pandas as pd
 
 from stf import plotting
-from stf.lammps_run import fail_cleanly
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

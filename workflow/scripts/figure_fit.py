@@ -2,7 +2,7 @@
 
 from rheology import figures
 from rheology.law import load_law
-from stf.lammps_run import fail_cleanly
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 inp, out = snakemake.input, snakemake.output

@@ -1,8 +1,8 @@
 """Rule figure_particles: one periodic run before shear and at steady shear, by contact force."""
 
 from stf import plotting
-from stf.lammps_io import read_dump
-from stf.lammps_run import fail_cleanly
+from stf.io.lammps import read_dump
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params

@@ -3,7 +3,7 @@
 import json
 
 from stf import plotting
-from stf.lammps_run import fail_cleanly
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 inputs = dict(snakemake.input.items())

@@ -4,7 +4,7 @@ import logging
 
 from rheology import cli, export
 from rheology.setups import StressLawOptions
-from stf.lammps_run import fail_cleanly
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params

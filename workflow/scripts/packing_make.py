@@ -2,13 +2,20 @@
 
 import json
 
-from stf.lammps_run import fail_cleanly
-from stf.packing import make_packing_for_rule
+from rule_io import packing_arguments
+
+from stf.geometry.packing import make_packing
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
 with fail_cleanly(snakemake.log[0]):
-    summary = make_packing_for_rule(snakemake, snakemake.output.data)
+    summary = make_packing(
+        snakemake.input.template,
+        snakemake.output.data,
+        snakemake.log[0],
+        **packing_arguments(snakemake),
+    )
     with open(snakemake.output.summary, "w") as fh:
         json.dump(summary, fh, indent=2, sort_keys=True)
         fh.write("\n")

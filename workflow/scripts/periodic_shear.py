@@ -1,8 +1,10 @@
-"""Rule periodic_shear(_stress): one Lees-Edwards shear run of the periodic cell (stf.periodic)."""
+"""Rules periodic_shear(_stress): one Lees-Edwards run of the periodic cell
+(stf.geometry.periodic)."""
 
-from stf.lammps_run import fail_cleanly
-from stf.periodic import rate_rows, run_periodic_shear, with_estimated_rate
-from stf.runs import rule_run_arguments
+from rule_io import run_arguments
+
+from stf.geometry.periodic import rate_rows, run_periodic_shear, with_estimated_rate
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
@@ -13,7 +15,7 @@ with fail_cleanly(snakemake.log[0]):
     run_periodic_shear(
         spec,
         snakemake.input.packing,
-        **rule_run_arguments(snakemake),
+        **run_arguments(snakemake),
         template=snakemake.input.template,
         forcefield=snakemake.input.forcefield,
     )

@@ -1,8 +1,8 @@
 """Rule periodic_table: the runs' summary rows -> viscosity_runs.csv (one row per run) and
 the seed-averaged viscosity.csv (rate control) and flow_curve_stress.csv (stress control)."""
 
-from stf.lammps_run import fail_cleanly
-from stf.periodic import combine_rows, seed_average
+from stf.geometry.periodic import combine_rows, seed_average
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

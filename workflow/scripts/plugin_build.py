@@ -3,8 +3,8 @@
 import tempfile
 from pathlib import Path
 
-from stf.lammps_run import fail_cleanly
 from stf.plugin_build import PluginBuildError, build_plugin
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

@@ -7,8 +7,8 @@ import time
 from pathlib import Path
 
 from rmm.cli import json_safe, write_table
-from stf.lammps_run import fail_cleanly
-from stf.plate_cases import blast_summary, run_blast_case
+from stf.plate.cases import blast_summary, run_blast_case
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

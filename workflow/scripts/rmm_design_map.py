@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from rmm.cli import write_table
-from stf.lammps_run import fail_cleanly
-from stf.plate_cases import run_design_map
+from stf.plate.cases import run_design_map
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

@@ -4,8 +4,8 @@ import logging
 from pathlib import Path
 
 from rmm.cli import write_table
-from stf.lammps_run import fail_cleanly
-from stf.plate_cases import dispersion_table
+from stf.plate.cases import dispersion_table
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

@@ -1,12 +1,12 @@
-"""Rule rmm_response: one frequency-response table of the plate (stf.plate_cases case)."""
+"""Rule rmm_response: one frequency-response table of the plate (stf.plate.cases case)."""
 
 import logging
 import time
 from pathlib import Path
 
 from rmm.cli import write_table
-from stf.lammps_run import fail_cleanly
-from stf.plate_cases import run_response_case
+from stf.plate.cases import run_response_case
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

@@ -2,8 +2,8 @@
 
 import logging
 
-from stf.lammps_run import fail_cleanly
-from stf.plate_summary import case_paths, summarise, write_summary
+from stf.plate.summary import case_paths, summarise, write_summary
+from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 

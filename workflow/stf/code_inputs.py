@@ -43,9 +43,19 @@ def _module_file(name: str, root: Path) -> Path | None:
     return None
 
 
+def _sibling_file(name: str, importer: Path) -> Path | None:
+    """A top-level module ``name`` beside a rule script (Snakemake puts the scripts folder on
+    the path, e.g. workflow/scripts/rule_io.py), or None."""
+    candidate = importer.parent / f"{name}.py"
+    if "." not in name and importer.parent.name == "scripts" and candidate.is_file():
+        return candidate
+    return None
+
+
 def import_closure(*scripts: str | Path, root: str | Path = ".") -> list[str]:
     """Sorted repository-relative paths of the project modules ``scripts`` import, directly or
-    through other project modules (the scripts themselves are not listed)."""
+    through other project modules, and the sibling modules of the scripts folder they import
+    (the scripts themselves are not listed)."""
     root = Path(root)
     start = [root / s for s in scripts]
     seen: set[Path] = set()
@@ -56,6 +66,9 @@ def import_closure(*scripts: str | Path, root: str | Path = ".") -> list[str]:
             continue
         seen.add(path)
         for name in _imported_names(ast.parse(path.read_text(), filename=str(path))):
+            sibling = _sibling_file(name, path)
+            if sibling is not None and sibling not in seen:
+                todo.append(sibling)
             parts = name.split(".")
             # importing a.b.c runs the packages a and a.b first
             for k in range(1, len(parts) + 1):

@@ -14,7 +14,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from stf.paths import lammps_command
+from stf.run.paths import lammps_command
 
 REQUIRED_PACKAGES = ("PLUGIN", "GRANULAR", "COLLOID", "EXTRA-PAIR")
 

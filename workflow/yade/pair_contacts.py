@@ -3,7 +3,7 @@
 #
 #     yade -n -x workflow/yade/pair_contacts.py PARAMS.json OUT.json
 #
-# PARAMS.json is a shear_periodic.py parameter file (stf.crosscheck.yade_parameters). Six equal
+# PARAMS.json is a shear_periodic.py parameter file (stf.crosscheck.matched.yade_parameters). Six equal
 # spheres (packing radius 1, shrunk by radius_scale as in the shear runs) form three pairs far
 # apart: "slide" and "stick" are driven kinematically from a gap of 0.02 a into an overlap of
 # 0.004 a (the packing's surfaces; YADE's roughness contact), then "slide" is sheared

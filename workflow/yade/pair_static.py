@@ -2,7 +2,7 @@
 #
 #     yade -n -x workflow/yade/pair_static.py PARAMS.json R1 R2 OUT.csv GAP [GAP ...]
 #
-# PARAMS.json is a shear_periodic.py parameter file (stf.crosscheck.yade_parameters). Two
+# PARAMS.json is a shear_periodic.py parameter file (stf.crosscheck.matched.yade_parameters). Two
 # spheres of packing radii R1, R2 (shrunk by radius_scale as in the shear runs) are held at
 # each LAMMPS-equivalent surface gap h (centre distance - R1 - R2) until the film is at rest;
 # OUT.csv lists h, YADE's film gap u, the repulsive normal force and the contact flag. The

@@ -3,10 +3,10 @@
 # Run headless with Debian's YADE on the system Python:
 #     yade -n -x workflow/yade/shear_periodic.py PARAMS.json PACKING.csv SERIES.csv SUMMARY.json
 #
-# PARAMS.json   reduced-unit parameters written by the workflow (stf.crosscheck.yade_parameters):
+# PARAMS.json   reduced-unit parameters written by the workflow (stf.crosscheck.matched.yade_parameters):
 #               length = small radius a, force = repulsion amplitude F_0,
 #               time = 6 pi eta_f a^2 / F_0.
-# PACKING.csv   '# box Lx Ly Lz' then id,type,radius,x,y,z (stf.crosscheck.write_packing_csv); every
+# PACKING.csv   '# box Lx Ly Lz' then id,type,radius,x,y,z (stf.crosscheck.packing.write_packing_csv); every
 #               surface gap must be > 0 (the implicit lubrication law cannot start from contact).
 # SERIES.csv    stress time series (reduced units, the sum of the five tensors of
 #               Law2_ScGeom_PotentialLubricationPhys.getTotalStresses() = minus utils.getStress()).
@@ -184,7 +184,7 @@ def main():
         fail(
             2,
             f"packing {packing_path} has a surface gap {gap0:.3g} a <= 0; YADE's implicit "
-            "lubrication needs every gap > 0 at start (relax it with stf.crosscheck.relax_packing)",
+            "lubrication needs every gap > 0 at start (relax it with stf.crosscheck.packing.relax_packing)",
         )
 
     sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
@@ -227,7 +227,7 @@ def main():
     O.cell.homoDeform = 1
     ids = []
     # radius_scale < 1 shrinks the YADE spheres so that the roughness contact (fluid gap
-    # eps a_m) starts where the packing's surfaces touch (see stf.crosscheck.yade_parameters).
+    # eps a_m) starts where the packing's surfaces touch (see stf.crosscheck.matched.yade_parameters).
     scale = p["radius_scale"]
     for _sid, rad, x, y, z in spheres:
         b = utils.sphere(Vector3(x, y, z), rad * scale, material=mat)

@@ -49,7 +49,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from stf.analysis import block_standard_error
-from stf.lammps_io import write_sphere_data
+from stf.io.lammps import write_sphere_data
 
 # Atom types of the cone-plate data file.
 TYPE_SMALL = 1
@@ -513,7 +513,7 @@ def write_data(path: str | Path, filled: FilledCell, positions: np.ndarray | Non
         filled.radii,
         filled.types,
         np.column_stack([lo, hi]).ravel(),
-        title="LAMMPS data file: scaled cone-plate cell (stf.cone_plate), "
+        title="LAMMPS data file: scaled cone-plate cell (stf.geometry.cone_plate), "
         "units of the small radius a",
         n_types=4,
         size_format="%.10g",

@@ -1,4 +1,5 @@
-"""Run logic shared by the periodic (stf.periodic) and cone-plate (stf.cone_plate_run) shear runs.
+"""Run logic shared by the periodic (stf.geometry.periodic) and cone-plate
+(stf.geometry.cone_plate_run) shear runs.
 
 Contact statistics of a frame of neighbour pairs, the ``fix ave/time`` sampling intervals,
 and the scratch folder that becomes a run's output folder only when the run succeeds.
@@ -119,19 +120,6 @@ def output_variables(
         "dump_file": str(folder / "particles.dump"),
         "final_particles": str(folder / "final_particles.dump"),
         "skin": skin,
-    }
-
-
-def rule_run_arguments(snakemake: Any) -> dict[str, Any]:
-    """Keyword arguments of a shear run from its Snakemake rule: the run folder (that of
-    ``output.summary``), ``input.plugin``, ranks and launcher (``resources.tasks``/``mpi``)
-    and the log (``log[0]``)."""
-    return {
-        "out_dir": Path(snakemake.output.summary).parent,
-        "plugin": snakemake.input.plugin,
-        "nprocs": snakemake.resources.tasks,
-        "launcher": snakemake.resources.mpi,
-        "log_file": snakemake.log[0],
     }
 
 

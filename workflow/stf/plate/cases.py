@@ -26,10 +26,10 @@ import numpy as np
 
 from rmm.config import build_model, frequency_list, validate_plate_config
 from stf.config import check_section, load_schema
-from stf.plate_summary import thickening_onset
-from stf.plate_uncertainty import enabled, law_variations, nan_bands
+from stf.plate.summary import thickening_onset
+from stf.plate.uncertainty import enabled, law_variations, nan_bands
 
-SCHEMA = Path(__file__).resolve().parents[1] / "schemas" / "config.schema.yaml"
+SCHEMA = Path(__file__).resolve().parents[2] / "schemas" / "config.schema.yaml"
 
 RESPONSE_CASES = (
     "bonded",
@@ -182,7 +182,7 @@ def _response_columns(m: dict) -> dict[str, np.ndarray]:
 
 def _law_runs(cfg: Mapping[str, Any], m: dict, run) -> tuple[Any, list]:
     """(LawVariations or None, run(model) per variation): the STF interfaces sharing the first
-    STF interface's law get each varied law of workflow.uncertainty (stf.plate_uncertainty)."""
+    STF interface's law get each varied law of workflow.uncertainty (stf.plate.uncertainty)."""
     itfs = m["plate"].interfaces
     first = next(i for i, itf in enumerate(itfs) if itf.kind == "stf")
     law = itfs[first].law
@@ -210,7 +210,7 @@ BAND_COLUMNS = ("response_per_power_m_per_w", "flexural_loss_factor")
 
 def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
     """Response table of a case; STF cases listed in workflow.uncertainty.cases get the
-    law-covariance band of BAND_COLUMNS (stf.plate_uncertainty: ``_lo``/``_hi``, and ``_sd`` for
+    law-covariance band of BAND_COLUMNS (stf.plate.uncertainty: ``_lo``/``_hi``, and ``_sd`` for
     the linearised method)."""
     m = case_model(cfg, case)
     cols = _response_columns(m)

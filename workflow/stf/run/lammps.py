@@ -17,7 +17,7 @@ from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
-from stf.paths import lammps_command
+from stf.run.paths import lammps_command
 
 PLUGIN_LOADED = re.compile(r"^Loading plugin: ", re.MULTILINE)
 PLUGIN_OPEN_FAILED = re.compile(r"^Open of file .* failed.*$", re.MULTILINE)
@@ -75,7 +75,7 @@ def run_lammps(
 ) -> str:
     """Run ``input_file`` with the wheel's LAMMPS and return the log text.
 
-    ``launcher`` is the rule's ``resources.mpi`` (see :func:`stf.paths.lammps_command`).
+    ``launcher`` is the rule's ``resources.mpi`` (see :func:`stf.run.paths.lammps_command`).
     ``plugin`` is passed as the index variable ``plugin`` (the input runs
     ``plugin load ${plugin}``) and its load is verified from the log.
     Raises :class:`LammpsError` with a one-line reason on any failure.

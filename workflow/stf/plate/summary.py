@@ -12,7 +12,7 @@ import numpy as np
 from rmm.cli import json_safe
 
 QUOTE_FREQUENCIES_HZ = (100.0, 1000.0, 5000.0, 20000.0)
-#: plate properties quoted beside the windowed dissipated fraction (stf.plate_cases)
+#: plate properties quoted beside the windowed dissipated fraction (stf.plate.cases)
 INTRINSIC_COLUMNS = ("flexural_loss_factor", "flexural_decay_length_m", "half_absorption_time_s")
 
 

@@ -11,12 +11,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-from stf.lammps_io import SphereData, read_sphere_data
+from stf.io.lammps import SphereData, read_sphere_data
 
 
 @dataclass(frozen=True)
@@ -126,7 +125,7 @@ def make_packing(
     Raises ``ValueError`` when the achieved fraction misses the target by more than
     0.002 or an overlap exceeds ``overlap_bound`` (fraction of the small radius).
     """
-    from stf.lammps_run import run_lammps
+    from stf.run.lammps import run_lammps
 
     plan = plan_packing(n_particles, radius_ratio, volume_ratio, target_fraction)
     data_out = Path(data_out)
@@ -162,23 +161,3 @@ def make_packing(
         )
     tmp.replace(data_out)
     return summary
-
-
-def make_packing_for_rule(snakemake: Any, data_out: str | Path) -> dict[str, object]:
-    """:func:`make_packing` for a Snakemake rule: the template from ``input.template``, the
-    packing from ``params`` (n_particles, radius_ratio, volume_ratio, solid_fraction, seed,
-    max_overlap), the log from ``log[0]`` and the ranks from ``resources`` (tasks, mpi)."""
-    p = snakemake.params
-    return make_packing(
-        snakemake.input.template,
-        data_out,
-        snakemake.log[0],
-        n_particles=p.n_particles,
-        radius_ratio=p.radius_ratio,
-        volume_ratio=p.volume_ratio,
-        target_fraction=p.solid_fraction,
-        seed=p.seed,
-        overlap_bound=p.max_overlap,
-        nprocs=snakemake.resources.tasks,
-        launcher=snakemake.resources.mpi,
-    )

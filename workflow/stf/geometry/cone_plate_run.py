@@ -26,12 +26,14 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from stf import analysis, periodic, runs, units
-from stf import cone_plate as cp
-from stf.lammps_io import read_ave_time, read_dump, read_dump_local_frames, read_sphere_data
-from stf.lammps_run import LammpsError, run_lammps
+from stf import analysis, units
+from stf.geometry import cone_plate as cp
+from stf.geometry import periodic
+from stf.io.lammps import read_ave_time, read_dump, read_dump_local_frames, read_sphere_data
+from stf.run import shared as runs
+from stf.run.lammps import LammpsError, run_lammps
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 TEMPLATE = ROOT / "lammps_inputs" / "cone_plate.in"
 FILL_TEMPLATE = ROOT / "lammps_inputs" / "cone_plate_fill.in"
 FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
@@ -208,8 +210,8 @@ def stress_run_spec(config: Mapping[str, Any], shear_stress_pa: float) -> dict[s
 
 
 def with_estimated_rate(spec: Mapping[str, Any], rate_rows: pd.DataFrame) -> dict[str, Any]:
-    """The stress run's spec with ``shear_rate_1_per_s`` = ``stf.runs.estimate_rate`` (it sets the
-    numerics, the initial Omega and the step count; the row reports the measured rate)."""
+    """The stress run's spec with ``shear_rate_1_per_s`` = ``stf.run.shared.estimate_rate`` (it
+    sets the numerics, the initial Omega and the step count; the row reports the measured rate)."""
     out = copy.deepcopy(dict(spec))
     rows = rate_rows[rate_rows["control"] == "rate"]
     if rows.empty:
@@ -658,10 +660,11 @@ def analyse_run(
     """Time series, result row and velocity profile of a finished run in ``folder``
     (``step_max_overlap``: the largest overlap of every step, from the LAMMPS log).
 
-    Stress: tau_pair = 3 T_gap / (2 pi R^3 f) (:func:`stf.cone_plate.cell_stress_from_torque`)
-    from the pair torque averaged over the gap, T_gap = -T_cone + sum xi_i T_drag,i, plus the
-    solvent and one-body (Einstein) terms of :func:`stf.units.suspension_reduced_stress`, as
-    the periodic cell adds them to its (drag-free) pair virial. Rate: gd = Omega / I(alpha).
+    Stress: tau_pair = 3 T_gap / (2 pi R^3 f)
+    (:func:`stf.geometry.cone_plate.cell_stress_from_torque`) from the pair torque averaged over
+    the gap, T_gap = -T_cone + sum xi_i T_drag,i, plus the solvent and one-body (Einstein) terms
+    of :func:`stf.units.suspension_reduced_stress`, as the periodic cell adds them to its (drag-
+    free) pair virial. Rate: gd = Omega / I(alpha).
     """
     inter, run = spec["interactions"], spec["run"]
     u = units.ReducedUnits.from_config(spec)

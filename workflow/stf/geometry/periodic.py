@@ -33,11 +33,12 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from stf import analysis, runs, units
-from stf.lammps_io import read_ave_time, read_dump_local_frames, read_sphere_data
-from stf.lammps_run import LammpsError, run_lammps
+from stf import analysis, units
+from stf.io.lammps import read_ave_time, read_dump_local_frames, read_sphere_data
+from stf.run import shared as runs
+from stf.run.lammps import LammpsError, run_lammps
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 TEMPLATE = ROOT / "lammps_inputs" / "periodic_shear.in"
 #: included by the template when control = stress (copied from beside the template then)
 STRESS_CONTROL_INPUTS = ("stress_control.in", "stress_control_final.in")
@@ -262,7 +263,7 @@ def stress_run_spec(
 
 def with_estimated_rate(spec: Mapping[str, Any], rate_rows: pd.DataFrame) -> dict[str, Any]:
     """The stress run's spec with its initial ``shear_rate_1_per_s``: gd(sigma) of the
-    rate-controlled runs of the same state, phi and seed (``stf.runs.estimate_rate``), or
+    rate-controlled runs of the same state, phi and seed (``stf.run.shared.estimate_rate``), or
     sigma / (eta_f x ``stress_control.relative_viscosity_guess``) if there are none."""
     out = copy.deepcopy(dict(spec))
     tau = out["imposed_shear_stress_pa"]
@@ -337,7 +338,7 @@ def forcefield_variables(
 
 def packing_info(path: str | os.PathLike[str]) -> dict[str, float]:
     """Particle count, solid fraction and box of a packing data file."""
-    from stf.packing import solid_fraction
+    from stf.geometry.packing import solid_fraction
 
     data = read_sphere_data(path)
     return {

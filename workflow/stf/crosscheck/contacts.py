@@ -1,0 +1,153 @@
+"""Contact statistics of the matched LAMMPS runs (the same Coulomb-limit test as YADE)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+LMP_INPUTS = Path(__file__).resolve().parents[3] / "lammps_inputs"
+CONTACT_SNIPPET = LMP_INPUTS / "crosscheck_contacts.in"
+#: the include line of periodic_shear.in after which the contact block is spliced
+FORCEFIELD_INCLUDE = "include         ${forcefield}\n"
+#: per-pair file the contact block writes (beside the template's pair list)
+CONTACT_FILE = "pairs.txt.contacts"
+
+
+def contact_template(out_path: str | Path, template: str | Path | None = None) -> Path:
+    """periodic_shear.in with lammps_inputs/crosscheck_contacts.in spliced in after the force field.
+
+    The block only re-issues the same pair style (granular coefficients last, so that
+    ``compute pair/local p4`` sees the tangential force) and adds a per-pair dump.
+    """
+    from stf.geometry import periodic
+
+    text = Path(template or periodic.TEMPLATE).read_text()
+    if text.count(FORCEFIELD_INCLUDE) != 1:
+        raise ValueError(
+            f"{template or periodic.TEMPLATE}: expected one '{FORCEFIELD_INCLUDE.strip()}'"
+        )
+    out_path = Path(out_path)
+    out_path.write_text(
+        text.replace(FORCEFIELD_INCLUDE, FORCEFIELD_INCLUDE + CONTACT_SNIPPET.read_text())
+    )
+    return out_path
+
+
+def frictional_mask(fn: np.ndarray, ft: np.ndarray, mu: float, tol: float) -> np.ndarray:
+    """Contacts at the Coulomb limit: |F_t| >= (1 - tol) mu |F_n| (none when mu = 0).
+
+    F_n is the contact (spring) normal force the Coulomb criterion of the engine uses, F_t
+    the tangential contact force; both engines cap |F_t| at mu |F_n| exactly while sliding.
+    """
+    if mu <= 0:
+        return np.zeros(np.shape(fn), dtype=bool)
+    return np.asarray(ft) >= (1.0 - tol) * mu * np.abs(np.asarray(fn))
+
+
+def lammps_contact_frame(
+    rows: np.ndarray, radius_large: float, kn: float, mu: float, tol: float, n_particles: int
+) -> tuple[float, float]:
+    """(contact number, frictional fraction) of one frame of the contact dump.
+
+    Rows are (centre distance, |F_t|, type_i, type_j) of every pair in force range; a contact
+    is a pair with surface gap h < 0, its normal contact force the Hooke force k_n (-h)
+    (matched contacts are undamped). Z = 2 N_contact / N.
+    """
+    if rows.size == 0:
+        return 0.0, 0.0
+    rad = np.where(rows[:, 2:4] > 1.5, radius_large, 1.0)
+    h = rows[:, 0] - rad.sum(axis=1)
+    touch = h < 0.0
+    n_touch = int(np.count_nonzero(touch))
+    if n_touch == 0:
+        return 0.0, 0.0
+    fric = frictional_mask(kn * (-h[touch]), rows[touch, 1], mu, tol)
+    return 2.0 * n_touch / n_particles, float(np.count_nonzero(fric)) / n_touch
+
+
+def window_mean_err(values: np.ndarray) -> tuple[float, float]:
+    """Mean and blocking standard error of a steady-window series."""
+    from stf import analysis
+
+    values = np.asarray(values, dtype=float)
+    if values.size < 2:
+        return float(values.mean()) if values.size else math.nan, 0.0
+    return float(values.mean()), float(analysis.block_standard_error(values)[0])
+
+
+def add_lammps_contacts(out_dir: str | Path, spec: dict, tolerance: float) -> dict:
+    """Contact number and frictional fraction of a matched run, from its contact dump.
+
+    Adds ``contact_number``/``frictional_fraction`` series to ``series.csv`` and their steady
+    window means and errors (the stress's window) to ``summary.json``; returns the row.
+    """
+    import json
+
+    import pandas as pd
+
+    from stf.geometry import periodic
+
+    out_dir = Path(out_dir)
+    with open(out_dir / "summary.json") as fh:
+        summary = json.load(fh)
+    nm = periodic.numerics_for(spec)
+    ff = periodic.forcefield_variables(spec, nm)
+    mu = float(spec["interactions"]["friction_coefficient"])
+    frames = {
+        step: lammps_contact_frame(
+            rows, float(ff["ff_rlarge"]), float(ff["ff_kn"]), mu, tolerance, summary["n_particles"]
+        )
+        for step, rows in periodic.read_dump_local_frames(out_dir / CONTACT_FILE)
+    }
+    series = pd.read_csv(out_dir / "series.csv")
+    missing = [int(s) for s in series["step"] if int(s) not in frames]
+    if missing:
+        raise ValueError(f"contact dump lacks steps {missing[:3]} of the stress series")
+    series["contact_number"] = [frames[int(s)][0] for s in series["step"]]
+    series["frictional_fraction"] = [frames[int(s)][1] for s in series["step"]]
+    steady = series["strain"].to_numpy() >= summary["strain_start"] - 1e-12
+    z, dz = window_mean_err(series["contact_number"].to_numpy()[steady])
+    f, df = window_mean_err(series["frictional_fraction"].to_numpy()[steady])
+    summary |= {
+        "contact_number": z,
+        "contact_number_err": dz,
+        "frictional_fraction": f,
+        "frictional_fraction_err": df,
+        "coulomb_tolerance": tolerance,
+    }
+    series.to_csv(out_dir / "series.csv", index=False, float_format="%.10g")
+    with open(out_dir / "summary.json", "w") as fh:
+        json.dump(summary, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+    (out_dir / CONTACT_FILE).unlink()  # read: a scratch file of the run
+    return summary
+
+
+def run_matched_lammps(
+    spec: dict,
+    packing_data: str | Path,
+    out_dir: str | Path,
+    plugin: str | Path,
+    tolerance: float,
+    **kwargs,
+) -> dict:
+    """A matched LAMMPS run (stf.geometry.periodic.run_periodic_shear with the contact block) and
+    its contact statistics (:func:`add_lammps_contacts`, inside the run's scratch folder, so an
+    interrupted run leaves no half-updated output); returns the row."""
+    import tempfile
+
+    from stf.geometry import periodic
+
+    with tempfile.TemporaryDirectory() as tmp:
+        template = contact_template(Path(tmp) / "crosscheck_shear.in")
+        return periodic.run_periodic_shear(
+            spec,
+            packing_data,
+            out_dir,
+            plugin,
+            template=template,
+            postprocess=lambda folder: add_lammps_contacts(folder, spec, tolerance),
+            **kwargs,
+        )

@@ -1,0 +1,2 @@
+"""Reading and writing LAMMPS files: data files, ``dump custom``/``dump local`` frames,
+``fix ave/time`` series (``stf.io.lammps``)."""
