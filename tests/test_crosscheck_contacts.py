@@ -33,7 +33,7 @@ def spec_and_config() -> tuple[dict, dict]:
 
 
 def test_frictional_mask_is_the_coulomb_limit():
-    from stf.crosscheck import frictional_mask
+    from stf.crosscheck.contacts import frictional_mask
 
     fn = np.array([10.0, 10.0, 10.0, 4.0])
     ft = np.array([5.0, 4.96, 4.94, 0.0])  # mu F_n = 5: at, within 1 %, below, none

@@ -22,7 +22,7 @@ def config() -> dict:
 
 
 def test_surface_shift_puts_yade_contact_at_lammps_contact():
-    from stf.crosscheck import surface_scale
+    from stf.crosscheck.matched import surface_scale
 
     for eps in (0.002, 0.01, 0.05):
         s = surface_scale(eps)
