@@ -1,5 +1,5 @@
 # Rules of the plugin stage: the lubricate/stf LAMMPS plugin (pair lubricate/stf, fix drag/stf,
-# compute overlap/stf).
+# compute overlap/stf, fix overlap/stf).
 # Every LAMMPS rule that uses the plugin declares PLUGIN_SO (common.smk) as an input.
 import glob
 
