@@ -133,6 +133,7 @@ rule crosscheck_yade:
         script=str(ROOT / "workflow" / "yade" / "shear_periodic.py"),
         stats=str(ROOT / "workflow" / "yade" / "contact_stats.py"),
         potential=str(ROOT / "workflow" / "yade" / "potential.py"),
+        scene=str(ROOT / "workflow" / "yade" / "scene.py"),
         code=import_closure("workflow/scripts/crosscheck_yade.py"),
     output:
         params=f"{_XC_DIR}/yade/{{xc_state}}/rate_{{xc_rate}}/params.json",

@@ -3,10 +3,10 @@
 #
 #     yade -n -x workflow/yade/pair_contacts.py PARAMS.json OUT.json
 #
-# PARAMS.json is a shear_periodic.py parameter file (stf.crosscheck.matched.yade_parameters). Six equal
-# spheres (packing radius 1, shrunk by radius_scale as in the shear runs) form three pairs far
-# apart: "slide" and "stick" are driven kinematically from a gap of 0.02 a into an overlap of
-# 0.004 a (the packing's surfaces; YADE's roughness contact), then "slide" is sheared
+# PARAMS.json is a shear_periodic.py parameter file (stf.crosscheck.matched.yade_parameters).
+# Six equal spheres (packing radius 1, shrunk by radius_scale as in the shear runs) form three
+# pairs far apart: "slide" and "stick" are driven kinematically from a gap of 0.02 a into an
+# overlap of 0.004 a (the packing's surfaces; YADE's roughness contact), then "slide" is sheared
 # tangentially by 0.05 a (well past mu F_n / k_t) while "stick" rests; "near" stays at a gap of
 # 0.05 a (lubricated, no contact). Expected: contact number 2 * 2 / 6, frictional fraction 1/2.
 # OUT.json: the counts of contact_stats.contact_counts and |F_t| / (mu |F_n|) of each pair.
@@ -17,6 +17,11 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # the sibling modules
+import scene  # noqa: E402
+from contact_stats import contact_counts  # noqa: E402
+from potential import repulsion_potential  # noqa: E402
+
 OVERLAP = 0.004  # final overlap of the packing's surfaces (fraction of a)
 START_GAP = 0.02  # initial surface gap (the implicit law needs a gap > 0 to start)
 SLIDE = 0.05  # tangential displacement of the sliding pair (fraction of a)
@@ -24,76 +29,28 @@ STEPS = 4000  # steps per phase (approach, then slide)
 DT = 1.0e-4
 
 
-def fail(code, message):
-    sys.stderr.write("pair_contacts.py: error: " + message + "\n")
-    sys.stderr.flush()
-    os._exit(code)
-
-
 def main():
     if len(sys.argv) != 3:
-        fail(2, f"expected 2 arguments (PARAMS.json OUT.json), got {len(sys.argv) - 1}")
+        scene.fail(2, f"expected 2 arguments (PARAMS.json OUT.json), got {len(sys.argv) - 1}")
     try:
         with open(sys.argv[1]) as fh:
             p = json.load(fh)
         s, mu, tol = p["radius_scale"], p["friction"], p["coulomb_tolerance"]
     except (OSError, ValueError, KeyError) as exc:
-        fail(2, f"cannot read parameters {sys.argv[1]}: {exc}")
+        scene.fail(2, f"cannot read parameters {sys.argv[1]}: {exc}")
     if mu <= 0:
-        fail(2, f"friction = {mu!r} must be > 0 (a frictionless pair cannot slide)")
-    sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-    from contact_stats import contact_counts
-    from potential import repulsion_potential
-    from yade import (
-        Bo1_Sphere_Aabb,
-        ForceResetter,
-        FrictMat,
-        Ig2_Sphere_Sphere_ScGeom6D,
-        InsertionSortCollider,
-        InteractionLoop,
-        Ip2_FrictMat_FrictMat_LubricationPhys,
-        Law2_ScGeom_PotentialLubricationPhys,
-        NewtonIntegrator,
-        O,
-        Vector3,
-        utils,
-    )
+        scene.fail(2, f"friction = {mu!r} must be > 0 (a frictionless pair cannot slide)")
+    from yade import NewtonIntegrator, O, Vector3, utils
 
     # same material, potential and law settings as shear_periodic.py (normal lubrication,
     # Coulomb friction from the tangential routine, tangential lubrication off via a negligible
     # Ip2 viscosity and the normal coefficient set afterwards)
-    mat = O.materials.append(
-        FrictMat(
-            young=p["kn"] / s,
-            poisson=p["ks_over_kn"],
-            density=1.0,
-            frictionAngle=math.atan(mu),
-        )
-    )
+    mat = scene.friction_material(p["kn"] / s, p["ks_over_kn"], 1.0, mu)
     pot = repulsion_potential(p["repulsion_amplitude"], p["repulsion_length"], p["contact_alpha"])
-    law = Law2_ScGeom_PotentialLubricationPhys(
-        activateTangencialLubrication=True,
-        activateTwistLubrication=False,
-        activateRollLubrication=False,
-        MaxDist=p["lubrication_range"],
-        SolutionTol=1e-12,
-        MaxIter=300,
-        potential=pot,
-    )
-    f = 1.0 + 0.5 * p["lubrication_range"] * 1.01
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=f)]),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=f)],
-            [
-                Ip2_FrictMat_FrictMat_LubricationPhys(
-                    eta=1e-9 * p["eta"], eps=p["roughness"], keps=1.0
-                )
-            ],
-            [law],
-        ),
-        NewtonIntegrator(damping=0.0),
+    law = scene.lubrication_law(pot, p["lubrication_range"], True, 1e-12, 300)
+    f = scene.detection_factor(p["lubrication_range"])
+    O.engines = scene.interaction_engines(law, f, 1e-9 * p["eta"], p["roughness"]) + [
+        NewtonIntegrator(damping=0.0)
     ]
     pairs = {}
     for k, (name, gap) in enumerate((("slide", START_GAP), ("stick", START_GAP), ("near", 0.05))):
@@ -131,9 +88,8 @@ def main():
             "normal_contact_force": fn,
         }
         if not math.isfinite(fn):
-            fail(3, f"non-finite contact force in pair {name}")
-    with open(sys.argv[2], "w") as fh:
-        json.dump(out, fh, indent=2, sort_keys=True)
+            scene.fail(3, f"non-finite contact force in pair {name}")
+    scene.write_json(sys.argv[2], out)
     os._exit(0)
 
 

@@ -3,11 +3,12 @@
 # Run headless with Debian's YADE on the system Python:
 #     yade -n -x workflow/yade/shear_periodic.py PARAMS.json PACKING.csv SERIES.csv SUMMARY.json
 #
-# PARAMS.json   reduced-unit parameters written by the workflow (stf.crosscheck.matched.yade_parameters):
-#               length = small radius a, force = repulsion amplitude F_0,
-#               time = 6 pi eta_f a^2 / F_0.
-# PACKING.csv   '# box Lx Ly Lz' then id,type,radius,x,y,z (stf.crosscheck.packing.write_packing_csv); every
-#               surface gap must be > 0 (the implicit lubrication law cannot start from contact).
+# PARAMS.json   reduced-unit parameters written by the workflow
+#               (stf.crosscheck.matched.yade_parameters): length = small radius a,
+#               force = repulsion amplitude F_0, time = 6 pi eta_f a^2 / F_0.
+# PACKING.csv   '# box Lx Ly Lz' then id,type,radius,x,y,z
+#               (stf.crosscheck.packing.write_packing_csv); every surface gap must be > 0
+#               (the implicit lubrication law cannot start from contact).
 # SERIES.csv    stress time series (reduced units, the sum of the five tensors of
 #               Law2_ScGeom_PotentialLubricationPhys.getTotalStresses() = minus utils.getStress()).
 # SUMMARY.json  run facts: time step, steps, wall time, atom-steps per second, max overlap.
@@ -30,6 +31,11 @@ import math
 import os
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # the sibling modules
+import scene  # noqa: E402
+from contact_stats import contact_counts  # noqa: E402
+from potential import repulsion_potential  # noqa: E402
 
 USAGE = "usage: yade -n -x shear_periodic.py PARAMS.json PACKING.csv SERIES.csv SUMMARY.json"
 
@@ -77,41 +83,34 @@ SERIES_COLUMNS = (
 )
 
 
-def fail(code, message):
-    """One line on stderr, exit with ``code`` (no traceback)."""
-    sys.stderr.write("shear_periodic.py: error: " + message + "\n")
-    sys.stderr.flush()
-    os._exit(code)
-
-
 def read_arguments(argv):
     if len(argv) != 5:
-        fail(2, f"expected 4 arguments, got {len(argv) - 1}. {USAGE}")
+        scene.fail(2, f"expected 4 arguments, got {len(argv) - 1}. {USAGE}")
     params_path, packing_path, series_path, summary_path = argv[1:5]
     for path in (params_path, packing_path):
         if not os.path.isfile(path):
-            fail(2, f"input file not found: {path}")
+            scene.fail(2, f"input file not found: {path}")
     for path in (series_path, summary_path):
         folder = os.path.dirname(os.path.abspath(path))
         if not os.path.isdir(folder):
-            fail(2, f"output folder does not exist: {folder}")
+            scene.fail(2, f"output folder does not exist: {folder}")
     try:
         with open(params_path) as fh:
             raw = json.load(fh)
     except (OSError, ValueError) as exc:
-        fail(2, f"cannot read parameters {params_path}: {exc}")
+        scene.fail(2, f"cannot read parameters {params_path}: {exc}")
     if not isinstance(raw, dict):
-        fail(2, f"parameters {params_path} must hold a JSON object")
+        scene.fail(2, f"parameters {params_path} must hold a JSON object")
     unknown = sorted(set(raw) - set(PARAMETERS))
     missing = sorted(set(PARAMETERS) - set(raw))
     if unknown or missing:
-        fail(2, f"parameters {params_path}: missing {missing}, unknown {unknown}")
+        scene.fail(2, f"parameters {params_path}: missing {missing}, unknown {unknown}")
     params = {}
     for name, (kind, lo, hi, meaning) in PARAMETERS.items():
         value = raw[name]
         if kind is bool:
             if not isinstance(value, bool):
-                fail(2, f"parameter {name} = {value!r} must be true or false ({meaning})")
+                scene.fail(2, f"parameter {name} = {value!r} must be true or false ({meaning})")
             params[name] = value
             continue
         if (
@@ -119,11 +118,11 @@ def read_arguments(argv):
             or not isinstance(value, (int, float))
             or not math.isfinite(value)
         ):
-            fail(2, f"parameter {name} = {value!r} must be a finite number ({meaning})")
+            scene.fail(2, f"parameter {name} = {value!r} must be a finite number ({meaning})")
         ok_lo = value >= lo if name in INCLUSIVE else value > lo
         if not ok_lo or value > hi:
             bracket = "[" if name in INCLUSIVE else "("
-            fail(
+            scene.fail(
                 2,
                 f"parameter {name} = {value!r} outside {bracket}{lo:g}, {hi:g}] ({meaning})",
             )
@@ -135,7 +134,7 @@ def read_packing(path):
     with open(path) as fh:
         first = fh.readline()
         if not first.startswith("# box "):
-            fail(2, f"{path}: first line must be '# box Lx Ly Lz'")
+            scene.fail(2, f"{path}: first line must be '# box Lx Ly Lz'")
         try:
             box = [float(v) for v in first.split()[2:5]]
             rows = list(csv.DictReader(fh))
@@ -144,11 +143,11 @@ def read_packing(path):
                 for r in rows
             ]
         except (KeyError, ValueError, TypeError) as exc:
-            fail(2, f"{path}: bad packing row ({exc})")
+            scene.fail(2, f"{path}: bad packing row ({exc})")
     if len(box) != 3 or min(box) <= 0 or len(spheres) < 2:
-        fail(2, f"{path}: need a positive box and at least 2 spheres")
+        scene.fail(2, f"{path}: need a positive box and at least 2 spheres")
     if any(s[1] <= 0 for s in spheres):
-        fail(2, f"{path}: radii must be positive")
+        scene.fail(2, f"{path}: radii must be positive")
     return box, spheres
 
 
@@ -174,30 +173,21 @@ def main():
     r_min = min(s[1] for s in spheres)
     r_max = max(s[1] for s in spheres)
     if 2.0 * r_max * (1.0 + params["lubrication_range"]) > 0.5 * min(box):
-        fail(
+        scene.fail(
             2,
             f"box {box} too small for radius {r_max:g} and lubrication range "
             f"{params['lubrication_range']:g}",
         )
     gap0 = min_gap_of(box, spheres)
     if gap0 <= 0.0:
-        fail(
+        scene.fail(
             2,
             f"packing {packing_path} has a surface gap {gap0:.3g} a <= 0; YADE's implicit "
-            "lubrication needs every gap > 0 at start (relax it with stf.crosscheck.packing.relax_packing)",
+            "lubrication needs every gap > 0 at start "
+            "(relax it with stf.crosscheck.packing.relax_packing)",
         )
 
-    sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-    from contact_stats import contact_counts
-    from potential import repulsion_potential
     from yade import (
-        Bo1_Sphere_Aabb,
-        ForceResetter,
-        FrictMat,
-        Ig2_Sphere_Sphere_ScGeom6D,
-        InsertionSortCollider,
-        InteractionLoop,
-        Ip2_FrictMat_FrictMat_LubricationPhys,
         Law2_ScGeom_PotentialLubricationPhys,
         Matrix3,
         NewtonIntegrator,
@@ -211,14 +201,7 @@ def main():
     # Ip2_FrictMat_FrictMat_LubricationPhys: kn = 2 E R1 R2 / (R1 + R2) (equal materials), so a pair
     # of small spheres (radius r_min) has kn = E r_min; ks = poisson * kn.
     young = p["kn"] / (r_min * p["radius_scale"])
-    mat = O.materials.append(
-        FrictMat(
-            young=young,
-            poisson=p["ks_over_kn"],
-            density=p["density"],
-            frictionAngle=math.atan(p["friction"]),
-        )
-    )
+    mat = scene.friction_material(young, p["ks_over_kn"], p["density"], p["friction"])
     O.periodic = True
     O.cell.hSize = Matrix3(box[0], 0, 0, 0, box[1], 0, 0, 0, box[2])
     # homoDeform = 1: velocities are absolute and follow Newton's law in the lab frame (as LAMMPS's
@@ -227,7 +210,8 @@ def main():
     O.cell.homoDeform = 1
     ids = []
     # radius_scale < 1 shrinks the YADE spheres so that the roughness contact (fluid gap
-    # eps a_m) starts where the packing's surfaces touch (see stf.crosscheck.matched.yade_parameters).
+    # eps a_m) starts where the packing's surfaces touch (see
+    # stf.crosscheck.matched.yade_parameters).
     scale = p["radius_scale"]
     for _sid, rad, x, y, z in spheres:
         b = utils.sphere(Vector3(x, y, z), rad * scale, material=mat)
@@ -238,33 +222,15 @@ def main():
     # series with the elastic spring kn (potential.py)
     pot = repulsion_potential(p["repulsion_amplitude"], p["repulsion_length"], p["contact_alpha"])
 
-    law = Law2_ScGeom_PotentialLubricationPhys(
-        # YADE computes Coulomb friction inside its tangential-lubrication routine; with the
-        # negligible phys.eta (see fix_new_interactions) that routine adds friction only
-        activateTangencialLubrication=p["friction"] > 0.0,
-        activateTwistLubrication=False,
-        activateRollLubrication=False,
-        MaxDist=p["lubrication_range"],
-        SolutionTol=1.0e-10,
-        MaxIter=200,
-        potential=pot,
-    )
-    # interactions are created for centre distance < f (R1 + R2), i.e. gap < 2 (f - 1) a_m: use
-    # f = 1 + range/2 (+1 %) so that creation and the law's removal (gap > range a_m) coincide.
-    factor = 1.0 + 0.5 * p["lubrication_range"] * 1.01
+    # YADE computes Coulomb friction inside its tangential-lubrication routine; with the
+    # negligible phys.eta (see fix_new_interactions) that routine adds friction only
+    law = scene.lubrication_law(pot, p["lubrication_range"], p["friction"] > 0.0, 1.0e-10, 200)
+    factor = scene.detection_factor(p["lubrication_range"])
     eta_seed = 1.0e-9 * p["eta"]  # see fix_new_interactions
-    O.engines = [
-        ForceResetter(),
-        InsertionSortCollider(
-            [Bo1_Sphere_Aabb(aabbEnlargeFactor=factor)],
-            verletDist=-0.1,
-            allowBiggerThanPeriod=False,
-        ),
-        InteractionLoop(
-            [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=factor)],
-            [Ip2_FrictMat_FrictMat_LubricationPhys(eta=eta_seed, eps=p["roughness"], keps=1.0)],
-            [law],
-        ),
+    engines = scene.interaction_engines(
+        law, factor, eta_seed, p["roughness"], verletDist=-0.1, allowBiggerThanPeriod=False
+    )
+    O.engines = engines + [
         # every 10 steps: a new pair lacks lubrication for < 10 steps at the edge of the range
         PyRunner(command="fix_new_interactions()", iterPeriod=10, label="initfix"),
         NewtonIntegrator(damping=0.0, label="newton"),
@@ -314,7 +280,7 @@ def main():
 
     def sample():
         if time.time() - state["t0"] > p["timeout_s"]:
-            fail(
+            scene.fail(
                 4,
                 f"wall-clock timeout {p['timeout_s']:.0f} s reached at step {O.iter} of {n_steps}",
             )
@@ -337,9 +303,11 @@ def main():
             ke += 0.5 * b.state.mass * v.dot(v)
         values = [total[0, 1], total[1, 1], total[0, 0], total[2, 2]]
         if not all(math.isfinite(v) for v in values):
-            fail(3, f"stress is not finite at step {O.iter} (time step {O.dt:.3g} too large?)")
+            scene.fail(
+                3, f"stress is not finite at step {O.iter} (time step {O.dt:.3g} too large?)"
+            )
         if overlap > p["max_overlap"]:
-            fail(
+            scene.fail(
                 3,
                 f"overlap {overlap:.3g} a exceeds the bound {p['max_overlap']:.3g} a at step "
                 f"{O.iter} (stiffness too low?)",
@@ -380,21 +348,16 @@ def main():
     try:
         O.run(n_steps, True)
     except Exception as exc:  # noqa: BLE001 - YADE raises plain RuntimeError from C++
-        fail(
+        scene.fail(
             3,
             f"YADE stopped at step {O.iter}: "
             + (str(exc).splitlines()[0] if str(exc) else type(exc).__name__),
         )
     wall = time.time() - t_start
     if not rows:
-        fail(3, "no stress sample was taken")
-    tmp = series_path + ".tmp"
-    with open(tmp, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(SERIES_COLUMNS)
-        for row in rows:
-            w.writerow([repr(float(v)) if isinstance(v, float) else v for v in row])
-    os.replace(tmp, series_path)
+        scene.fail(3, "no stress sample was taken")
+    text = [[repr(float(v)) if isinstance(v, float) else v for v in row] for row in rows]
+    scene.write_csv(series_path, SERIES_COLUMNS, text)
     summary = {
         "engine": "yade",
         "yade_version": str(
@@ -414,10 +377,7 @@ def main():
         "radius_scale": scale,
         "openmp_threads": int(os.environ.get("OMP_NUM_THREADS", "1")),
     }
-    tmp = summary_path + ".tmp"
-    with open(tmp, "w") as fh:
-        json.dump(summary, fh, indent=2, sort_keys=True)
-    os.replace(tmp, summary_path)
+    scene.write_json(summary_path, summary)
     sys.stdout.flush()
     os._exit(0)
 
