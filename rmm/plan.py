@@ -70,25 +70,17 @@ def block_frequencies(chunk: int, n_nodes: int) -> int:
 
 
 def _node_counts(plate: Plate, omega: np.ndarray, spec: ContourSpec, x_max: float):
+    """Upper bound of the contour nodes of each frequency (no contour built)."""
     return dip_node_counts(plate, omega, spec, x_max) + tail_panel_estimate(
         plate, omega, spec, x_max
     )
 
 
-def estimate_bytes(
-    plate: Plate,
-    omega: np.ndarray,
-    spec: ContourSpec,
-    x_max: float,
-    x_points: int,
-    chunk: int,
-    cache: bool,
-) -> int:
-    """Upper bound of the bytes a sweep holds at once (see module docstring)."""
-    omega = np.atleast_1d(omega)
-    n_k = _node_counts(plate, omega, spec, x_max)
+def estimate_bytes(plate: Plate, n_k: np.ndarray, x_points: int, chunk: int, cache: bool) -> int:
+    """Upper bound of the bytes a sweep holds at once (see module docstring); ``n_k``: the
+    contour nodes of each frequency (``_node_counts``)."""
     n_if = max(plate.n_layers - 1, 1)
-    out = omega.size * n_if * x_points * _OUTPUT_BYTES
+    out = n_k.size * n_if * x_points * _OUTPUT_BYTES
     per_system = 3 * 16 + LayerMatrices.nbytes_per_system(plate)
     cached = int(n_k.sum()) * per_system if cache else 0
     k_max = int(n_k.max())
@@ -134,17 +126,17 @@ def check_memory(
 ) -> bool:
     """Raise MemoryBoundError if even an uncached sweep exceeds ``limit`` bytes; return
     whether the layer matrices can be cached within it."""
-    need = estimate_bytes(plate, omega, spec, x_max, x_points, chunk, cache=False)
+    n_k = _node_counts(plate, np.atleast_1d(omega), spec, x_max)
+    need = estimate_bytes(plate, n_k, x_points, chunk, cache=False)
     if need > limit:
-        n_k = int(_node_counts(plate, np.atleast_1d(omega), spec, x_max).max())
         raise MemoryBoundError(
             f"rmm.numerics.memory_limit_bytes = {limit:.3g}: this request needs ~{need:.3g} "
-            f"bytes ({np.size(omega)} frequencies, up to {n_k} contour nodes each at "
+            f"bytes ({n_k.size} frequencies, up to {int(n_k.max())} contour nodes each at "
             f"observation_half_width_m = {x_max:g}, {x_points} x points, "
             f"{plate.n_layers - 1} interfaces); use fewer frequencies, x_points or a "
             "smaller observation half-width, or raise the bound"
         )
-    return estimate_bytes(plate, omega, spec, x_max, x_points, chunk, cache=True) <= limit
+    return estimate_bytes(plate, n_k, x_points, chunk, cache=True) <= limit
 
 
 class SweepPlan:

@@ -478,23 +478,16 @@ def recursion_amplitudes(
 
 
 def recursion_fields(
-    plate: Plate,
     mats: LayerMatrices,
-    omega: np.ndarray,
-    c: np.ndarray,
-    pz: np.ndarray,
-    px: np.ndarray,
-    face: str,
-    work: Workspace | None = None,
+    amps: np.ndarray,
+    work: Workspace,
     out: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(w_bot, w_top) (4, N, S) of S systems by the O(N) recursion (batch-last), written to
-    ``out`` if given (any strides, e.g. transposed views of (S, N, 4) arrays)."""
-    if work is None or work.size != mats.size:
-        work = Workspace(plate.n_layers, mats.size)
-    amps = recursion_amplitudes(plate, mats, omega, c, pz, px, face, work)
+    """(w_bot, w_top) (4, N, S) of the amplitudes (4, N, S) of ``recursion_amplitudes``
+    (batch-last, computed in ``work``), written to ``out`` if given (any strides, e.g.
+    transposed views of (S, N, 4) arrays)."""
     w_bot, w_top = work.fields  # contiguous: einsum into strided views is ~1.4x slower
-    for j in range(plate.n_layers):
+    for j in range(amps.shape[1]):
         np.einsum("ij...,j...->i...", mats.bot[j], amps[:, j], out=w_bot[:, j])
         np.einsum("ij...,j...->i...", mats.top[j], amps[:, j], out=w_top[:, j])
     if out is None:
@@ -559,6 +552,26 @@ def compiled_amplitudes(
     return out
 
 
+def _systems(solver: str, omega, k, c, pz, px) -> tuple[np.ndarray, ...]:
+    """(omega, k, c, pz, px) of S = len(k) systems: k (S,) complex, omega, pz, px broadcast
+    against it, c (N-1, S); raises ValueError for an unknown ``solver``."""
+    if solver not in SOLVERS:
+        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
+    k = np.asarray(k, dtype=complex).ravel()
+    omega = np.broadcast_to(np.asarray(omega), k.shape)
+    pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
+    px = np.broadcast_to(np.asarray(px, dtype=complex), k.shape)
+    c = _c_array(c)
+    if c.ndim == 1:
+        c = np.broadcast_to(c[:, None], (c.size, k.size))
+    return omega, k, c, pz, px
+
+
+def _chunk_matrices(plate: Plate, mats: LayerMatrices | None, omega, k, sl: slice):
+    """Layer matrices of the systems ``sl``: a subset of ``mats`` or built anew."""
+    return mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+
+
 def solve_fields(
     plate: Plate,
     omega: np.ndarray,
@@ -580,40 +593,31 @@ def solve_fields(
     ``mats``: layer matrices of these S systems, prepared once (``LayerMatrices``) and
     reused (compiled and recursion).
     """
-    if solver not in SOLVERS:
-        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
-    k = np.asarray(k, dtype=complex).ravel()
+    omega, k, c, pz, px = _systems(solver, omega, k, c, pz, px)
     s_total = k.size
-    omega = np.broadcast_to(np.asarray(omega), k.shape)
-    pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
-    px = np.broadcast_to(np.asarray(px, dtype=complex), k.shape)
-    c = _c_array(c)
-    if c.ndim == 1:
-        c = np.broadcast_to(c[:, None], (c.size, s_total))
     n = plate.n_layers
     w_bot = np.empty((s_total, n, 4), dtype=complex)
     w_top = np.empty((s_total, n, 4), dtype=complex)
-    work = Workspace(n, min(chunk, s_total)) if solver == "recursion" else None
+    work = None
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
+        if solver == "dense":
+            waves = _all_layer_waves(plate, omega[sl], k[sl])
+            m = assemble(plate, omega[sl], k[sl], c[:, sl], waves=waves)
+            f = load_vector(n, pz[sl], px[sl], face)
+            m, f = equilibrate(m, f)
+            amps = np.linalg.solve(m, f[..., None])[..., 0]
+            w_bot[sl], w_top[sl] = fields_from_amplitudes(waves, amps)
+            continue
+        sub = _chunk_matrices(plate, mats, omega, k, sl)
+        args = (plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
+        out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
         if solver == "compiled":
-            _kernels = _compiled_kernels()
-            sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
-            args = _compiled_args(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
-            out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
-            _kernels.fields(*args, *out)
+            _compiled_kernels().fields(*_compiled_args(*args), *out)
             continue
-        if solver == "recursion":
-            sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
-            out = (w_bot[sl].transpose(2, 1, 0), w_top[sl].transpose(2, 1, 0))
-            recursion_fields(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work, out)
-            continue
-        waves = _all_layer_waves(plate, omega[sl], k[sl])
-        m = assemble(plate, omega[sl], k[sl], c[:, sl], waves=waves)
-        f = load_vector(n, pz[sl], px[sl], face)
-        m, f = equilibrate(m, f)
-        amps = np.linalg.solve(m, f[..., None])[..., 0]
-        w_bot[sl], w_top[sl] = fields_from_amplitudes(waves, amps)
+        if work is None or work.size != sub.size:
+            work = Workspace(n, sub.size)  # once, and again for a shorter last chunk
+        recursion_fields(sub, recursion_amplitudes(*args, work), work, out)
     return w_bot, w_top
 
 
@@ -640,16 +644,8 @@ def solve_displacements(
     if solver == "dense":
         w_bot, w_top = solve_fields(plate, omega, k, c, pz, face, 0.0, chunk, solver)
         return w_bot[:, 0, 1], w_top[:, -1, 1], w_bot[:, 1:, 0] - w_top[:, :-1, 0]
-    if solver not in SOLVERS:
-        raise ValueError(f"solver must be one of {SOLVERS}, got {solver!r}")
-    k = np.asarray(k, dtype=complex).ravel()
+    omega, k, c, pz, px = _systems(solver, omega, k, c, pz, 0.0)
     s_total = k.size
-    omega = np.broadcast_to(np.asarray(omega), k.shape)
-    pz = np.broadcast_to(np.asarray(pz, dtype=complex), k.shape)
-    px = np.zeros(k.shape, dtype=complex)
-    c = _c_array(c)
-    if c.ndim == 1:
-        c = np.broadcast_to(c[:, None], (c.size, s_total))
     n = plate.n_layers
     uz_bot = np.empty(s_total, dtype=complex)
     uz_top = np.empty(s_total, dtype=complex)
@@ -657,13 +653,14 @@ def solve_displacements(
     work = Workspace(n, min(chunk, s_total)) if solver == "recursion" else None
     for start in range(0, s_total, chunk):
         sl = slice(start, min(start + chunk, s_total))
-        sub = mats.subset(sl) if mats is not None else LayerMatrices(plate, omega[sl], k[sl])
+        sub = _chunk_matrices(plate, mats, omega, k, sl)
+        args = (plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
         if solver == "compiled":
-            _kernels = _compiled_kernels()
-            args = _compiled_args(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face)
-            _kernels.displacements(*args, uz_bot[sl], uz_top[sl], slip[:, sl])
+            _compiled_kernels().displacements(
+                *_compiled_args(*args), uz_bot[sl], uz_top[sl], slip[:, sl]
+            )
             continue
-        a = recursion_amplitudes(plate, sub, omega[sl], c[:, sl], pz[sl], px[sl], face, work)
+        a = recursion_amplitudes(*args, work)
         uz_bot[sl] = _dot4(sub.bot[0][1], a[:, 0])
         uz_top[sl] = _dot4(sub.top[n - 1][1], a[:, n - 1])
         for j in range(n - 1):

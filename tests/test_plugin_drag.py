@@ -33,16 +33,21 @@ DRAG_COLUMNS += [f"f_d[{k}]" for k in range(1, 7)]
 SUMS = re.compile(r"^DRAG_SUM (.*)$", re.MULTILINE)
 
 
+def _free_spheres(data: Path, cutoff: float = 3.0) -> str:
+    """Input lines: the spheres of ``data`` in a periodic box, ghost velocities, no pair force
+    (pair style zero with ``cutoff``, for the neighbour lists)."""
+    return (
+        f"boundary p p p\nread_data {data}\ncomm_modify vel yes\n"
+        f"pair_style zero {cutoff}\npair_coeff * *"
+    )
+
+
 def _drag_run(plugin_so, tmp_path, data, fix, *, steps=0, dt=0.001, extra="", nprocs=1, name="d"):
     """Run ``fix`` (a drag/stf command with ID d) on ``data``; per-atom dump and global sums."""
     dump = tmp_path / f"{name}.dump"
     sums = " ".join(f"$(f_d[{k}]:%.17g)" for k in range(1, 7))
     body = f"""
-boundary p p p
-read_data {data}
-comm_modify vel yes
-pair_style zero 3.0
-pair_coeff * *
+{_free_spheres(data)}
 {extra}
 {fix}
 fix nve all nve/sphere
@@ -235,11 +240,7 @@ def test_overlap_compute_finds_the_largest_overlap(plugin_so, tmp_path, nprocs):
     # pair 1-2 overlaps by 0.01 through x, pair 3-4 by 0.03, pair 5-6 is apart
     data = write_sphere_data(tmp_path / "ov.data", x, rad, box=(-10, 10) * 3)
     body = f"""
-boundary p p p
-read_data {data}
-comm_modify vel yes
-pair_style zero 3.5
-pair_coeff * *
+{_free_spheres(data, 3.5)}
 compute ov all overlap/stf
 thermo_style custom step c_ov c_ov[2]
 run 0
@@ -335,11 +336,7 @@ def _approach_run(plugin_so, tmp_path, steps, bound, name, halt=""):
         tmp_path / f"{name}.data", [[0, 0, 0], [2.01, 0, 0]], [1.0, 1.0], [[0, 0, 0], [-1, 0, 0]]
     )
     body = f"""
-boundary p p p
-read_data {data}
-comm_modify vel yes
-pair_style zero 3.0
-pair_coeff * *
+{_free_spheres(data)}
 fix nve all nve/sphere
 compute ov all overlap/stf
 {halt}
