@@ -6,16 +6,14 @@ import time
 from pathlib import Path
 
 import numpy as np
+from rule_log import logged
 
 from rmm.cli import write_table
 from stf.plate.cases import run_design_map
-from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
-with fail_cleanly(snakemake.log[0]):
-    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
-    logging.captureWarnings(True)
+with logged(snakemake.log[0]):
     t0 = time.perf_counter()
     rows, sweep = run_design_map(snakemake.params.cfg)
     write_table({k: np.asarray(v) for k, v in rows.items()}, Path(snakemake.output.table))

@@ -4,15 +4,14 @@ import logging
 import time
 from pathlib import Path
 
+from rule_log import logged
+
 from rmm.cli import write_table
 from stf.plate.cases import run_response_case
-from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
-with fail_cleanly(snakemake.log[0]):
-    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
-    logging.captureWarnings(True)
+with logged(snakemake.log[0]):
     t0 = time.perf_counter()
     cols = run_response_case(snakemake.params.cfg, snakemake.params.case)
     write_table(cols, Path(snakemake.output.table))

@@ -2,14 +2,13 @@
 
 import logging
 
+from rule_log import logged
+
 from stf.plate.summary import case_paths, summarise, write_summary
-from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
-with fail_cleanly(snakemake.log[0]):
-    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO, format="%(message)s")
-    logging.captureWarnings(True)
+with logged(snakemake.log[0]):
     s = summarise(
         snakemake.params.cfg,
         case_paths(snakemake.input.responses, snakemake.params.cases),
