@@ -11,7 +11,8 @@ _XC_STATES = list(_XC["states"])
 _XC_PACK_OF = {s: xc_matched.state_packing(config, s)[0] for s in _XC_STATES}
 # packing label -> (solid fraction, particle count)
 _XC_PACKINGS = {
-    xc_matched.state_packing(config, s)[0]: xc_matched.state_packing(config, s)[1:] for s in _XC_STATES
+    xc_matched.state_packing(config, s)[0]: xc_matched.state_packing(config, s)[1:]
+    for s in _XC_STATES
 }
 _XC_RATES_OF = {
     s: [_xc_rate_label(r) for r in xc_matched.state_rates(_XC, s)] for s in _XC_STATES
@@ -150,7 +151,8 @@ rule crosscheck_yade:
     params:
         spec=lambda w: xc_matched.matched_spec(config, w.xc_state, float(w.xc_rate)),
         yade=lambda w: xc_matched.yade_parameters(
-            xc_matched.matched_spec(config, w.xc_state, float(w.xc_rate)), config["crosscheck"]
+            xc_matched.matched_spec(config, w.xc_state, float(w.xc_rate)),
+            config["crosscheck"],
         ),
     script:
         "../scripts/crosscheck_yade.py"
