@@ -183,7 +183,7 @@ fit:
   model: auto
   stress_law:                    # wyart_cates_stress: eta_r = A (1 - phi/phi_J)^-2, phi_J = phi_0 (1-f) + phi_mu f - delta/(1 + sigma/sigma_r), f = exp(-(sigma_star/sigma)^beta)
     prefactor: 1.0               # A (dimensionless): a number fixes it; null fits it (needs two or more phi)
-    beta: 1.0                    # exponent of f (dimensionless): a number fixes it; null fits it
+    beta: null                   # exponent of f (dimensionless): a number fixes it; null fits it (the stress points through the onset need it: beta = 1 misses the 500 Pa point by 45 %)
     repulsion: true              # fit the low-stress (repulsion) term delta, sigma_r [Pa]; false: delta = 0
   criterion: aic                 # auto's score: aic | aicc (small-sample) | bic
   plausibility_factor: 2.0       # auto skips laws leaving [min eta / 2, 2 max eta] between the data points; null = off

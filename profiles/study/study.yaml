@@ -19,6 +19,9 @@ periodic:
   states:                        # merged key by key over config.yaml's: run lists set explicitly
     frictional: {}
     frictionless: {shear_rates_1_per_s: [10.0, 1000.0], shear_stresses_pa: [100.0]}
+fit:
+  stress_law:
+    prefactor: null              # A fitted: five solid fractions resolve it (one phi cannot)
 crosscheck:
   states:
     matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts

@@ -59,10 +59,12 @@ def fit_laws(
     plausibility_factor: float | None,
     extrapolation: str,
 ) -> list[FitResult]:
-    """Fit ``models`` (one-curve laws to the rate rows at phi, the stress law to all rows) and
-    run the check of every converged law through the same loader as the plate."""
+    """Fit ``models`` (one-curve laws to every row at phi, a stress row at its measured rate;
+    the stress law to all rows) and run the check of every converged law through the same
+    loader as the plate."""
     one_curve = [m for m in models if m in ONE_CURVE_MODELS]
-    results = fit_all(rows.curve(phi), one_curve, plausibility_factor) if one_curve else []
+    curve = rows.curve(phi, control=None)
+    results = fit_all(curve, one_curve, plausibility_factor) if one_curve else []
     if STRESS_MODEL in models:
         try:
             r = fit_stress_law(rows, phi, options, plausibility_factor)

@@ -302,13 +302,13 @@ class FlowRows:
             notes=list(data.notes),
         )
 
-    def curve(self, phi: float, control: str = "rate") -> FitData:
-        """The rows of one phi and control mode as one flow curve."""
-        m = self.at_phi(phi) & (self.control == control)
+    def curve(self, phi: float, control: str | None = "rate") -> FitData:
+        """The rows of one phi and control mode (``None``: both, a stress row at its measured
+        rate) as one flow curve eta(gd)."""
+        m = self.at_phi(phi) & (True if control is None else self.control == control)
         if not m.any():
-            raise ValueError(
-                f"no {control}-controlled rows at phi = {phi}; phi present: {self.phis}"
-            )
+            mode = "" if control is None else f"{control}-controlled "
+            raise ValueError(f"no {mode}rows at phi = {phi}; phi present: {self.phis}")
         order = np.argsort(self.gd[m], kind="stable")
         return FitData(
             gd=self.gd[m][order],

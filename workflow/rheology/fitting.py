@@ -51,6 +51,10 @@ class FitResult:
     plausible: bool = True
     eta_range: tuple[float, float] = (float("nan"), float("nan"))
     check: dict[str, float] = field(default_factory=dict)  # filled by rheology.check
+    #: False if the curve is fitted but some parameters are not (at a bound, or an error above
+    #: 10x the value: e.g. phi_0 and delta of the stress law from one phi); such a law has no
+    #: covariance, so the plate gets no parameter bands from it
+    determined: bool = True
 
     def __post_init__(self) -> None:
         self.free = self.free or SPECS[self.model].parameter_names
@@ -152,7 +156,7 @@ def solve(setup: Setup, model: str, free: Sequence[str] | None = None) -> FitRes
             bounds=(setup.lower, setup.upper),
             method="trf",
             x_scale="jac",
-            max_nfev=600,
+            max_nfev=3000,
             xtol=1e-10,
             ftol=1e-12,
             gtol=1e-10,
@@ -161,6 +165,7 @@ def solve(setup: Setup, model: str, free: Sequence[str] | None = None) -> FitRes
             best = sol
     params = setup.to_params(best.x)
     reasons = [] if best.status > 0 else [f"optimizer: {best.message}"]
+    loose_reasons: list[str] = []  # the curve is fitted, some parameters are not
     span = setup.upper - setup.lower
     at_bound = [
         n
@@ -170,7 +175,7 @@ def solve(setup: Setup, model: str, free: Sequence[str] | None = None) -> FitRes
         if np.isfinite(s) and (x - lo < 1e-6 * s or hi - x < 1e-6 * s)
     ]
     if at_bound:
-        reasons.append(f"parameter(s) at their bound: {', '.join(at_bound)}")
+        loose_reasons.append(f"parameter(s) at their bound: {', '.join(at_bound)}")
     cov, why = _propagated(setup, best.x, best.jac, free)
     if cov is None:
         reasons.append(why)
@@ -181,10 +186,21 @@ def solve(setup: Setup, model: str, free: Sequence[str] | None = None) -> FitRes
         err = np.sqrt(np.diag(cov))
         loose = [n for n, e in zip(free, err, strict=True) if e > 10.0 * abs(params[n])]
         if loose:
-            reasons.append(f"parameter(s) undetermined (error > 10x value): {', '.join(loose)}")
+            loose_reasons.append(
+                f"parameter(s) undetermined (error > 10x value): {', '.join(loose)}"
+            )
     chi2 = float(2.0 * best.cost)
+    determined = not loose_reasons
     return FitResult(
-        model, params, cov, chi2, setup.eta.size, not reasons, "; ".join(reasons), free
+        model,
+        params,
+        cov if determined else None,
+        chi2,
+        setup.eta.size,
+        not reasons,
+        "; ".join(reasons + loose_reasons),
+        free,
+        determined=determined,
     )
 
 
