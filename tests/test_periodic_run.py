@@ -271,7 +271,8 @@ def test_stress_control_reproduces_the_rate_controlled_viscosity(
     assert series["strain"].iloc[-1] == pytest.approx(tiny_config["periodic"]["strain"], rel=0.03)
     # the last frames were written after the run stopped at its strain
     steps = [step for step, _ in read_dump(tmp_path / "run" / "final_particles.dump")]
-    assert steps[0] == 0 and 0 < steps[-1] < row["n_steps"]
+    assert steps[0] == 0 and steps[-1] == row["n_steps"]  # the step the run stopped at
+    assert row["atom_steps_per_s"] == pytest.approx(N_TINY * row["n_steps"] / row["wall_time_s"])
     assert "stress_vol_xy" in read_dump(tmp_path / "run" / "final_particles.dump")[-1][1].columns
 
 

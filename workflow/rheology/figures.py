@@ -188,8 +188,10 @@ def plot_flow_curve(table: pd.DataFrame) -> Figure:
 
 
 def save(fig: Figure, table: pd.DataFrame, png: str | Path, svg: str | Path, csv: str | Path):
-    """The figure as PNG and SVG and its numbers as CSV."""
-    fig.savefig(png, dpi=150)
-    fig.savefig(svg)
+    """The figure as PNG and SVG and its numbers as CSV, byte for byte the same on a rerun (a
+    fixed SVG id salt, no date in the metadata)."""
+    with plt.rc_context({"svg.hashsalt": "rheology-figures"}):
+        fig.savefig(png, dpi=150, metadata={"Software": "rheology"})
+        fig.savefig(svg, metadata={"Date": None, "Creator": "rheology"})
     plt.close(fig)
     table.to_csv(csv, index=False, float_format="%.10g")

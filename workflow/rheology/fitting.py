@@ -1,8 +1,9 @@
 """Weighted least squares of every law with parameter covariance and scores.
 
 Every law minimises chi^2 = sum_i ((eta_i - eta_model,i) / s_i)^2 with s_i the combined standard
-error of eta_i (``viscosity_err_pa_s``). The one-curve laws are fitted to the rate rows of one
-phi, their imposed rate taken as exact; ``quadratic`` is linear least squares. The stress law is
+error of eta_i (``viscosity_err_pa_s``). The one-curve laws are fitted to every row of one
+phi (rate rows at their imposed rate, stress rows at their measured rate); ``quadratic`` is
+linear least squares. The stress law is
 fitted jointly to every row of one state (all phi, both control modes; the rows' error handling
 is in :func:`rheology.setups.predict_rows`). Nonlinear laws use
 ``scipy.optimize.least_squares`` (trust-region reflective with bounds, several starts, the best

@@ -75,21 +75,32 @@ def main(argv: Sequence[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     start = datetime.now(UTC)
     t0 = time.perf_counter()
-    status = subprocess.run(command, check=False).returncode
+    status = 130  # an interruption is recorded too: the study's wall time is the sum
+    try:
+        status = subprocess.run(command, check=False).returncode
+    finally:
+        publish(args.out, command, start, time.perf_counter() - t0, status)
+    return status
+
+
+def publish(out: Path, command: list[str], start: datetime, wall: float, status: int) -> None:
+    """Record one invocation; on success copy the tables (and drop stale copies of tables the
+    study no longer produces)."""
     entry = {
         "command": " ".join(command),
         "commit": commit(),
         "start_utc": start.isoformat(timespec="seconds"),
-        "wall_time_s": round(time.perf_counter() - t0, 1),
+        "wall_time_s": round(wall, 1),
         "exit_status": status,
     }
     if status == 0:
         for source, name in TABLES.items():
             if Path(source).exists():
-                shutil.copy(source, args.out / name)
+                shutil.copy(source, out / name)
+            else:
+                (out / name).unlink(missing_ok=True)
         entry["job_cpu_time_s"] = round(benchmark_cpu_seconds(), 1)
-    record(args.out, entry)
-    return status
+    record(out, entry)
 
 
 if __name__ == "__main__":

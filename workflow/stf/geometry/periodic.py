@@ -401,7 +401,7 @@ def flow_row(
 
 
 #: printed by LAMMPS when the stress-controlled run reaches its strain (fix halt ctl_stop)
-STRESS_STOP = "fix-id ctl_stop met"
+STRESS_STOP = re.compile(r"fix-id ctl_stop met on step (\d+)")
 OVERLAP_HALT = re.compile(r"fix-id ff_overlap_halt met on step (\d+) with value (\S+)")
 MAX_OVERLAP_LINE = re.compile(r"^MAX_OVERLAP = (\S+)$", re.MULTILINE)
 
@@ -509,13 +509,22 @@ def run_periodic_shear(
                 raise
             raise overlap from exc
         wall = time.perf_counter() - t0
-        if stress and STRESS_STOP not in log:
+        stop = STRESS_STOP.search(log) if stress else None
+        if stress and stop is None:
             raise ValueError(
                 f"stress control did not reach strain {run['strain']:g} in {n_steps} steps: the "
                 "rate fell far below its initial estimate (periodic.stress_control.max_step_factor)"
             )
         series, row = analyse_run(
-            spec, scratch, pack, u, nm, n_steps, wall, nprocs, logged_max_overlap(log)
+            spec,
+            scratch,
+            pack,
+            u,
+            nm,
+            int(stop.group(1)) if stop else n_steps,  # the steps a stress run took
+            wall,
+            nprocs,
+            logged_max_overlap(log),
         )
         series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
         with open(scratch / "summary.json", "w") as fh:
@@ -592,7 +601,7 @@ def stress_window(
     out["viscosity_relative_err"] = math.hypot(
         stress.stderr / stress.mean, rate_stats.stderr / rate_stats.mean
     )
-    return out, dataclasses.replace(stress, stationary=rate_stats.stationary)
+    return out, dataclasses.replace(stress, stationary=rate_stats.stationary and stress.stationary)
 
 
 def analyse_run(
