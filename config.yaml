@@ -185,6 +185,7 @@ fit:
     prefactor: 1.0               # A (dimensionless): a number fixes it; null fits it (needs two or more phi)
     beta: null                   # exponent of f (dimensionless): a number fixes it; null fits it (the stress points through the onset need it: beta = 1 misses the 500 Pa point by 45 %)
     repulsion: true              # fit the low-stress (repulsion) term delta, sigma_r [Pa]; false: delta = 0
+    frictionless_state: null     # a state fitted jointly as the law's frictionless limit f = 0 (pins phi_0, delta, sigma_r; the study sets frictionless: it needs two or more phi); null = off
   criterion: aic                 # auto's score: aic | aicc (small-sample) | bic
   plausibility_factor: 2.0       # auto skips laws leaving [min eta / 2, 2 max eta] between the data points; null = off
   extrapolation: clamp           # outside the fitted rates: clamp (hold end values) | extrapolate (formula); warns once

@@ -22,6 +22,7 @@ periodic:
 fit:
   stress_law:
     prefactor: null              # A fitted: five solid fractions resolve it (one phi cannot)
+    frictionless_state: frictionless  # its rows (f = 0) pin phi_0, delta and sigma_r
 crosscheck:
   states:
     matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts

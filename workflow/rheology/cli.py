@@ -58,16 +58,17 @@ def fit_laws(
     options: StressLawOptions,
     plausibility_factor: float | None,
     extrapolation: str,
+    frictionless: FlowRows | None = None,
 ) -> list[FitResult]:
     """Fit ``models`` (one-curve laws to every row at phi, a stress row at its measured rate;
-    the stress law to all rows) and run the check of every converged law through the same
-    loader as the plate."""
+    the stress law to all rows and the ``frictionless`` ones) and run the check of every
+    converged law (on ``rows`` at phi) through the same loader as the plate."""
     one_curve = [m for m in models if m in ONE_CURVE_MODELS]
     curve = rows.curve(phi, control=None)
     results = fit_all(curve, one_curve, plausibility_factor) if one_curve else []
     if STRESS_MODEL in models:
         try:
-            r = fit_stress_law(rows, phi, options, plausibility_factor)
+            r = fit_stress_law(rows, phi, options, plausibility_factor, frictionless)
             r.context["branch_switch_rate_1_per_s"] = branch_switch_rate(r.parameters, rows, phi)
             results.append(r)
         except ValueError as exc:
@@ -79,6 +80,23 @@ def fit_laws(
                 warnings.simplefilter("ignore")
                 r.check = follow_check(law, rows, phi)
     return results
+
+
+def frictionless_rows(
+    table: str | Path, stress_table: str | Path | None, rows: FlowRows, name: str | None
+) -> FlowRows | None:
+    """The rows of the frictionless state ``name`` (None: no such state in the fit)."""
+    if name is None:
+        return None
+    if name == rows.state:
+        raise ValueError(
+            f"fit.stress_law.frictionless_state = {name!r} is the fitted state itself; "
+            "name the frictionless one (or null)"
+        )
+    try:
+        return read_flow_rows(table, stress_table, state=name, eta_f=rows.eta_f)
+    except ValueError as exc:
+        raise ValueError(f"fit.stress_law.frictionless_state = {name!r}: {exc}") from exc
 
 
 def run(
@@ -110,7 +128,14 @@ def run(
     options = options or StressLawOptions()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        results = fit_laws(rows, phi, models, options, plausibility_factor, extrapolation)
+        frictionless = (
+            frictionless_rows(table, stress_table, rows, options.frictionless_state)
+            if STRESS_MODEL in models
+            else None
+        )
+        results = fit_laws(
+            rows, phi, models, options, plausibility_factor, extrapolation, frictionless
+        )
     chosen = choose(results, model, criterion, phi)
     if models_out is not None:
         write_csv(results_table(results, chosen.model, rows, phi, criterion), models_out)
@@ -201,6 +226,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--prefactor", default="1", help="A of the stress law: a number, or 'fit'")
     p.add_argument("--beta", default="1", help="beta of the stress law: a number, or 'fit'")
     p.add_argument("--no-repulsion", action="store_true", help="stress law without delta term")
+    p.add_argument(
+        "--frictionless-state",
+        help="state fitted as the stress law's frictionless limit (f = 0), e.g. frictionless",
+    )
     p.add_argument("--comparison-law", help="inline law JSON judged on the data (nothing fitted)")
     return p
 
@@ -225,6 +254,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             prefactor=_fixed_or_fit(args.prefactor, "--prefactor", 0.05, 20.0),
             beta=_fixed_or_fit(args.beta, "--beta", 0.2, 5.0),
             repulsion=not args.no_repulsion,
+            frictionless_state=args.frictionless_state,
         )
         comparison = None if args.comparison_law is None else json.loads(args.comparison_law)
         chosen, results = run(

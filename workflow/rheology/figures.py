@@ -22,7 +22,14 @@ from matplotlib.figure import Figure
 
 from rheology.data import read_flow_rows
 from rheology.law import ViscosityLaw, law_from_dict
-from rheology.models import STRESS_MODEL, jamming_fraction, relative_viscosity
+from rheology.models import (
+    STRESS_MODEL,
+    frictionless_parameters,
+    jamming_fraction,
+    relative_viscosity,
+)
+
+LINE_STYLES = ("-", "--", ":")  # the law of each state (fitted state first, alphabetically)
 
 
 def _states(rate_table: Path, stress_table: Path | None) -> list[str | None]:
@@ -33,6 +40,54 @@ def _states(rate_table: Path, stress_table: Path | None) -> list[str | None]:
             if "state" in df.columns:
                 states |= {str(s) for s in df["state"].dropna()}
     return sorted(states) or [None]
+
+
+def _state_parameters(law: ViscosityLaw, state: str | None) -> dict[str, float] | None:
+    """The stress law's parameters for ``state``: the fitted state's, or their frictionless
+    limit for the state fitted as such; None for other states and one-curve laws."""
+    if law.model != STRESS_MODEL:
+        return None
+    if state == law.metadata.get("state"):
+        return dict(law.parameters)
+    options = law.metadata.get("stress_law_options") or {}
+    if state is not None and state == options.get("frictionless_state"):
+        return frictionless_parameters(law.parameters)
+    return None
+
+
+def _law_frames(
+    state: str | None, phis: list[float], grid: np.ndarray, params: dict[str, float]
+) -> list[pd.DataFrame]:
+    """eta_r(sigma) of the law at every phi of a state and its phi_J(sigma)."""
+    frames = [
+        pd.DataFrame(
+            dict(
+                kind="law",
+                state=state,
+                control="",
+                phi=phi,
+                sigma_pa=grid,
+                eta_r=relative_viscosity(grid, phi, params),
+                eta_r_err=0.0,
+            )
+        )
+        for phi in phis
+    ]
+    phi_j = jamming_fraction(grid, params)
+    frames.append(
+        pd.DataFrame(
+            dict(
+                kind="phi_J",
+                state=state,
+                control="",
+                phi=np.nan,
+                sigma_pa=grid,
+                eta_r=phi_j,
+                eta_r_err=0.0,
+            )
+        )  # fmt: skip
+    )
+    return frames
 
 
 def stress_space_table(
@@ -57,36 +112,11 @@ def stress_space_table(
                 )
             )
         )
-        if law.model == STRESS_MODEL and state == law.metadata.get("state"):
+        params = _state_parameters(law, state)
+        if params is not None:
             sig = np.concatenate(sigma_all)
             grid = np.geomspace(sig.min() / 3.0, sig.max() * 3.0, n)
-            for phi in rows.phis:
-                frames.append(
-                    pd.DataFrame(
-                        dict(
-                            kind="law",
-                            state=state,
-                            control="",
-                            phi=phi,
-                            sigma_pa=grid,
-                            eta_r=relative_viscosity(grid, phi, law.parameters),
-                            eta_r_err=0.0,
-                        )
-                    )  # fmt: skip
-                )
-            frames.append(
-                pd.DataFrame(
-                    dict(
-                        kind="phi_J",
-                        state=state,
-                        control="",
-                        phi=np.nan,
-                        sigma_pa=grid,
-                        eta_r=jamming_fraction(grid, law.parameters),
-                        eta_r_err=0.0,
-                    )
-                )  # fmt: skip
-            )
+            frames += _law_frames(state, rows.phis, grid, params)
     return pd.concat(frames, ignore_index=True)
 
 
@@ -159,15 +189,19 @@ def plot_stress_space(table: pd.DataFrame) -> Figure:
     data = table[table["kind"] == "data"]
     _points(ax, data, "sigma_pa", "eta_r", "eta_r_err")
     phis = sorted(data["phi"].unique())
-    for phi, g in table[table["kind"] == "law"].groupby("phi"):
+    laws = table[table["kind"] != "data"].assign(state=lambda t: t["state"].astype(str))
+    states = sorted(laws["state"].unique())
+    styles = {s: LINE_STYLES[i % len(LINE_STYLES)] for i, s in enumerate(states)}
+    for (phi, state), g in laws[laws["kind"] == "law"].groupby(["phi", "state"]):
         c = f"C{phis.index(phi) % 10}" if phi in phis else "k"
-        ax.plot(g["sigma_pa"], g["eta_r"], "-", color=c, lw=1)
-    for name, a in (("phi_J", bx),):
-        g = table[table["kind"] == name]
-        a.plot(g["sigma_pa"], g["eta_r"], "k-")
+        ax.plot(g["sigma_pa"], g["eta_r"], styles[state], color=c, lw=1)
+    for state, g in laws[laws["kind"] == "phi_J"].groupby("state"):
+        bx.plot(g["sigma_pa"], g["eta_r"], "k" + styles[state], label=f"law, {state}")
     ax.set(xscale="log", yscale="log", xlabel="shear stress sigma [Pa]", ylabel="eta_r")
     bx.set(xscale="log", xlabel="shear stress sigma [Pa]", ylabel="phi_J(sigma)")
     ax.legend(fontsize=7)
+    if len(laws):
+        bx.legend(fontsize=7)
     fig.tight_layout()
     return fig
 

@@ -278,21 +278,24 @@ def fit_stress_law(
     phi: float,
     options: StressLawOptions | None = None,
     plausibility_factor: float | None = PLAUSIBILITY_FACTOR,
+    frictionless: FlowRows | None = None,
 ) -> FitResult:
-    """Fit ``wyart_cates_stress`` jointly to every row; the result's rate law is at ``phi``."""
+    """Fit ``wyart_cates_stress`` jointly to every row (and, with f = 0, to the rows of the
+    frictionless state if given); the result's rate law is at ``phi``."""
     options = options or StressLawOptions()
     free = options.free()
-    if rows.n < len(free):
+    n_rows = rows.n + (0 if frictionless is None else frictionless.n)
+    if n_rows < len(free):
         raise ValueError(
             f"model {STRESS_MODEL!r} has {len(free)} free parameters but the tables have only "
-            f"{rows.n} row(s)"
+            f"{n_rows} row(s)"
         )
     if options.prefactor is None and len(rows.phis) < 2:
         raise ValueError(
             "fit.prefactor: null (A fitted) needs rows at two or more phi; the tables hold "
             f"{rows.phis}"
         )
-    result = solve(stress_law_setup(rows, options), STRESS_MODEL, free)
+    result = solve(stress_law_setup(rows, options, frictionless), STRESS_MODEL, free)
     result.context = {"phi": phi, "fluid_viscosity_pa_s": rows.eta_f}
     at = rows.at_phi(phi)
     if not at.any():

@@ -21,6 +21,8 @@ f is the fraction of frictional contacts (0 at rest, 1 at high stress). The last
 is the short-range repulsion: below sigma_r it holds the particles apart, so they jam as if
 larger (phi_J lowered by delta); above sigma_r it is pushed through and phi_J -> phi_0. The
 rate law follows from gd(sigma) = sigma / (eta_f eta_r(sigma)); see :func:`stress_roots`.
+A frictionless suspension is the f = 0 limit, phi_J = phi_0 - delta / (1 + sigma / sigma_r)
+(:func:`frictionless_parameters`): its rows pin phi_0, delta and sigma_r in a joint fit.
 """
 
 from __future__ import annotations
@@ -121,6 +123,12 @@ def jamming_fraction(sigma: np.ndarray, p: Mapping[str, float]) -> np.ndarray:
     f = frictional_fraction(sigma, p["sigma_star"], p["beta"])
     s = np.asarray(sigma, dtype=float)
     return p["phi_0"] * (1.0 - f) + p["phi_mu"] * f - p["delta"] / (1.0 + s / p["sigma_r"])
+
+
+def frictionless_parameters(p: Mapping[str, float]) -> dict[str, float]:
+    """The law of the same suspension without friction (f = 0, Wyart & Cates 2014): phi_mu =
+    phi_0 makes phi_J independent of f."""
+    return {**p, "phi_mu": p["phi_0"]}
 
 
 def relative_viscosity(sigma: np.ndarray, phi: np.ndarray | float, p: Mapping[str, float]):

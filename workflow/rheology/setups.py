@@ -15,7 +15,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from rheology.data import FitData, FlowRows
-from rheology.models import SPECS, STRESS_MODEL, evaluate, relative_viscosity, stress_roots
+from rheology.models import (
+    SPECS,
+    STRESS_MODEL,
+    evaluate,
+    frictionless_parameters,
+    relative_viscosity,
+    stress_roots,
+)
 
 SCALE_WINDOW = 1e3  # sigma_star and sigma_r may lie this factor beyond the data's stresses
 PHI_0_MAX = 0.80  # above random close packing of any bidisperse mixture of this size ratio
@@ -134,11 +141,13 @@ ONE_CURVE_SETUPS: dict[str, Callable[[FitData], Setup]] = {
 
 @dataclass(frozen=True)
 class StressLawOptions:
-    """Which parameters of ``wyart_cates_stress`` are fixed: a number fixes, None fits."""
+    """Which parameters of ``wyart_cates_stress`` are fixed (a number fixes, None fits), and the
+    state whose rows enter the fit as the frictionless limit (None: none)."""
 
     prefactor: float | None = 1.0  # A
     beta: float | None = 1.0
     repulsion: bool = True  # False: delta = 0 (no low-stress term)
+    frictionless_state: str | None = None
 
     def free(self) -> tuple[str, ...]:
         """Names of the fitted parameters, in the order of the covariance."""
@@ -173,13 +182,20 @@ def _jamming_start(rows: FlowRows, prefactor: float) -> np.ndarray:
     return rows.phi / (1.0 - np.sqrt(prefactor / eta_r))
 
 
-def stress_law_setup(rows: FlowRows, opts: StressLawOptions) -> Setup:
-    """Bounds and starts of the joint fit; phi_J(0) = phi_0 - delta exceeds every fitted phi."""
+def stress_law_setup(
+    rows: FlowRows, opts: StressLawOptions, frictionless: FlowRows | None = None
+) -> Setup:
+    """Bounds and starts of the joint fit; phi_J(0) = phi_0 - delta exceeds every fitted phi.
+    ``frictionless`` rows (the same suspension without friction) are fitted with f = 0."""
     free = opts.free()
     a0 = 1.0 if opts.prefactor is None else opts.prefactor
     phi_j = _jamming_start(rows, a0)
     phi_max = float(rows.phi.max())
     phi_0 = min(max(float(phi_j.max()) + 0.01, phi_max + 0.01), PHI_0_MAX - 0.01)
+    if frictionless is not None:  # phi_J of frictionless rows is phi_0 (minus the repulsion)
+        phi_max = max(phi_max, float(frictionless.phi.max()))
+        phi_j0 = float(_jamming_start(frictionless, a0).max()) + 0.005
+        phi_0 = min(max(phi_j0, phi_max + 0.01), PHI_0_MAX - 0.01)
     gap = min(max(phi_0 - float(phi_j.min()), 0.005), 0.29)
     low = np.argmin(rows.sigma)
     delta = min(max(phi_0 - float(phi_j[low]), 0.002), phi_0 - phi_max - 0.002)
@@ -215,13 +231,24 @@ def stress_law_setup(rows: FlowRows, opts: StressLawOptions) -> Setup:
         ):
             start = dict(base, sigma_star=ln_star, sigma_r=ln_r)
             starts.append(np.array([start[k] for k in free]))
+    if frictionless is None:
+        predict, eta, err = (lambda p: predict_rows(rows, p)), rows.eta, rows.err
+    else:
+
+        def predict(p: dict[str, float]) -> np.ndarray:
+            return np.concatenate(
+                [predict_rows(rows, p), predict_rows(frictionless, frictionless_parameters(p))]
+            )
+
+        eta = np.concatenate([rows.eta, frictionless.eta])
+        err = np.concatenate([rows.err, frictionless.err])
     return Setup(
         tuple(box[k][0] for k in free),
         to_params,
         starts,
         np.array([box[k][1] for k in free]),
         np.array([box[k][2] for k in free]),
-        lambda p: predict_rows(rows, p),
-        rows.eta,
-        rows.err,
+        predict,
+        eta,
+        err,
     )

@@ -862,6 +862,10 @@ properties:
             description: fit the low-stress term delta/(1 + sigma/sigma_r) (repulsion-driven thinning); false = delta 0
             type: boolean
             default: true
+          frictionless_state:
+            description: a state of periodic.states fitted jointly with the fitted state as the law's frictionless limit (f = 0, phi_J = phi_0 - delta/(1 + sigma/sigma_r)), which pins phi_0, delta and sigma_r; null = the fitted state only
+            type: [string, "null"]
+            default: null
       plausibility_factor:
         description: model auto skips a law that, inside the fitted shear-rate range, leaves [min(eta_data)/F, F max(eta_data)] (e.g. a polynomial dipping far below every measured point); dimensionless F >= 1, null = no check
         type: [number, "null"]

@@ -30,6 +30,7 @@ with fail_cleanly(snakemake.log[0]):
             prefactor=p.stress_law["prefactor"],
             beta=p.stress_law["beta"],
             repulsion=p.stress_law["repulsion"],
+            frictionless_state=p.stress_law["frictionless_state"],
         )
         chosen, results = cli.run(
             snakemake.input.table,
