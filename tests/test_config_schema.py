@@ -113,3 +113,15 @@ def test_snakemake_stops_on_a_bad_plate_value_naming_it(tmp_path: Path, default_
     assert returncode != 0 and "Job stats" not in output
     line = "rmm.layers[0].poisson_ratio = 0.55 is invalid: must be a number in (-1, 0.5)"
     assert [ln for ln in output.splitlines() if line in ln], output
+
+
+@pytest.mark.parametrize("name", ["frictional", "dry"])
+def test_frictionless_state_must_be_another_periodic_state(default_config: dict, name: str):
+    """The stress law's frictionless state names a periodic state other than the fitted one."""
+    bad = copy.deepcopy(default_config)
+    bad["fit"]["stress_law"]["frictionless_state"] = name
+    with pytest.raises(ConfigError, match=f"fit.stress_law.frictionless_state = '{name}'"):
+        check_config(bad, SCHEMA)
+    good = copy.deepcopy(default_config)
+    good["fit"]["stress_law"]["frictionless_state"] = "frictionless"
+    assert check_config(good, SCHEMA)["fit"]["stress_law"]["frictionless_state"] == "frictionless"

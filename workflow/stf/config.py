@@ -98,7 +98,23 @@ def check_config(config: Mapping[str, Any], schema_path: str | Path) -> dict[str
 
     Raises :class:`ConfigError` naming every offending key and its allowed range.
     """
-    return check_section(config, load_schema(schema_path))
+    checked = check_section(config, load_schema(schema_path))
+    check_fit_states(checked)
+    return checked
+
+
+def check_fit_states(config: Mapping[str, Any]) -> None:
+    """The stress law's frictionless state is one of periodic.states and not the fitted one."""
+    fit = config["fit"]
+    name = fit["stress_law"]["frictionless_state"]
+    if name is None:
+        return
+    states = sorted(config["periodic"]["states"])
+    if name not in states or name == fit["state"]:
+        raise ConfigError(
+            f"invalid configuration:\n  fit.stress_law.frictionless_state = {name!r}: one of "
+            f"periodic.states other than fit.state = {fit['state']!r} ({', '.join(states)}) or null"
+        )
 
 
 def check_section(section: Mapping[str, Any], schema: Mapping[str, Any], key: str = "") -> dict:
