@@ -88,6 +88,8 @@ bench: bootstrap
 study: bootstrap
 	$(BIN)/python -m stf.publish --out docs/results/study -- \
 	  $(BIN)/snakemake --cores $(CORES) --configfile profiles/study/study.yaml
+	$(BIN)/python -m stf.study_summary docs/results/study --readme docs/results/study/README.md
+	$(BIN)/python -m stf.study_summary docs/results/study --readme README.md
 
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/report.html

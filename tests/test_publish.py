@@ -36,3 +36,21 @@ def test_a_command_is_required(tmp_path: Path) -> None:
     with pytest.raises(SystemExit) as err:
         publish.main(["--out", str(tmp_path)])
     assert err.value.code == 2
+
+
+def test_invocations_from_snakemake_logs_count_killed_runs(tmp_path: Path) -> None:
+    """Wall time per Snakemake log from its first and last job stamps; a log without a job
+    stamp (an unlock, a dry run) is not an invocation."""
+    logs = tmp_path / ".snakemake/log"
+    logs.mkdir(parents=True)
+    (logs / "2026-12-17T170926.snakemake.log").write_text(
+        "Building DAG of jobs...\n[Thu Dec 17 17:09:35 2026]\nrule a:\n"
+        "[Thu Dec 17 17:22:23 2026]\nFinished jobid: 1\n"  # killed after this: no summary line
+    )
+    (logs / "2026-12-17T185208.snakemake.log").write_text("Unlocked working directory.\n")
+    (logs / "2026-12-17T185223.snakemake.log").write_text(
+        "[Thu Dec 17 18:52:27 2026]\n[Thu Dec 17  9:00:00 2026]\n[Thu Dec 17 19:22:00 2026]\n"
+    )
+    runs = publish.snakemake_invocations(logs)
+    assert [r["wall_time_s"] for r in runs] == [768.0, 1773.0]
+    assert runs[0]["first_job_start"] == "2026-12-17T17:09:35"

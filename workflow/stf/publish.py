@@ -5,12 +5,15 @@ runs the command, appends one entry (command, commit, start, end, wall time, exi
 to ``OUT/run.json`` per invocation (an interrupted study resumes with the same command, so
 the wall time of the study is the sum over entries), and on success copies the study's
 tables into ``OUT`` with the summed CPU time of the jobs (Snakemake's ``benchmarks/``).
+``run.json`` also lists every Snakemake invocation of the checkout from its log's first and
+last job time stamps (``snakemake_invocations``), which counts killed invocations too.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -30,7 +33,9 @@ TABLES = {
     "results/crosscheck/crosscheck.csv": "crosscheck.csv",
     "results/fit/law.json": "law.json",
     "results/fit/models.csv": "models.csv",
+    "results/rmm/summary.json": "plate_summary.json",
 }
+LOG_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ +\d+:\d\d:\d\d \d{4})\]$")
 
 
 def commit() -> str:
@@ -54,12 +59,35 @@ def benchmark_cpu_seconds(folder: Path = Path("benchmarks")) -> float:
     return total
 
 
+def snakemake_invocations(folder: Path = Path(".snakemake/log")) -> list[dict]:
+    """Start, end and wall time of every Snakemake invocation of this checkout, from the first
+    and last job time stamps of its log (also for invocations that were killed)."""
+    entries = []
+    for path in sorted(folder.glob("*.snakemake.log")):
+        stamps = [
+            datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y")
+            for m in map(LOG_STAMP.match, path.read_text().splitlines())
+            if m
+        ]
+        if stamps:
+            entries.append(
+                {
+                    "log": path.name,
+                    "first_job_start": stamps[0].isoformat(),
+                    "last_job_end": stamps[-1].isoformat(),
+                    "wall_time_s": (stamps[-1] - stamps[0]).total_seconds(),
+                }
+            )
+    return entries
+
+
 def record(out: Path, entry: dict) -> dict:
     """Append ``entry`` to OUT/run.json and return the whole record."""
     path = out / "run.json"
     data = json.loads(path.read_text()) if path.exists() else {"invocations": []}
     data["invocations"].append(entry)
     data["wall_time_s"] = sum(e["wall_time_s"] for e in data["invocations"])
+    data["snakemake_invocations"] = snakemake_invocations()
     path.write_text(json.dumps(data, indent=2) + "\n")
     return data
 

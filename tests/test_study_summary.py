@@ -1,0 +1,71 @@
+"""stf.study_summary: the study's numbers in the READMEs come from its published tables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from stf import study_summary
+
+ROOT = Path(__file__).resolve().parents[1]
+STUDY = ROOT / "docs" / "results" / "study"
+
+
+def _row(state, phi, gd, eta_r, err, **extra) -> dict:
+    return dict(
+        state=state, phi=phi, shear_rate_1_per_s=gd, relative_viscosity=eta_r,
+        relative_viscosity_err=err, n_seeds=3, **extra,
+    )  # fmt: skip
+
+
+def _tables(folder: Path) -> None:
+    rate = [
+        _row("frictional", 0.57, 10.0, 41.33, 0.584),
+        _row("frictional", 0.57, 1000.0, 577.9, 50.5),
+        _row("frictionless", 0.57, 10.0, 40.6, 0.47),
+    ]
+    stress = [_row("frictional", 0.57, 144.6, 402.3, 34.7, imposed_shear_stress_pa=3000.0)]
+    pd.DataFrame(rate).to_csv(folder / "periodic_viscosity.csv", index=False)
+    pd.DataFrame(stress).to_csv(folder / "periodic_flow_curve_stress.csv", index=False)
+    params = {"phi_0": 0.6715, "phi_mu": 0.5922, "sigma_star": 179.0, "beta": 1.09, "A": 0.63}
+    params |= {"delta": 0.0348, "sigma_r": 21.5}
+    errors = {k: 0.1 * v for k, v in params.items()} | {"phi_0": 0.0043}
+    models = dict(
+        model="wyart_cates_stress", parameters_json=json.dumps(params),
+        errors_json=json.dumps(errors), phi=0.57, check_max_deviation_percent=24.8,
+        check_max_deviation_se=4.1, n_points=42, chi2_reduced=13.8,
+    )  # fmt: skip
+    pd.DataFrame([models]).to_csv(folder / "models.csv", index=False)
+
+
+def test_summary_quotes_the_tables(tmp_path: Path) -> None:
+    _tables(tmp_path)
+    text = "\n".join(study_summary.summary(tmp_path))
+    assert "4 points, 3 packings each" in text
+    assert "| 0.57 | 41.33 +- 0.58 / 578 +- 50 | 40.60 +- 0.47 | 145 (402) |" in text
+    assert "phi_0 = 0.6715 +- 0.0043" in text and "sigma_star = 179 +- 18 Pa" in text
+    assert "within 25 % (4.1 standard errors)" in text
+
+
+def test_readme_block_is_replaced_and_checked(tmp_path: Path) -> None:
+    _tables(tmp_path)
+    readme = tmp_path / "README.md"
+    readme.write_text(f"# x\n{study_summary.START}\nold\n{study_summary.END}\ntail\n")
+    assert study_summary.main([str(tmp_path), "--check", str(readme)]) == 1
+    assert study_summary.main([str(tmp_path), "--readme", str(readme)]) == 0
+    assert study_summary.main([str(tmp_path), "--check", str(readme)]) == 0
+    text = readme.read_text()
+    assert text.startswith("# x\n") and text.endswith("\ntail\n") and "old" not in text
+    (tmp_path / "plain.md").write_text("no block\n")
+    assert study_summary.main([str(tmp_path), "--check", str(tmp_path / "plain.md")]) == 2
+
+
+@pytest.mark.parametrize("readme", [ROOT / "README.md", STUDY / "README.md"])
+def test_published_summaries_are_current(readme: Path) -> None:
+    """The READMEs' study numbers are what the published tables give."""
+    if not (STUDY / "periodic_viscosity.csv").exists():
+        pytest.skip("no published study tables")
+    assert study_summary.main([str(STUDY), "--check", str(readme)]) == 0
