@@ -69,3 +69,21 @@ def test_published_summaries_are_current(readme: Path) -> None:
     if not (STUDY / "periodic_viscosity.csv").exists():
         pytest.skip("no published study tables")
     assert study_summary.main([str(STUDY), "--check", str(readme)]) == 0
+
+
+def test_plate_line_names_the_window_of_its_number() -> None:
+    blast = {"absorbed_fraction_x0p5m_t0p01s": 1.5e-3, "shear_rate_peak_1_per_s": [270.0, 277.0]}
+    plate = {
+        "blasts": {"stf": blast, "newtonian": {"absorbed_fraction_x0p5m_t0p01s": 1.8e-4}},
+        "responses": {
+            "stf_unit": {
+                "at": [
+                    {"frequency_hz": 100.0, "flexural_loss_factor": 1.4e-4},
+                    {"frequency_hz": 2e4, "flexural_loss_factor": 6.0e-4},
+                ]
+            }
+        },
+    }
+    line = study_summary.plate_line(plate)
+    assert "within |x| <= 0.5 m, t <= 0.01 s: newtonian 0.00018, stf 0.0015" in line
+    assert "up to 277 1/s" in line and "0.00014-0.0006 (100 Hz-20 kHz)" in line

@@ -135,6 +135,31 @@ def crosscheck_lines(table: pd.DataFrame) -> list[str]:
     return out
 
 
+def plate_line(plate: dict) -> str:
+    """Blast absorption (its window in the key's name) and the unit-load loss factors."""
+    blasts = plate.get("blasts", {})
+    key = next((k for k in blasts.get("stf", {}) if k.startswith("absorbed_fraction_")), None)
+    parts = []
+    if key:
+        x, _, t = key.removeprefix("absorbed_fraction_").partition("_")
+        window = f"|x| <= {x[1:-1].replace('p', '.')} m, t <= {t[1:-1].replace('p', '.')} s"
+        fractions = ", ".join(f"{case} {b[key]:.2g}" for case, b in sorted(blasts.items()))
+        peak = max(blasts["stf"].get("shear_rate_peak_1_per_s") or [float("nan")])
+        parts.append(
+            f"fraction of a blast's energy absorbed within {window}: {fractions} "
+            f"(film shear rate up to {peak:.0f} 1/s)"
+        )
+    unit = plate.get("responses", {}).get("stf_unit", {}).get("at", [])
+    if unit:
+        eta = [a["flexural_loss_factor"] for a in unit]
+        f = [a["frequency_hz"] for a in unit]
+        parts.append(
+            f"flexural loss factor at unit load {min(eta):.2g}-{max(eta):.2g} "
+            f"({min(f):.0f} Hz-{max(f) / 1000:.0f} kHz)"
+        )
+    return "Plate with STF films (`plate_summary.json`): " + "; ".join(parts)
+
+
 def cost_line(run: dict) -> str:
     logs = run.get("snakemake_invocations", [])
     wall = sum(e["wall_time_s"] for e in logs) if logs else run.get("wall_time_s", float("nan"))
@@ -165,6 +190,8 @@ def summary(folder: str | Path) -> list[str]:
     if (folder / "crosscheck.csv").exists():
         for text in crosscheck_lines(pd.read_csv(folder / "crosscheck.csv")):
             lines.append(f"- Cross-check {text}")
+    if (folder / "plate_summary.json").exists():
+        lines.append(f"- {plate_line(json.loads((folder / 'plate_summary.json').read_text()))}")
     if (folder / "run.json").exists():
         lines.append(f"- {cost_line(json.loads((folder / 'run.json').read_text()))}")
     return lines
