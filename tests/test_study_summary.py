@@ -87,3 +87,19 @@ def test_plate_line_names_the_window_of_its_number() -> None:
     line = study_summary.plate_line(plate)
     assert "within |x| <= 0.5 m, t <= 0.01 s: newtonian 0.00018, stf 0.0015" in line
     assert "up to 277 1/s" in line and "0.00014-0.0006 (100 Hz-20 kHz)" in line
+
+
+def test_cone_plate_line_quotes_rates_stresses_and_slip() -> None:
+    table = pd.DataFrame(
+        dict(
+            control=["rate", "rate", "stress"],
+            shear_rate_1_per_s=[10.0, 300.0, 452.1],
+            imposed_shear_stress_pa=[float("nan"), float("nan"), 2000.0],
+            relative_viscosity=[16.54, 67.79, 88.24],
+            relative_viscosity_err=[0.283, 7.47, 0.93],
+            core_shear_rate_1_per_s=[7.5, 234.0, 367.6],
+        )
+    )
+    line = study_summary.cone_plate_line(table)
+    assert "10 1/s: 16.54 +- 0.28, 300 1/s: 67.8 +- 7.5; 2000 Pa -> 452 1/s (eta_r 88.2)" in line
+    assert "core shear rate 0.75-0.78 of the nominal rate" in line

@@ -111,6 +111,29 @@ def law_line(models: pd.DataFrame, label: str) -> str:
     )
 
 
+def cone_plate_line(table: pd.DataFrame) -> str:
+    """eta_r at each imposed rate, the measured rate at each imposed stress, the core rate."""
+    rate = table[table["control"] == "rate"].sort_values("shear_rate_1_per_s")
+    stress = table[table["control"] == "stress"].sort_values("imposed_shear_stress_pa")
+    parts = [
+        ", ".join(
+            f"{_number(r.shear_rate_1_per_s)} 1/s: "
+            f"{pm(r.relative_viscosity, r.relative_viscosity_err)}"
+            for r in rate.itertuples()
+        )
+    ]
+    parts += [
+        f"{_number(r.imposed_shear_stress_pa)} Pa -> {_short(r.shear_rate_1_per_s)} 1/s "
+        f"(eta_r {_short(r.relative_viscosity)})"
+        for r in stress.itertuples()
+    ]
+    core = (rate["core_shear_rate_1_per_s"] / rate["shear_rate_1_per_s"]).to_numpy()
+    return (
+        f"Cone-plate cell (`cone_plate_viscosity.csv`), eta_r {'; '.join(parts)}; core shear "
+        f"rate {core.min():.2f}-{core.max():.2f} of the nominal rate (wall slip)"
+    )
+
+
 def plate_law_line(law: dict) -> str:
     check = law.get("check", {})
     phi = law.get("phi") or law["fitted_phi"][0]
@@ -180,6 +203,8 @@ def summary(folder: str | Path) -> list[str]:
     stress = pd.read_csv(stress_path) if stress_path.exists() else rate.iloc[0:0]
     lines = [f"Periodic cell, {seeds_line(rate, stress)} (`periodic_*.csv`):", ""]
     lines += flow_table(rate, stress) + [""]
+    if (folder / "cone_plate_viscosity.csv").exists():
+        lines.append(f"- {cone_plate_line(pd.read_csv(folder / 'cone_plate_viscosity.csv'))}")
     for name in ("joint_models.csv", "models.csv"):  # a refit of the tables, else the run's
         if (folder / name).exists():
             label = f"Wyart-Cates law fitted to every phi and control mode (`{name}`)"
