@@ -3,7 +3,6 @@ and the default run's measured periodic table."""
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
@@ -34,27 +33,7 @@ STUDY = {"model": "quadratic", "parameters": {"c0": 1.992, "c1": -0.0015, "c2": 
 
 # The default run's results/micro/periodic/viscosity.csv (one seed, frictional and frictionless,
 # phi = 0.57, six rates), the columns the fit reads, in its old format (seed, no control).
-DEFAULT_COLUMNS = (
-    "state,phi,seed,shear_rate_1_per_s,shear_stress_pa,shear_stress_err_pa,"
-    "viscosity_pa_s,viscosity_err_pa_s,relative_viscosity,relative_viscosity_err\n"
-)
-DEFAULT_RUN = (
-    DEFAULT_COLUMNS
-    + """\
-frictional,0.57,20261212,3,8.847817,0.39952798,2.9492723,0.13317599,58.985446,2.6635199
-frictional,0.57,20261212,10,20.830637,0.63465655,2.0830637,0.063465655,41.661274,1.2693131
-frictional,0.57,20261212,30,49.262504,0.96912581,1.6420835,0.032304194,32.841669,0.64608388
-frictional,0.57,20261212,100,1396.5457,223.55914,13.965457,2.2355914,279.30915,44.711827
-frictional,0.57,20261212,300,8300.6786,773.93249,27.668929,2.579775,553.37857,51.5955
-frictional,0.57,20261212,1000,26750.322,1379.1795,26.750322,1.3791795,535.00644,27.58359
-frictionless,0.57,20261212,3,8.80342,0.11730212,2.9344733,0.039100707,58.689467,0.78201413
-frictionless,0.57,20261212,10,20.016161,0.40037092,2.0016161,0.040037092,40.032323,0.80074183
-frictionless,0.57,20261212,30,50.555578,1.0318973,1.6851859,0.034396576,33.703719,0.68793152
-frictionless,0.57,20261212,100,145.87797,3.8282004,1.4587797,0.038282004,29.175594,0.76564009
-frictionless,0.57,20261212,300,423.65244,7.2375852,1.4121748,0.024125284,28.243496,0.48250568
-frictionless,0.57,20261212,1000,1492.2528,43.335667,1.4922528,0.043335667,29.845056,0.86671333
-"""
-)
+DEFAULT_RUN = Path(__file__).with_name("data") / "default_viscosity.csv"
 
 
 def new_format(df: pd.DataFrame, control: str) -> pd.DataFrame:
@@ -76,7 +55,7 @@ def empty_stress_table(like: pd.DataFrame) -> pd.DataFrame:
 def default_run_tables(tmp_path: Path) -> tuple[Path, Path]:
     """The default run's table in the new format and an empty stress table, written."""
     tmp_path.mkdir(parents=True, exist_ok=True)
-    rate = new_format(pd.read_csv(io.StringIO(DEFAULT_RUN)), "rate")
+    rate = new_format(pd.read_csv(DEFAULT_RUN), "rate")
     paths = tmp_path / "viscosity.csv", tmp_path / "flow_curve_stress.csv"
     rate.to_csv(paths[0], index=False)
     empty_stress_table(rate).to_csv(paths[1], index=False)

@@ -17,7 +17,11 @@ from stf.run import shared as runs
 def test_ideal_cone_formula_in_the_no_truncation_limit():
     # tau = 3 T / (2 pi R^3) (the study's Eq. 9) and its inverse
     assert cp.stress_from_torque(2.0 * math.pi, 1.0) == pytest.approx(3.0)
-    assert cp.torque_from_stress(3.0, 1.0) == pytest.approx(2.0 * math.pi)
+    cell = cp.ConePlateCell(cone_radius=20.0, cone_angle=0.5, truncation_gap=6.0)
+    torque = cp.cell_torque_from_stress(3.0, cell)
+    assert cp.cell_stress_from_torque(torque, cell) == pytest.approx(3.0, rel=1e-14)
+    f = cp.truncation_factor(cell.truncation_radius, cell.cone_radius, 1.0, cell.cone_angle)
+    assert torque == pytest.approx(2.0 * math.pi * 20.0**3 * 3.0 * f / 3.0, rel=1e-14)
     # truncation factor -> 1 as r_t -> 0, for any flow index
     for n in (0.0, 1.0, 2.0):
         assert cp.truncation_factor(0.0, 10.0, n) == 1.0
@@ -38,7 +42,8 @@ def test_truncation_factor_matches_the_integral_over_the_rate_profile():
         model = cp.cell_torque_from_stress(tau0, cell, n)
         assert model == pytest.approx(exact, rel=2e-6)
         # the small-angle factor (q = 1) misses the finite-angle centre share
-        small = cp.torque_from_stress(tau0, cell.cone_radius, cell.truncation_radius, n)
+        small_f = cp.truncation_factor(cell.truncation_radius, cell.cone_radius, n)
+        small = 2.0 * math.pi * cell.cone_radius**3 * tau0 * small_f / 3.0
         assert abs(small / exact - 1.0) > 1e-3
     # Newtonian: f = 1 - (r_t/R)^3 (1 - 3 q / 4), q = I / tan(alpha)
     x = cell.truncation_radius / cell.cone_radius

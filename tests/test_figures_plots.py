@@ -135,16 +135,10 @@ def dispersion_table() -> pd.DataFrame:
 
 
 def particles() -> pd.DataFrame:
-    return pd.DataFrame(
-        {
-            "id": [1, 2, 3, 4],
-            "type": [1, 1, 2, 2],
-            "radius": [1.0, 1.0, 1.4, 1.4],
-            "x": [0.0, 1.99, 5.0, 10.0],
-            "y": [0.0, 0.0, 0.0, 0.0],
-            "z": [0.0, 0.0, 0.0, 0.1],
-        }
-    )
+    """Four spheres on the x axis, one row each (id, type, radius, x, y, z)."""
+    rows = [(1, 1, 1.0, 0.0), (2, 1, 1.0, 1.99), (3, 2, 1.4, 5.0), (4, 2, 1.4, 10.0)]
+    table = pd.DataFrame(rows, columns=["id", "type", "radius", "x"])
+    return table.assign(y=0.0, z=[0.0, 0.0, 0.0, 0.1])
 
 
 def pairs() -> pd.DataFrame:

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
+from typing import TypedDict, Unpack
 
 import numpy as np
 
@@ -205,30 +206,35 @@ def detect_start(
     return mser, False
 
 
+class Detection(TypedDict, total=False):
+    """Keywords of :func:`detect_start` that :func:`steady_state` passes on (defaults there)."""
+
+    min_start: float
+    min_window: float
+    step: float | None
+    z: float
+
+
 def steady_state(
     x: Sequence[float] | np.ndarray,
     values: Sequence[float] | np.ndarray,
     *,
-    min_start: float = 1.0,
-    min_window: float = 1.0,
-    step: float | None = None,
-    z: float = 3.0,
     start_index: int | None = None,
+    **detection: Unpack[Detection],
 ) -> SteadyStats:
     """Steady-state mean and error of ``values`` sampled at abscissa ``x`` (e.g. strain).
 
-    ``start_index`` overrides the transient detection (use it to average a second series,
-    e.g. the contact number, over the window found for the stress).
+    The window starts where :func:`detect_start` (with ``detection``) finds the transient over;
+    ``start_index`` overrides that detection (use it to average a second series, e.g. the
+    contact number, over the window found for the stress; only ``z`` is used then).
     Raises ValueError if fewer than ``min_window`` units of x remain after the transient.
     """
     xa = _as_array(x)
     va = _as_array(values)
     if start_index is None:
-        start_index, stationary = detect_start(
-            xa, va, min_start=min_start, min_window=min_window, step=step, z=z
-        )
+        start_index, stationary = detect_start(xa, va, **detection)
     else:
-        stationary = two_halves_consistent(va[start_index:], z=z)
+        stationary = two_halves_consistent(va[start_index:], z=detection.get("z", 3.0))
     window = va[start_index:]
     if window.size < 2:
         raise ValueError("steady window holds fewer than two samples")

@@ -203,18 +203,6 @@ def stress_from_torque(
     return 3.0 * torque / (2.0 * math.pi * cone_radius**3 * f)
 
 
-def torque_from_stress(
-    stress: float,
-    cone_radius: float,
-    truncation_radius: float = 0.0,
-    flow_index: float = 1.0,
-    cone_angle: float = 0.0,
-) -> float:
-    """T = (2 pi / 3) R^3 tau f; with r_t = 0 the torque an ideal cone of radius R would read."""
-    f = truncation_factor(truncation_radius, cone_radius, flow_index, cone_angle)
-    return 2.0 * math.pi * cone_radius**3 * stress * f / 3.0
-
-
 def cell_stress_from_torque(torque: float, cell: ConePlateCell, flow_index: float = 1.0) -> float:
     """:func:`stress_from_torque` for the simulated cell (its radius, truncation, angle)."""
     return stress_from_torque(
@@ -223,10 +211,9 @@ def cell_stress_from_torque(torque: float, cell: ConePlateCell, flow_index: floa
 
 
 def cell_torque_from_stress(stress: float, cell: ConePlateCell, flow_index: float = 1.0) -> float:
-    """:func:`torque_from_stress` for the simulated cell (its radius, truncation, angle)."""
-    return torque_from_stress(
-        stress, cell.cone_radius, cell.truncation_radius, flow_index, cell.cone_angle
-    )
+    """T = (2 pi / 3) R^3 tau f, the inverse of :func:`cell_stress_from_torque`."""
+    f = truncation_factor(cell.truncation_radius, cell.cone_radius, flow_index, cell.cone_angle)
+    return 2.0 * math.pi * cell.cone_radius**3 * stress * f / 3.0
 
 
 def plate_shear_rate(r: np.ndarray, omega: float, cell: ConePlateCell) -> np.ndarray:
