@@ -7,33 +7,46 @@
 
 #include "lammpsplugin_abi.h"
 
-#include "compute_overlap_stf.h"
 #include "fix_drag_stf.h"
-#include "fix_overlap_stf.h"
 #include "lammps.h"
+#include "overlap_stf.h"
 #include "pair_lubricate_stf.h"
 
 using namespace LAMMPS_NS;
 
-static Pair *lubricate_stf_creator(LAMMPS *lmp)
+namespace
+{
+
+Pair *lubricate_stf_creator(LAMMPS *lmp)
 {
   return new PairLubricateSTF(lmp);
 }
 
-static Fix *drag_stf_creator(LAMMPS *lmp, int argc, char **argv)
+template <class T> T *style_creator(LAMMPS *lmp, int argc, char **argv)
 {
-  return new FixDragSTF(lmp, argc, argv);
+  return new T(lmp, argc, argv);
 }
 
-static Fix *overlap_bound_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new FixOverlapSTF(lmp, argc, argv);
-}
+// the fix and compute styles: all made by a (LAMMPS *, int, char **) constructor
+struct Style {
+  const char *style;
+  const char *name;
+  const char *info;
+  lammpsplugin_factory2 *creator;
+};
 
-static Compute *overlap_stf_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new ComputeOverlapSTF(lmp, argc, argv);
-}
+const Style STYLES[] = {
+    {"fix", "drag/stf",
+     "Stokes drag and rotlet of each sphere relative to an imposed flow and spin",
+     (lammpsplugin_factory2 *)&style_creator<FixDragSTF>},
+    {"compute", "overlap/stf", "Largest overlap of any two spheres (every step it is invoked)",
+     (lammpsplugin_factory2 *)&style_creator<ComputeOverlapSTF>},
+    {"fix", "overlap/stf",
+     "Stops the run when the largest overlap of a compute overlap/stf exceeds a bound",
+     (lammpsplugin_factory2 *)&style_creator<FixOverlapSTF>},
+};
+
+} // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
@@ -51,21 +64,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.handle = handle;
   (*register_plugin)(&plugin, lmp);
 
-  plugin.style = "fix";
-  plugin.name = "drag/stf";
-  plugin.info = "Stokes drag and rotlet of each sphere relative to an imposed flow and spin";
-  plugin.creator.v2 = (lammpsplugin_factory2 *)&drag_stf_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "overlap/stf";
-  plugin.info = "Largest overlap of any two spheres (every step it is invoked)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *)&overlap_stf_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "overlap/stf";
-  plugin.info = "Stops the run when the largest overlap of a compute overlap/stf exceeds a bound";
-  plugin.creator.v2 = (lammpsplugin_factory2 *)&overlap_bound_creator;
-  (*register_plugin)(&plugin, lmp);
+  for (const Style &s : STYLES) {
+    plugin.style = s.style;
+    plugin.name = s.name;
+    plugin.info = s.info;
+    plugin.creator.v2 = s.creator;
+    (*register_plugin)(&plugin, lmp);
+  }
 }

@@ -105,6 +105,14 @@ double PairLubricateSTF::squeeze_coeff(double radi, double radj, int form)
   return 6.0 * PI * rstar * rstar;
 }
 
+// d = a - b for two 3-vectors (positions or velocities of a pair's atoms)
+static inline void difference(const double *a, const double *b, double &dx, double &dy, double &dz)
+{
+  dx = a[0] - b[0];
+  dy = a[1] - b[1];
+  dz = a[2] - b[2];
+}
+
 /* ----------------------------------------------------------------------
    Tangential log(1/xi) coefficients per unit viscosity and per unit log(1/xi).
    With s = a_i + a_j and D = 2 a_i^2 + a_i a_j + 2 a_j^2 (all symmetric in i, j):
@@ -357,11 +365,8 @@ template <int TANG, int STUDY, int EVFLAG, int NEWTON> void PairLubricateSTF::ev
     const int j = pij[2 * k + 1];
     const bigint i3 = 3 * static_cast<bigint>(i);
     const bigint j3 = 3 * static_cast<bigint>(j);
-    const double *const xi = x + i3;
-    const double *const xj = x + j3;
-    const double delx = xi[0] - xj[0];
-    const double dely = xi[1] - xj[1];
-    const double delz = xi[2] - xj[2];
+    double delx, dely, delz;
+    difference(x + i3, x + j3, delx, dely, delz);
     const double rsq = delx * delx + dely * dely + delz * delz;
     const int tij = type[i] * np1 + type[j];
     const double radi = radius[i];
@@ -377,11 +382,8 @@ template <int TANG, int STUDY, int EVFLAG, int NEWTON> void PairLubricateSTF::ev
     const double hfloor = radsum * hfloorf[tij]; // hmin a_m
     const double hreg = (h > hfloor) ? h : hfloor;
 
-    const double *const vi = v + i3;
-    const double *const vj = v + j3;
-    const double vrx = vi[0] - vj[0];
-    const double vry = vi[1] - vj[1];
-    const double vrz = vi[2] - vj[2];
+    double vrx, vry, vrz;
+    difference(v + i3, v + j3, vrx, vry, vrz);
     const double vdotd = vrx * delx + vry * dely + vrz * delz;
 
     // cnorm = -6 pi eta; the denominator is > 0 for r > 0 and 0 only with del = 0 (then
@@ -492,26 +494,36 @@ void PairLubricateSTF::settings(int narg, char **arg)
     iarg += 2;
   }
 
-  if (eta_global < 0.0)
-    error->all(FLERR, "Illegal pair_style lubricate/stf command: viscosity eta = {} is negative",
-               eta_global);
-  if (hmin_global <= 0.0)
-    error->all(FLERR, "Illegal pair_style lubricate/stf command: hmin = {} must be > 0",
-               hmin_global);
-  if (hmin_global >= hmax_global)
-    error->all(FLERR, "Illegal pair_style lubricate/stf command: hmin = {} >= hmax = {}",
-               hmin_global, hmax_global);
+  check_coeffs("Illegal pair_style lubricate/stf command", eta_global, hmin_global, hmax_global);
 
   // reset per-type-pair values that were set explicitly before
   if (allocated) {
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = i; j <= atom->ntypes; j++)
-        if (setflag[i][j]) {
-          eta[i][j] = eta_global;
-          hmin[i][j] = hmin_global;
-          hmax[i][j] = hmax_global;
-        }
+        if (setflag[i][j]) set_type_pair(i, j, eta_global, hmin_global, hmax_global);
   }
+}
+
+/* ----------------------------------------------------------------------
+   one error (prefixed by the command) for a negative eta or hmin outside (0, hmax)
+------------------------------------------------------------------------- */
+
+void PairLubricateSTF::check_coeffs(const char *command, double eta_one, double hmin_one,
+                                    double hmax_one)
+{
+  if (eta_one < 0.0) error->all(FLERR, "{}: viscosity eta = {} is negative", command, eta_one);
+  if (hmin_one <= 0.0) error->all(FLERR, "{}: hmin = {} must be > 0", command, hmin_one);
+  if (hmin_one >= hmax_one)
+    error->all(FLERR, "{}: hmin = {} >= hmax = {}", command, hmin_one, hmax_one);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairLubricateSTF::set_type_pair(int i, int j, double eta_one, double hmin_one, double hmax_one)
+{
+  eta[i][j] = eta_one;
+  hmin[i][j] = hmin_one;
+  hmax[i][j] = hmax_one;
 }
 
 /* ----------------------------------------------------------------------
@@ -538,25 +550,13 @@ void PairLubricateSTF::coeff(int narg, char **arg)
     eta_one = utils::numeric(FLERR, arg[2], false, lmp);
     hmin_one = utils::numeric(FLERR, arg[3], false, lmp);
     hmax_one = utils::numeric(FLERR, arg[4], false, lmp);
-    if (eta_one < 0.0)
-      error->all(FLERR,
-                 "Incorrect args for pair_coeff lubricate/stf: viscosity eta = {} is "
-                 "negative",
-                 eta_one);
-    if (hmin_one <= 0.0)
-      error->all(FLERR, "Incorrect args for pair_coeff lubricate/stf: hmin = {} must be > 0",
-                 hmin_one);
-    if (hmin_one >= hmax_one)
-      error->all(FLERR, "Incorrect args for pair_coeff lubricate/stf: hmin = {} >= hmax = {}",
-                 hmin_one, hmax_one);
+    check_coeffs("Incorrect args for pair_coeff lubricate/stf", eta_one, hmin_one, hmax_one);
   }
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      eta[i][j] = eta_one;
-      hmin[i][j] = hmin_one;
-      hmax[i][j] = hmax_one;
+      set_type_pair(i, j, eta_one, hmin_one, hmax_one);
       setflag[i][j] = 1;
       count++;
     }

@@ -53,6 +53,8 @@ class PairLubricateSTF : public Pair
   void refresh_pairs();
 
   virtual void allocate();
+  void check_coeffs(const char *command, double eta_one, double hmin_one, double hmax_one);
+  void set_type_pair(int i, int j, double eta_one, double hmin_one, double hmax_one);
   template <int TANG, int STUDY, int EVFLAG, int NEWTON> void eval();
   void pair_terms(int i, int j, double delx, double dely, double delz, double rsq, int itype,
                   int jtype, double *fij, double *ti, double *tj, double &h, double &fn);

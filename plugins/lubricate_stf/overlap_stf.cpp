@@ -7,23 +7,46 @@
    spheres are always in the list (no sphere moves more than skin/2 between
    rebuilds), so no overlap is missed.
 
+   Fix overlap/stf: at the end of every step, evaluates a compute overlap/stf
+   directly (its scalar: the largest overlap now; its running maximum is updated
+   as on any invocation) and stops the run with an error above the bound:
+     ERROR: Fix overlap/stf condition for fix-id ID met on step N with value X > bound B
+   The same check as `fix halt 1 v_X > B error hard` on an equal-style variable of
+   the compute, without the variable: a fix that evaluates a variable on every step
+   schedules every compute that stores its steps (pressure, stress/atom, pe) for the
+   next step, so every pair style would tally energy and per-atom virial on every step.
+
    SPDX-License-Identifier: GPL-2.0-or-later
 ------------------------------------------------------------------------- */
 
-#include "compute_overlap_stf.h"
+#include "overlap_stf.h"
 
 #include "atom.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
 #include "update.h"
+#include "utils.h"
 
 #include <cmath>
+#include <cstring>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
+using namespace FixConst;
+
+// one error for a wrong argument count (narg counts ID, group and style name too)
+static void check_arg_count(Error *error, int narg, int expected, const char *kind,
+                            const char *usage)
+{
+  if (narg != expected)
+    error->all(FLERR,
+               "Illegal {} overlap/stf command: expected '{}', got {} argument(s) after the style",
+               kind, usage, narg - 3);
+}
 
 /* ----------------------------------------------------------------------
    compute ID group overlap/stf
@@ -32,11 +55,7 @@ using namespace LAMMPS_NS;
 ComputeOverlapSTF::ComputeOverlapSTF(LAMMPS *lmp, int narg, char **arg)
     : Compute(lmp, narg, arg), list(nullptr), running_max(0.0)
 {
-  if (narg != 3)
-    error->all(FLERR,
-               "Illegal compute overlap/stf command: expected 'compute ID group "
-               "overlap/stf', got {} extra argument(s)",
-               narg - 3);
+  check_arg_count(error, narg, 3, "compute", "compute ID group overlap/stf");
   if (!atom->radius_flag)
     error->all(FLERR, "Compute overlap/stf requires atom attribute radius (e.g. atom_style "
                       "sphere)");
@@ -127,4 +146,49 @@ double ComputeOverlapSTF::overlap_now()
   MPI_Allreduce(&worst, &largest, 1, MPI_DOUBLE, MPI_MAX, world);
   if (largest > running_max) running_max = largest;
   return largest;
+}
+
+/* ----------------------------------------------------------------------
+   fix ID group overlap/stf compute-ID bound
+------------------------------------------------------------------------- */
+
+FixOverlapSTF::FixOverlapSTF(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), overlap(nullptr), bound(0.0)
+{
+  check_arg_count(error, narg, 5, "fix", "fix ID group overlap/stf compute-ID bound");
+  compute_id = arg[3];
+  bound = utils::numeric(FLERR, arg[4], false, lmp);
+  if (bound < 0.0)
+    error->all(FLERR, "Illegal fix overlap/stf command: bound = {} is negative", bound);
+  nevery = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixOverlapSTF::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixOverlapSTF::init()
+{
+  overlap = modify->get_compute_by_id(compute_id);
+  if (overlap == nullptr)
+    error->all(FLERR, "Fix overlap/stf: compute '{}' does not exist", compute_id);
+  if (strcmp(overlap->style, "overlap/stf") != 0)
+    error->all(FLERR, "Fix overlap/stf: compute '{}' is a {} compute, not overlap/stf", compute_id,
+               overlap->style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixOverlapSTF::end_of_step()
+{
+  const double value = overlap->compute_scalar();
+  if (value > bound)
+    error->all(FLERR,
+               "Fix overlap/stf condition for fix-id {} met on step {} with value {} > bound {}",
+               id, update->ntimestep, value, bound);
 }
