@@ -16,7 +16,7 @@ from stf.config import check_config
 from stf.geometry import cone_plate as cp
 from stf.geometry import cone_plate_run as cr
 from stf.io.lammps import read_ave_time, read_dump
-from stf.run.lammps import run_lammps
+from stf.run.lammps import Launch, run_lammps
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -176,6 +176,13 @@ def test_fill_of_the_tiny_cell(tiny_cell, tiny_config):
     assert cr.containment(data.positions, data.radii, data.types, cell, tol=1e-6) is None
 
 
+def run_in_cell(spec, folder: Path, out: Path, plugin_so, log: Path) -> dict:
+    """One cone-plate run of ``spec`` in the cell built in ``folder``, into ``out``; its row."""
+    return cr.run_cone_plate(
+        spec, folder / "cell.data", folder / "cell.json", out, Launch(plugin_so), log_file=log
+    )
+
+
 @pytest.mark.parametrize("rate", [10.0, 1000.0])
 def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
     """Finite torque series, driving torque > 0, plate reaction balancing it, every sphere
@@ -184,9 +191,7 @@ def test_tiny_end_to_end_run(tiny_cell, tiny_config, plugin_so, tmp_path, rate):
     spec = cr.run_spec(tiny_config, rate)
     spec["run"]["dump_interval_strain"] = 0.05
     out = tmp_path / "run"
-    row = cr.run_cone_plate(
-        spec, folder / "cell.data", folder / "cell.json", out, plugin_so, log_file=tmp_path / "log"
-    )
+    row = run_in_cell(spec, folder, out, plugin_so, tmp_path / "log")
     series = pd.read_csv(out / "series.csv")
     assert list(series.columns) == cr.SERIES_COLUMNS
     assert np.all(np.isfinite(series.to_numpy()))
@@ -260,9 +265,7 @@ def test_tiny_stress_controlled_run(tiny_cell, tiny_config, plugin_so, tmp_path)
     spec = cr.stress_run_spec(tiny_config, 30.0)
     spec["shear_rate_1_per_s"] = 100.0  # numerics and initial Omega (the rule estimates it)
     out = tmp_path / "run"
-    row = cr.run_cone_plate(
-        spec, folder / "cell.data", folder / "cell.json", out, plugin_so, log_file=tmp_path / "log"
-    )
+    row = run_in_cell(spec, folder, out, plugin_so, tmp_path / "log")
     series = pd.read_csv(out / "series.csv")
     steady = series[series["strain"] >= row["strain_start"]]
     assert (steady["cone_omega_reduced"] > 0).all()
@@ -327,14 +330,7 @@ def test_failed_run_fails_with_one_line_and_leaves_no_output(
     folder, _ = tiny_cell
     out = tmp_path / "run"
     with pytest.raises(ValueError, match=match) as err:
-        cr.run_cone_plate(
-            make_spec(tiny_config),
-            folder / "cell.data",
-            folder / "cell.json",
-            out,
-            plugin_so,
-            log_file=tmp_path / "log",
-        )
+        run_in_cell(make_spec(tiny_config), folder, out, plugin_so, tmp_path / "log")
     assert "\n" not in str(err.value) and names in str(err.value)
     assert not out.exists()
     assert not any(p.name.startswith(".tmp_") for p in tmp_path.iterdir())

@@ -18,6 +18,7 @@ from packing_helpers import small_packing
 
 from stf.config import check_config
 from stf.geometry import periodic
+from stf.run.lammps import Launch
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -36,7 +37,7 @@ def setup(tmp_path_factory, plugin_so):
 
 def _eta(spec, setup, name):
     _, data, folder, plugin = setup
-    row = periodic.run_periodic_shear(spec, data, folder / name, plugin)
+    row = periodic.run_periodic_shear(spec, data, folder / name, Launch(plugin))
     return row["relative_viscosity"], row["relative_viscosity_err"], row
 
 

@@ -17,7 +17,7 @@ from stf import plotting
 from stf.config import check_config
 from stf.geometry import periodic
 from stf.io.lammps import read_dump
-from stf.run.lammps import LammpsError
+from stf.run.lammps import LammpsError, Launch
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -52,7 +52,7 @@ def tiny_runs(tmp_path_factory, tiny_config, tiny_packing, plugin_so) -> pd.Data
         for rate in tiny_config["periodic"]["shear_rates_1_per_s"]:
             spec = periodic.run_spec(tiny_config, state, rate)
             run_dir = out / state / f"gd{periodic.rate_label(rate)}"
-            periodic.run_periodic_shear(spec, tiny_packing, run_dir, plugin_so)
+            periodic.run_periodic_shear(spec, tiny_packing, run_dir, Launch(plugin_so))
             summaries.append(run_dir / "summary.json")
     table = periodic.combine_rows(summaries)
     table.attrs["folder"] = out
@@ -171,7 +171,7 @@ def test_overlap_above_the_bound_fails_cleanly(tmp_path, tiny_config, tiny_packi
     spec["run"].update(strain=0.3, transient_strain=0.1, min_steady_strain=0.15)
     out = tmp_path / "run"
     with pytest.raises(ValueError, match="max overlap .* exceeds the bound"):
-        periodic.run_periodic_shear(spec, tiny_packing, out, plugin_so)
+        periodic.run_periodic_shear(spec, tiny_packing, out, Launch(plugin_so))
     assert not out.exists()
     assert (tmp_path / "run.log").exists()  # the LAMMPS log is kept
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp_")]
@@ -182,13 +182,13 @@ def test_overlap_between_samples_is_caught(tmp_path, tiny_config, tiny_packing, 
     largest overlap of any step: the old sampled check would pass, the per-step one fails."""
     spec = periodic.run_spec(tiny_config, "frictional", 1000.0)
     spec["run"].update(strain=0.3, transient_strain=0.1, min_steady_strain=0.15)
-    row = periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "free", plugin_so)
+    row = periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "free", Launch(plugin_so))
     sampled = pd.read_csv(tmp_path / "free" / "series.csv")["max_overlap"].max()
     assert row["max_overlap"] > 1.001 * sampled  # peaks fall between the samples
     spec["numerics"]["max_overlap_bound"] = float(0.5 * (sampled + row["max_overlap"]))
     out = tmp_path / "run"
     with pytest.raises(ValueError, match="max overlap .* exceeds the bound .* checked every step"):
-        periodic.run_periodic_shear(spec, tiny_packing, out, plugin_so)
+        periodic.run_periodic_shear(spec, tiny_packing, out, Launch(plugin_so))
     assert not out.exists()
     assert (tmp_path / "run.log").exists()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp_")]
@@ -198,7 +198,7 @@ def test_too_short_a_run_fails_cleanly(tmp_path, tiny_config, tiny_packing, plug
     spec = periodic.run_spec(tiny_config, "frictionless", 10.0)
     spec["run"].update(strain=0.3, transient_strain=0.2, min_steady_strain=0.5)
     with pytest.raises(ValueError, match="steady window too short"):
-        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", Launch(plugin_so))
     assert not (tmp_path / "run").exists()
     # detected after the run too (series shorter than transient + window)
     from stf import analysis
@@ -212,7 +212,7 @@ def test_lammps_error_is_one_line(tmp_path, tiny_config, tiny_packing, plugin_so
     spec = periodic.run_spec(tiny_config, "frictional", 10.0)
     spec["interactions"]["lubrication_form"] = "bogus"
     with pytest.raises(LammpsError) as err:
-        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", Launch(plugin_so))
     assert "\n" not in str(err.value) and "ERROR" in str(err.value)
 
 
@@ -254,7 +254,7 @@ def test_stress_control_reproduces_the_rate_controlled_viscosity(
     rows["shear_rate_1_per_s"] *= 1.3
     spec = tiny_stress_spec(tiny_config, tau, rows)
     assert spec["shear_rate_1_per_s"] == pytest.approx(13.0, rel=1e-6)
-    row = periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+    row = periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", Launch(plugin_so))
     assert row["control"] == "stress" and row["imposed_shear_stress_pa"] == tau
     assert abs(row["shear_stress_pa"] / tau - 1.0) <= spec["stress_control"]["tolerance"]
     err = math.hypot(row["viscosity_err_pa_s"], rate_row["viscosity_err_pa_s"])
@@ -286,13 +286,13 @@ def test_stress_control_failures_are_one_line(tmp_path, tiny_config, tiny_packin
     spec["run"].update(strain=0.4, transient_strain=0.1, min_steady_strain=0.2)
     spec["stress_control"]["tolerance"] = 1e-5
     with pytest.raises(ValueError, match=r"stress control did not hold 20 Pa.*tolerance") as err:
-        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", plugin_so)
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run", Launch(plugin_so))
     assert "\n" not in str(err.value) and not (tmp_path / "run").exists()
     spec = tiny_stress_spec(tiny_config, 20.0, rows.assign(shear_rate_1_per_s=[200.0]))
     spec["run"].update(strain=0.4, transient_strain=0.1, min_steady_strain=0.2)
     spec["stress_control"]["max_step_factor"] = 1.0
     with pytest.raises(ValueError, match="did not reach strain 0.4 .*max_step_factor"):
-        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run2", plugin_so)
+        periodic.run_periodic_shear(spec, tiny_packing, tmp_path / "run2", Launch(plugin_so))
     assert not (tmp_path / "run2").exists()
     with pytest.raises(ValueError, match="shear_stresses_pa: -1.0 must be > 0 Pa"):
         periodic.stress_run_spec(tiny_config, "frictionless", -1.0)

@@ -22,6 +22,7 @@ import yaml
 from stf.config import check_config
 from stf.geometry import cone_plate_run as cr
 from stf.plugin_build import build_plugin
+from stf.run.lammps import Launch
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -63,8 +64,7 @@ def main() -> None:
             work / "cell.data",
             work / "cell.json",
             work / f"gd{rate:g}",
-            plugin,
-            nprocs=args.nprocs,
+            Launch(plugin, args.nprocs),
             log_file=work / f"gd{rate:g}.log",
         )
         print(

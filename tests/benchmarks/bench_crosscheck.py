@@ -29,6 +29,7 @@ def main() -> None:
     from stf.crosscheck import yade as xc_yade
     from stf.geometry import periodic
     from stf.geometry.packing import make_packing, read_sphere_data
+    from stf.run.lammps import Launch
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, nargs="+", default=[100, 500])
@@ -72,7 +73,7 @@ def main() -> None:
                 }
             )
             row = periodic.run_periodic_shear(
-                spec, data, tmp / f"lmp{n}", args.plugin, log_file=tmp / f"lmp{n}.log"
+                spec, data, tmp / f"lmp{n}", Launch(args.plugin), log_file=tmp / f"lmp{n}.log"
             )
             rows.append(
                 ("lammps (matched)", n, row["n_steps"], row["wall_time_s"], row["atom_steps_per_s"])

@@ -27,6 +27,7 @@ sys.path.insert(0, str(ROOT / "workflow"))
 
 from stf import periodic  # noqa: E402
 from stf.config import check_config  # noqa: E402
+from stf.run.lammps import Launch  # noqa: E402
 
 
 def main() -> None:
@@ -76,8 +77,7 @@ def main() -> None:
                         spec,
                         args.packing,
                         out,
-                        args.plugin,
-                        nprocs=args.nprocs,
+                        Launch(args.plugin, args.nprocs),
                         forcefield=args.forcefield,
                     )
                     print(

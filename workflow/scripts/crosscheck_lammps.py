@@ -9,6 +9,8 @@ fraction.
 
 from pathlib import Path
 
+from rule_io import launch
+
 from stf.crosscheck import contacts as xc_contacts
 from stf.geometry.periodic import run_periodic_shear
 from stf.run.lammps import fail_cleanly
@@ -19,12 +21,9 @@ p = snakemake.params
 with fail_cleanly(snakemake.log[0]):
     Path(snakemake.log[0]).unlink(missing_ok=True)
     args = (p.spec, snakemake.input.packing, Path(snakemake.output.summary).parent)
-    kwargs = {
-        "nprocs": snakemake.resources.tasks,
-        "launcher": snakemake.resources.mpi,
-        "log_file": snakemake.log[0],
-    }
     if p.coulomb_tolerance is None:
-        run_periodic_shear(*args, snakemake.input.plugin, **kwargs)
+        run_periodic_shear(*args, launch(snakemake), log_file=snakemake.log[0])
     else:
-        xc_contacts.run_matched_lammps(*args, snakemake.input.plugin, p.coulomb_tolerance, **kwargs)
+        xc_contacts.run_matched_lammps(
+            *args, launch(snakemake), p.coulomb_tolerance, log_file=snakemake.log[0]
+        )

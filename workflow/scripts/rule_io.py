@@ -5,16 +5,22 @@ module (Snakemake puts the scripts folder on the path)."""
 from pathlib import Path
 from typing import Any
 
+from stf.run.lammps import Launch
+
+
+def launch(snakemake: Any) -> Launch:
+    """How the rule's shear run starts LAMMPS: ``input.plugin``, ranks and launcher
+    (``resources.tasks``/``mpi``)."""
+    return Launch(snakemake.input.plugin, snakemake.resources.tasks, snakemake.resources.mpi)
+
 
 def run_arguments(snakemake: Any) -> dict[str, Any]:
     """Keyword arguments of a shear run (stf.geometry.periodic.run_periodic_shear,
     stf.geometry.cone_plate_run.run_cone_plate): the run folder (that of ``output.summary``),
-    ``input.plugin``, ranks and launcher (``resources.tasks``/``mpi``) and ``log[0]``."""
+    the :func:`launch` and ``log[0]``."""
     return {
         "out_dir": Path(snakemake.output.summary).parent,
-        "plugin": snakemake.input.plugin,
-        "nprocs": snakemake.resources.tasks,
-        "launcher": snakemake.resources.mpi,
+        "launch": launch(snakemake),
         "log_file": snakemake.log[0],
     }
 

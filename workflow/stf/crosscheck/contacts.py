@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from stf.run.lammps import Launch
+
 LMP_INPUTS = Path(__file__).resolve().parents[3] / "lammps_inputs"
 CONTACT_SNIPPET = LMP_INPUTS / "crosscheck_contacts.in"
 #: the include line of periodic_shear.in after which the contact block is spliced
@@ -88,6 +90,7 @@ def add_lammps_contacts(out_dir: str | Path, spec: dict, tolerance: float) -> di
     import pandas as pd
 
     from stf.geometry import periodic
+    from stf.run import shared as runs
 
     out_dir = Path(out_dir)
     with open(out_dir / "summary.json") as fh:
@@ -117,10 +120,7 @@ def add_lammps_contacts(out_dir: str | Path, spec: dict, tolerance: float) -> di
         "frictional_fraction_err": df,
         "coulomb_tolerance": tolerance,
     }
-    series.to_csv(out_dir / "series.csv", index=False, float_format="%.10g")
-    with open(out_dir / "summary.json", "w") as fh:
-        json.dump(summary, fh, indent=2, sort_keys=True)
-        fh.write("\n")
+    runs.write_run_files(out_dir, series, summary)
     (out_dir / CONTACT_FILE).unlink()  # read: a scratch file of the run
     return summary
 
@@ -129,7 +129,7 @@ def run_matched_lammps(
     spec: dict,
     packing_data: str | Path,
     out_dir: str | Path,
-    plugin: str | Path,
+    launch: Launch,
     tolerance: float,
     **kwargs,
 ) -> dict:
@@ -146,7 +146,7 @@ def run_matched_lammps(
             spec,
             packing_data,
             out_dir,
-            plugin,
+            launch,
             template=template,
             postprocess=lambda folder: add_lammps_contacts(folder, spec, tolerance),
             **kwargs,

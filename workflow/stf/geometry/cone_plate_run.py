@@ -18,7 +18,6 @@ import json
 import math
 import os
 import shutil
-import time
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -31,7 +30,7 @@ from stf.geometry import cone_plate as cp
 from stf.geometry import periodic
 from stf.io.lammps import read_ave_time, read_dump, read_dump_local_frames, read_sphere_data
 from stf.run import shared as runs
-from stf.run.lammps import LammpsError, run_lammps
+from stf.run.lammps import Launch, run_lammps
 
 ROOT = Path(__file__).resolve().parents[3]
 TEMPLATE = ROOT / "lammps_inputs" / "cone_plate.in"
@@ -428,16 +427,15 @@ def run_cone_plate(
     cell_data: str | os.PathLike[str],
     cell_json: str | os.PathLike[str],
     out_dir: str | os.PathLike[str],
-    plugin: str | os.PathLike[str] | None,
-    nprocs: int = 1,
-    launcher: str | None = None,
+    launch: Launch,
     *,
     log_file: str | os.PathLike[str] | None = None,
     extra_include: str | os.PathLike[str] | None = None,
     template: str | os.PathLike[str] = TEMPLATE,
     forcefield: str | os.PathLike[str] = FORCEFIELD,
 ) -> dict[str, Any]:
-    """Shear the filled cell at the spec's rate; write the run's files into ``out_dir``.
+    """Shear the filled cell at the spec's rate (LAMMPS started as ``launch`` says); write the
+    run's files into ``out_dir``.
 
     Files: ``series.csv``, ``summary.json`` (the row + spec), ``profile.csv`` (the binned
     w / Omega profile across the gap over the steady window), ``particles.dump`` (OVITO:
@@ -449,7 +447,7 @@ def run_cone_plate(
     a stress-controlled run off its imposed stress by more than ``stress_tolerance``).
     """
     spec = copy.deepcopy(dict(params))
-    if plugin is None:  # per-step overlap bound (compute overlap/stf), lubrication, drag
+    if launch.plugin is None:  # per-step overlap bound (compute overlap/stf), lubrication, drag
         raise ValueError(
             "the cone-plate run needs the plugin .so (overlap bound, lubrication, drag)"
         )
@@ -470,27 +468,13 @@ def run_cone_plate(
         if extra_include is not None:
             variables.update({"use_extra": 1, "extra": str(Path(extra_include).resolve())})
         variables["ff_overlap_bound"] = bound
-        t0 = time.perf_counter()
-        try:
-            log = run_lammps(
-                template, log_path, variables, nprocs=nprocs, launcher=launcher, plugin=plugin
-            )
-        except LammpsError as exc:
-            overlap = periodic.overlap_error(str(exc), bound)
-            if overlap is None:
-                raise
-            raise overlap from exc
-        wall = time.perf_counter() - t0
+        log, wall = periodic.run_bounded(template, log_path, variables, launch, bound)
         series, row, profile = analyse_run(
             spec, scratch, cell, cell_info, nm, n_steps, wall, periodic.logged_max_overlap(log)
         )
-        series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
+        runs.write_run_files(scratch, series, {**row, "spec": spec})
         profile.to_csv(scratch / "profile.csv", index=False, float_format="%.10g")
-        with open(scratch / "summary.json", "w") as fh:
-            json.dump({**row, "spec": spec}, fh, indent=2, sort_keys=True)
-            fh.write("\n")
-        for tmp in ("series.txt", "pairs.txt", "profile.dump"):
-            (scratch / tmp).unlink(missing_ok=True)
+        runs.remove_files(scratch, ("series.txt", "pairs.txt", "profile.dump"))
     return row
 
 
@@ -675,13 +659,8 @@ def analyse_run(
     max_overlap = max(sampled_overlap, step_max_overlap)
     _check_run(spec, folder, cell, max_overlap)
     stats, rate_stats = _steady_window(spec, series, u)
-    sl = slice(stats.start_index, None)
-
-    def window(col: str) -> tuple[float, float]:
-        vals = series[col].to_numpy()[sl]
-        return float(vals.mean()), float(analysis.block_standard_error(vals)[0])
-
-    omega_mean, _ = window("cone_omega_reduced")
+    w = runs.SteadyWindow(series, stats.start_index)
+    omega_mean = w.mean("cone_omega_reduced")
     gd_star = omega_mean / cp.csc3_integral(cell.cone_angle)
     rate = (
         float(spec["shear_rate_1_per_s"]) if spec["control"] == "rate" else u.physical_rate(gd_star)
@@ -701,18 +680,16 @@ def analyse_run(
     core_rate_err = profile.core_slope_err * rate
     wall_speed = u.physical_rate(omega_mean) * cell.cone_radius * u.length_m  # Omega R, m/s
     torque_unit = u.torque_unit_n_m
-    t_mean, t_err = window("torque_reduced")
-    tp_mean, tp_err = window("plate_torque_reduced")
-    td_mean, _ = window("drag_torque_reduced")
-    ts_mean, ts_err = window("stress_torque_reduced")
-    z, z_err = window("contact_number")
-    touch, _ = window("touching_fraction")
-    ke, _ = window("kinetic_energy_total")
+    t_mean, t_err = w.mean_err("torque_reduced")
+    tp_mean, tp_err = w.mean_err("plate_torque_reduced")
+    td_mean = w.mean("drag_torque_reduced")
+    ts_mean, ts_err = w.mean_err("stress_torque_reduced")
+    touch = w.mean("touching_fraction")
     n_index = run["truncation_flow_index"]
     row |= {
         "max_overlap": max_overlap,
-        "contact_number": z,
-        "contact_number_err": z_err,
+        "contact_number": w.mean("contact_number"),
+        "contact_number_err": w.err("contact_number"),
         "frictional_fraction": touch if inter["friction_coefficient"] > 0 else 0.0,
         "touching_fraction": touch,
         "torque_n_m": t_mean * torque_unit,
@@ -759,7 +736,7 @@ def analyse_run(
         "phi_core": float(cell_info["solid_fraction_core"]),
         "phi_gap": float(cell_info["solid_fraction_gap"]),
         "n_wall_particles": n_wall,
-        "kinetic_energy": ke,
+        "kinetic_energy": w.mean("kinetic_energy_total"),
         "stationary": bool(stats.stationary and rate_stats.stationary),
         "timestep": nm.timestep,
         "n_steps": int(n_steps),

@@ -36,7 +36,7 @@ import pandas as pd
 from stf import analysis, units
 from stf.io.lammps import read_ave_time, read_dump_local_frames, read_sphere_data
 from stf.run import shared as runs
-from stf.run.lammps import LammpsError, run_lammps
+from stf.run.lammps import LammpsError, Launch, run_lammps
 
 ROOT = Path(__file__).resolve().parents[3]
 TEMPLATE = ROOT / "lammps_inputs" / "periodic_shear.in"
@@ -426,20 +426,47 @@ def logged_max_overlap(log: str) -> float:
     return float(hit.group(1))
 
 
+def run_bounded(
+    input_file: str | os.PathLike[str],
+    log_path: Path,
+    variables: Mapping[str, object],
+    launch: Launch,
+    bound: float,
+) -> tuple[str, float]:
+    """Run LAMMPS on ``input_file``; its log text and wall time (s). A run stopped by
+    forcefield.in's per-step overlap bound raises the one-line ValueError of
+    :func:`overlap_error`, any other failure the LammpsError."""
+    t0 = time.perf_counter()
+    try:
+        log = run_lammps(
+            input_file,
+            log_path,
+            variables,
+            nprocs=launch.nprocs,
+            launcher=launch.launcher,
+            plugin=launch.plugin,
+        )
+    except LammpsError as exc:
+        overlap = overlap_error(str(exc), bound)
+        if overlap is None:
+            raise
+        raise overlap from exc
+    return log, time.perf_counter() - t0
+
+
 def run_periodic_shear(
     params: Mapping[str, Any],
     packing_data: str | os.PathLike[str],
     out_dir: str | os.PathLike[str],
-    plugin: str | os.PathLike[str] | None,
-    nprocs: int = 1,
-    launcher: str | None = None,
+    launch: Launch,
     *,
     log_file: str | os.PathLike[str] | None = None,
     template: str | os.PathLike[str] = TEMPLATE,
     forcefield: str | os.PathLike[str] = FORCEFIELD,
     postprocess: Callable[[Path], dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
-    """Shear ``packing_data`` at the spec's rate; write the run's files into ``out_dir``.
+    """Shear ``packing_data`` at the spec's rate (LAMMPS started as ``launch`` says); write the
+    run's files into ``out_dir``.
 
     ``postprocess(folder)``, if given, runs on the finished files in the scratch folder (before
     it replaces ``out_dir``) and returns the row (e.g. the cross-check's contact statistics).
@@ -454,7 +481,7 @@ def run_periodic_shear(
     """
     spec = copy.deepcopy(dict(params))
     num, run = spec["numerics"], spec["run"]
-    if plugin is None:
+    if launch.plugin is None:
         raise ValueError("no plugin .so was given (drag/stf, overlap/stf, lubricate/stf)")
     if run["strain"] < run["transient_strain"] + run["min_steady_strain"]:
         raise ValueError(
@@ -493,22 +520,9 @@ def run_periodic_shear(
         if stress:
             variables.update(stress_control_variables(spec, u, pack["phi"]))
         variables.update(forcefield_variables(spec, nm))
-        t0 = time.perf_counter()
-        try:
-            log = run_lammps(
-                scratch / "periodic_shear.in",
-                log_path,
-                variables,
-                nprocs=nprocs,
-                launcher=launcher,
-                plugin=plugin,
-            )
-        except LammpsError as exc:
-            overlap = overlap_error(str(exc), num["max_overlap_bound"])
-            if overlap is None:
-                raise
-            raise overlap from exc
-        wall = time.perf_counter() - t0
+        log, wall = run_bounded(
+            scratch / "periodic_shear.in", log_path, variables, launch, num["max_overlap_bound"]
+        )
         stop = STRESS_STOP.search(log) if stress else None
         if stress and stop is None:
             raise ValueError(
@@ -523,19 +537,14 @@ def run_periodic_shear(
             nm,
             int(stop.group(1)) if stop else n_steps,  # the steps a stress run took
             wall,
-            nprocs,
+            launch.nprocs,
             logged_max_overlap(log),
         )
-        series.to_csv(scratch / "series.csv", index=False, float_format="%.10g")
-        with open(scratch / "summary.json", "w") as fh:
-            json.dump({**row, "spec": spec}, fh, indent=2, sort_keys=True)
-            fh.write("\n")
+        runs.write_run_files(scratch, series, {**row, "spec": spec})
         if postprocess is not None:
             row = postprocess(scratch)
-        for tmp in ("series.txt", "pairs.txt", "periodic_shear.in", "forcefield.in"):
-            (scratch / tmp).unlink(missing_ok=True)
-        for tmp in STRESS_CONTROL_INPUTS:
-            (scratch / tmp).unlink(missing_ok=True)
+        inputs = ("periodic_shear.in", "forcefield.in", *STRESS_CONTROL_INPUTS)
+        runs.remove_files(scratch, ("series.txt", "pairs.txt", *inputs))
     return row
 
 
@@ -700,10 +709,6 @@ def analyse_run(
     if stress:
         spec, stats = stress_window(spec, series, stats, u)
 
-    def window_mean(col: str) -> tuple[float, float]:
-        vals = series[col].to_numpy()[sl]
-        return float(vals.mean()), float(analysis.block_standard_error(vals)[0])
-
     row: dict[str, Any] = flow_row(
         spec, stats, u, nm, engine="lammps", geometry="periodic", phi=phi, n_particles=n
     )
@@ -714,15 +719,8 @@ def analyse_run(
         row["viscosity_err_pa_s"] = row["viscosity_pa_s"] * rel
         row["relative_viscosity_err"] = row["relative_viscosity"] * rel
     tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
-    z, z_err = window_mean("contact_number")
-    frict, _ = window_mean("frictional_fraction")
-    touch, _ = window_mean("touching_fraction")
-    n1, _ = window_mean("n1_reduced")
-    n2, _ = window_mean("n2_reduced")
-    ppart, _ = window_mean("particle_pressure_reduced")
-    ke, _ = window_mean("kinetic_energy_fluct")
+    w = runs.SteadyWindow(series, sl.start)
     pair_mean = float(pair_sigma[sl].mean())
-    spin, spin_err = window_mean("spin_ratio")
     component = {}
     for name, pair in (("xy", pair_xy), ("yx", pair_yx)):
         mean, err = component_stress_pa(pair[sl], gd_t[sl], phi, u)
@@ -732,17 +730,17 @@ def analyse_run(
         "imposed_shear_stress_pa": spec.get("imposed_shear_stress_pa", float("nan")),
         "shear_rate_err_1_per_s": spec.get("shear_rate_err_1_per_s", 0.0),
         "max_overlap": max_overlap,
-        "contact_number": z,
-        "contact_number_err": z_err,
-        "frictional_fraction": frict,
-        "touching_fraction": touch,
+        "contact_number": w.mean("contact_number"),
+        "contact_number_err": w.err("contact_number"),
+        "frictional_fraction": w.mean("frictional_fraction"),
+        "touching_fraction": w.mean("touching_fraction"),
         "torque_n_m": u.rheometer_torque_n_m(tau),
         "torque_err_n_m": u.rheometer_torque_n_m(tau_err),
-        "normal_stress_difference_1_pa": u.stress_to_pa(n1),
-        "normal_stress_difference_2_pa": u.stress_to_pa(n2),
-        "particle_pressure_pa": u.stress_to_pa(ppart),
+        "normal_stress_difference_1_pa": u.stress_to_pa(w.mean("n1_reduced")),
+        "normal_stress_difference_2_pa": u.stress_to_pa(w.mean("n2_reduced")),
+        "particle_pressure_pa": u.stress_to_pa(w.mean("particle_pressure_reduced")),
         "pair_relative_viscosity": u.relative_viscosity_reduced(pair_mean, gd),
-        "kinetic_energy": ke,
+        "kinetic_energy": w.mean("kinetic_energy_fluct"),
         "stationary": bool(stats.stationary),
         "physical_stokes_number": u.stokes_number(spec["shear_rate_1_per_s"]),
         "contact_model": inter["contact_model"],
@@ -758,8 +756,8 @@ def analyse_run(
         "n_steps": int(n_steps),
         "tau_int_samples": stats.tau_int,
         **component,
-        "spin_ratio": spin,
-        "spin_ratio_err": spin_err,
+        "spin_ratio": w.mean("spin_ratio"),
+        "spin_ratio_err": w.err("spin_ratio"),
         "wall_time_s": wall_time_s,
         "atom_steps_per_s": n * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
     }

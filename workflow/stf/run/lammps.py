@@ -15,6 +15,7 @@ import subprocess
 import sys
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 
 from stf.run.paths import lammps_command
@@ -27,6 +28,16 @@ NAN_THERMO = re.compile(r"^\s*\d+\s.*\b(?:nan|-nan|inf)\b", re.MULTILINE | re.IG
 
 class LammpsError(RuntimeError):
     """A LAMMPS run failed; the message is one line that says why."""
+
+
+@dataclass(frozen=True)
+class Launch:
+    """How a shear run starts LAMMPS: the plugin .so it loads, MPI ranks and launcher (the
+    rule's ``resources.mpi``, see :func:`stf.run.paths.lammps_command`)."""
+
+    plugin: str | os.PathLike[str] | None = None
+    nprocs: int = 1
+    launcher: str | None = None
 
 
 def _format_var(value: object) -> list[str]:

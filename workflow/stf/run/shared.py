@@ -7,10 +7,11 @@ and the scratch folder that becomes a run's output folder only when the run succ
 
 from __future__ import annotations
 
+import json
 import math
 import shutil
 import tempfile
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +20,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from stf import analysis
 from stf.units import RunNumerics
 
 #: samples averaged into each output of ``fix ave/time`` (at most)
@@ -138,6 +140,25 @@ def estimate_rate(stress_pa: float, rate_rows: pd.DataFrame) -> float:
     return float(math.exp(gd[i - 1] + slope * (x - sig[i - 1])))
 
 
+# ---- steady window --------------------------------------------------------------------------
+@dataclass(frozen=True)
+class SteadyWindow:
+    """Averages of a run's time series over its steady window (the rows from ``start`` on)."""
+
+    series: pd.DataFrame
+    start: int
+
+    def mean(self, col: str) -> float:
+        return float(self.series[col].to_numpy()[self.start :].mean())
+
+    def err(self, col: str) -> float:
+        """Blocking standard error of :meth:`mean`."""
+        return float(analysis.block_standard_error(self.series[col].to_numpy()[self.start :])[0])
+
+    def mean_err(self, col: str) -> tuple[float, float]:
+        return self.mean(col), self.err(col)
+
+
 # ---- output folders -------------------------------------------------------------------------
 @contextmanager
 def scratch_output(
@@ -163,6 +184,20 @@ def scratch_output(
     if out_dir.exists():
         shutil.rmtree(out_dir)
     scratch.rename(out_dir)
+
+
+def write_run_files(folder: Path, series: pd.DataFrame, summary: Mapping[str, Any]) -> None:
+    """A run's ``series.csv`` (10 significant digits) and ``summary.json`` (sorted keys)."""
+    series.to_csv(folder / "series.csv", index=False, float_format="%.10g")
+    with open(folder / "summary.json", "w") as fh:
+        json.dump(summary, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+
+
+def remove_files(folder: Path, names: Iterable[str]) -> None:
+    """Delete the scratch files ``names`` of a finished run (those that exist)."""
+    for name in names:
+        (folder / name).unlink(missing_ok=True)
 
 
 @contextmanager
