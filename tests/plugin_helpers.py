@@ -103,6 +103,19 @@ def input_error(commands: str, plugin_so: Path, workdir: Path) -> str:
     return str(err.value)
 
 
+def setup_error(commands: str, plugin_so: Path, workdir: Path, atom_style: str) -> str:
+    """The one-line LammpsError of ``commands`` after a bare header (lj units, ``atom_style``,
+    an empty box -5..5 with one atom type); fails the test if the input runs."""
+    infile = workdir / "setup.in"
+    infile.write_text(
+        f"plugin load ${{plugin}}\nunits lj\natom_style {atom_style}\n"
+        f"region box block -5 5 -5 5 -5 5\ncreate_box 1 box\n{commands}\nrun 0\n"
+    )
+    with pytest.raises(LammpsError, match="ERROR") as err:
+        run_lammps(infile, workdir / "setup.log", plugin=plugin_so, cwd=workdir)
+    return str(err.value)
+
+
 def squeeze_coefficient(
     ai: float,
     aj: float,

@@ -201,36 +201,6 @@ def test_one_and_two_ranks_agree(plugin_so, tmp_path):
     assert s2 == pytest.approx(s1, rel=1e-12, abs=1e-13)
 
 
-BAD_FIXES = [
-    (f"fix d all drag/stf {ETA} 0 0 0 0 0", "expected 'fix ID group drag/stf eta ux uy uz wx"),
-    ("fix d all drag/stf -1.0 0 0 0 0 0 0", "viscosity eta = -1 is negative"),
-    ("fix d all drag/stf 1.0 v_nothere 0 0 0 0 0", "variable 'nothere' for ux does not exist"),
-    ("fix d all drag/stf 1.0 0 0 0 0 v_vec 0", "'vec' for wy is neither equal- nor atom-style"),
-]
-
-
-@pytest.mark.parametrize(("fix", "message"), BAD_FIXES)
-def test_bad_drag_input_gives_its_error(plugin_so, tmp_path, fix, message):
-    commands = f"create_atoms 1 single 0 0 0\nvariable vec vector [1,2,3]\n{fix}"
-    assert message in input_error(commands, plugin_so, tmp_path)
-
-
-@pytest.mark.parametrize("fix", ["fix d all drag/stf 1.0 0 0 0 0 0 0", "compute c all overlap/stf"])
-def test_drag_and_overlap_need_sphere_attributes(plugin_so, tmp_path, fix):
-    infile = tmp_path / "atomic.in"
-    infile.write_text(
-        f"""plugin load ${{plugin}}
-units lj
-atom_style atomic
-region box block -5 5 -5 5 -5 5
-create_box 1 box
-{fix}
-"""
-    )
-    with pytest.raises(LammpsError, match="requires atom attribute"):
-        run_lammps(infile, tmp_path / "atomic.log", plugin=plugin_so, cwd=tmp_path)
-
-
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_overlap_compute_finds_the_largest_overlap(plugin_so, tmp_path, nprocs):
     """Known overlaps (one across the periodic boundary, one between unequal radii): the

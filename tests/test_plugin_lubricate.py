@@ -12,7 +12,6 @@ import re
 import numpy as np
 import pytest
 from plugin_helpers import (
-    input_error,
     reference_pair,
     run_plugin_input,
     squeeze_coefficient,
@@ -20,7 +19,6 @@ from plugin_helpers import (
 )
 
 from stf.io import lammps as lammps_io
-from stf.run.lammps import LammpsError
 
 ETA = 1.0 / (6.0 * np.pi)  # reduced-unit fluid viscosity of the project
 SPACING = 20.0  # distance between independent test pairs
@@ -449,57 +447,6 @@ run {nsteps}
     expected = h0 * np.exp(-force * t / c0)
     assert h[-1] < 0.02  # decayed by more than e^-1.5
     np.testing.assert_allclose(h[1:], expected[1:], rtol=5e-3)
-
-
-BAD_INPUTS = [
-    ("pair_style lubricate/stf 1.0 0.01", "expected 'eta hmin hmax"),
-    ("pair_style lubricate/stf -1.0 0.01 0.1", "is negative"),
-    ("pair_style lubricate/stf 1.0 0.1 0.1", "hmin = 0.1 >= hmax = 0.1"),
-    ("pair_style lubricate/stf 1.0 0.0 0.1", "must be > 0"),
-    ("pair_style lubricate/stf 1.0 0.01 0.1 form other", "form must be"),
-    ("pair_style lubricate/stf 1.0 0.01 0.1 tangential", "needs a value"),
-    ("pair_style lubricate/stf 1.0 0.01 0.1 colour red", "unknown keyword 'colour'"),
-]
-
-
-@pytest.mark.parametrize(("style", "message"), BAD_INPUTS)
-def test_bad_settings_give_errors(plugin_so, tmp_path, style, message):
-    commands = f"comm_modify vel yes\n{style}\npair_coeff * *"
-    assert message in input_error(commands, plugin_so, tmp_path)
-
-
-@pytest.mark.parametrize(
-    ("atom_style", "comm", "coeff", "message"),
-    [
-        ("atomic", "comm_modify vel yes", "pair_coeff * *", "requires atom attribute radius"),
-        ("sphere", "", "pair_coeff * *", "comm_modify vel yes"),
-        ("sphere", "comm_modify vel yes", "pair_coeff * * 1.0", "expected 'I J' or"),
-        ("sphere", "comm_modify vel yes", "pair_coeff * * -1 0.01 0.1", "is negative"),
-        ("sphere", "comm_modify vel yes", "pair_coeff * * 1 0.2 0.1", ">= hmax"),
-    ],
-)
-def test_bad_setup_gives_errors(plugin_so, tmp_path, atom_style, comm, coeff, message):
-    infile = tmp_path / "bad.in"
-    infile.write_text(
-        f"""plugin load ${{plugin}}
-units lj
-atom_style {atom_style}
-region box block -5 5 -5 5 -5 5
-create_box 1 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single 2.05 0 0
-{"mass * 1.0" if atom_style == "atomic" else ""}
-{comm}
-pair_style lubricate/stf 1.0 0.01 0.1
-{coeff}
-run 0
-"""
-    )
-    from stf.run.lammps import run_lammps
-
-    with pytest.raises(LammpsError, match="ERROR") as err:
-        run_lammps(infile, tmp_path / "bad.log", plugin=plugin_so, cwd=tmp_path)
-    assert message in str(err.value)
 
 
 def test_per_type_pair_override_and_pair_local(plugin_so, tmp_path):
