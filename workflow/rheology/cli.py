@@ -218,6 +218,18 @@ def _fixed_or_fit(value: str, key: str, lo: float, hi: float) -> float | None:
     return v
 
 
+#: keywords of :func:`run` named alike in the CLI's arguments and the fit rule's params
+RUN_SETTINGS = (
+    "model",
+    "state",
+    "phi",
+    "fluid_viscosity",
+    "extrapolation",
+    "criterion",
+    "plausibility_factor",
+)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
@@ -231,16 +243,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             args.table,
             args.out,
             stress_table=args.stress_table,
-            model=args.model,
             models_out=args.models_out,
-            state=args.state,
-            phi=args.phi,
-            fluid_viscosity=args.fluid_viscosity,
-            extrapolation=args.extrapolation,
-            criterion=args.criterion,
-            plausibility_factor=args.plausibility_factor,
             options=options,
             comparison_law=comparison,
+            **{key: getattr(args, key) for key in RUN_SETTINGS},
         )
     except (ValueError, FileNotFoundError) as exc:
         print(f"stf-fit: error: {exc}", file=sys.stderr)

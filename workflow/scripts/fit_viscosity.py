@@ -35,17 +35,11 @@ with fail_cleanly(snakemake.log[0]):
             snakemake.input.table,
             out.law,
             stress_table=snakemake.input.get("stress_table"),
-            model=p.model,
             models_out=out.models,
-            state=p.state,
-            phi=p.phi,
-            fluid_viscosity=p.fluid_viscosity,
-            extrapolation=p.extrapolation,
-            criterion=p.criterion,
-            plausibility_factor=p.plausibility_factor,
             options=options,
             comparison_law=p.comparison_law,
             extra={"geometry": p.geometry},
+            **{key: getattr(p, key) for key in cli.RUN_SETTINGS},
         )
         for r in results:
             check = r.check or {}

@@ -19,9 +19,9 @@ the YADE stress series all go through :func:`steady_state`.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
-from typing import TypedDict, Unpack
+from typing import Any, TypedDict, Unpack
 
 import numpy as np
 
@@ -251,6 +251,16 @@ def steady_state(
         stationary=bool(stationary),
         block_size=int(block),
     )
+
+
+def rate_point(row: Mapping[str, Any]) -> dict[str, Any]:
+    """The columns that name a point compared between two tables: state, shear rate (1/s)
+    and reduced shear rate."""
+    return {
+        "state": row["state"],
+        "shear_rate_1_per_s": float(row["shear_rate_1_per_s"]),
+        "reduced_shear_rate": float(row["reduced_shear_rate"]),
+    }
 
 
 def ratio_error(a: float, da: float, b: float, db: float) -> float:

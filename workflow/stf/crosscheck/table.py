@@ -213,7 +213,7 @@ def build_table(
     """
     import pandas as pd
 
-    from stf.analysis import ratio_error
+    from stf.analysis import rate_point, ratio_error
 
     def key(r: dict) -> tuple[str, float]:
         return (r["state"], round(float(r["shear_rate_1_per_s"]), 9))
@@ -240,9 +240,7 @@ def build_table(
         de_p = float(p["relative_viscosity_err"]) if p else math.nan
         out.append(
             {
-                "state": k[0],
-                "shear_rate_1_per_s": float(y["shear_rate_1_per_s"]),
-                "reduced_shear_rate": float(y["reduced_shear_rate"]),
+                **rate_point(y),
                 "eta_r_lammps_matched": er_l,
                 "eta_r_lammps_matched_err": de_l,
                 "eta_r_yade": er_y,

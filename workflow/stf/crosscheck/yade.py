@@ -42,26 +42,17 @@ def run_yade(
     The console output goes to ``log_file``; a failure raises :class:`YadeError` with the
     script's one-line ``error:`` message (or the last line of output).
     """
-    import os
     import subprocess
     import time
 
+    from stf.run.lammps import run_captured
+
     cmd = [yade_executable(), "-j", str(int(threads)), "-n", "-x", str(script), *map(str, args)]
-    env = dict(os.environ)
-    env["OMP_NUM_THREADS"] = str(int(threads))
     log_file = Path(log_file)
     log_file.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     try:
-        proc = subprocess.run(
-            cmd,
-            capture_output=True,
-            text=True,
-            timeout=timeout_s,
-            env=env,
-            check=False,
-            stdin=subprocess.DEVNULL,
-        )
+        proc = run_captured(cmd, threads=threads, timeout_s=timeout_s)
     except subprocess.TimeoutExpired as exc:
         out = (exc.stdout or b"") if isinstance(exc.stdout, bytes) else (exc.stdout or "")
         log_file.write_text(f"$ {' '.join(cmd)}\n{out}\n# killed after {timeout_s} s\n")

@@ -800,9 +800,7 @@ def consistency_table(cone: pd.DataFrame, bulk: pd.DataFrame) -> pd.DataFrame:
         err = analysis.ratio_error(a, da, b, db)
         rows.append(
             {
-                "state": c["state"],
-                "shear_rate_1_per_s": float(c["shear_rate_1_per_s"]),
-                "reduced_shear_rate": float(c["reduced_shear_rate"]),
+                **analysis.rate_point(c),
                 "relative_viscosity_cone_plate": a,
                 "relative_viscosity_cone_plate_err": da,
                 "relative_viscosity_periodic": b,

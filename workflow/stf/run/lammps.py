@@ -72,6 +72,31 @@ def diagnose_log(text: str, *, plugin_expected: bool) -> str | None:
     return None
 
 
+def run_captured(
+    cmd: list[str],
+    *,
+    threads: int,
+    timeout_s: float | None,
+    cwd: str | os.PathLike[str] | None = None,
+    extra_env: Mapping[str, str] | None = None,
+) -> subprocess.CompletedProcess[str]:
+    """Run ``cmd`` with OMP_NUM_THREADS = ``threads`` (then ``extra_env``), stdin closed, its
+    text output captured; raises subprocess.TimeoutExpired after ``timeout_s``."""
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = str(int(threads))
+    env.update(extra_env or {})
+    return subprocess.run(
+        cmd,
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout_s,
+        check=False,
+        stdin=subprocess.DEVNULL,
+    )
+
+
 def run_lammps(
     input_file: str | os.PathLike[str],
     log_file: str | os.PathLike[str],
@@ -98,19 +123,8 @@ def run_lammps(
     if plugin is not None:
         variables["plugin"] = str(Path(plugin).resolve())
     cmd = lammps_command(nprocs, launcher) + lammps_arguments(input_file, log_file, variables)
-    env = dict(os.environ)
-    env["OMP_NUM_THREADS"] = "1"
-    env.update(extra_env or {})
     try:
-        proc = subprocess.run(
-            cmd,
-            cwd=cwd,
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=timeout_s,
-            check=False,
-        )
+        proc = run_captured(cmd, threads=1, timeout_s=timeout_s, cwd=cwd, extra_env=extra_env)
     except subprocess.TimeoutExpired as exc:
         raise LammpsError(f"LAMMPS timed out after {timeout_s} s (log: {log_file})") from exc
     text = log_file.read_text(errors="replace") if log_file.exists() else ""
