@@ -185,6 +185,14 @@ def read_table(path: str | os.PathLike[str] | None) -> pd.DataFrame | None:
     return pd.read_csv(path)
 
 
+def _label(ax, xlabel: str, ylabel: str, title: str, **legend: Any) -> None:
+    """Axis labels, title and the legend (``legend``: its keywords) of one panel."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(**legend)
+
+
 def _require(df: pd.DataFrame, columns: Sequence[str], what: str) -> None:
     missing = [c for c in columns if c not in df.columns]
     if missing:
@@ -349,10 +357,9 @@ def viscosity_figure(
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlim(lo, hi)
-        ax.set_xlabel(r"shear rate $\dot\gamma$ (1/s)")
-        ax.set_ylabel(r"viscosity $\eta$ (Pa s)")
-        ax.set_title("Viscosity of the suspension vs shear rate")
-        ax.legend(loc="best", ncol=1, framealpha=0.85)
+        _label(ax, r"shear rate $\dot\gamma$ (1/s)", r"viscosity $\eta$ (Pa s)",
+               "Viscosity of the suspension vs shear rate", loc="best", ncol=1,
+               framealpha=0.85)  # fmt: skip
         fig.tight_layout()
     return fig
 
@@ -598,18 +605,17 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
                                 color=colour, lw=3, alpha=0.5)  # fmt: skip
         ax_c.set_xscale("log")
         ax_c.set_yscale("log")
-        ax_c.set_xlabel("film |C| = |traction / slip velocity| (Pa s/m)")
-        ax_c.set_ylabel("flexural loss factor (plate property)")
-        ax_c.set_title(f"Loss factor at {f_show:g} Hz; dashed: C_opt estimate")
-        ax_c.legend(loc="lower center", fontsize="x-small", ncol=2)
+        _label(ax_c, "film |C| = |traction / slip velocity| (Pa s/m)",
+               "flexural loss factor (plate property)",
+               f"Loss factor at {f_show:g} Hz; dashed: C_opt estimate", loc="lower center",
+               fontsize="x-small", ncol=2)  # fmt: skip
         x = float(table["blast_window_half_width_m"].iloc[0])
         t = float(table["blast_window_s"].iloc[0])
         ax_b.set_xscale("log")
         ax_b.set_yscale("log")
-        ax_b.set_xlabel("film thickness (m)")
-        ax_b.set_ylabel(f"blast energy absorbed\nwithin |x| <= {x:g} m, t <= {t * 1e3:g} ms")
-        ax_b.set_title("Blast absorbed fraction")
-        ax_b.legend(loc="best", fontsize="x-small")
+        _label(ax_b, "film thickness (m)",
+               f"blast energy absorbed\nwithin |x| <= {x:g} m, t <= {t * 1e3:g} ms",
+               "Blast absorbed fraction", loc="best", fontsize="x-small")  # fmt: skip
         fig.tight_layout()
     return fig
 
@@ -684,10 +690,9 @@ def blast_figure(
         if top > 0:
             lo = 1e-4 * min(finals) if finals else 1e-6 * top  # room for the legend below
             ax_e.set_ylim(min(lo, 0.5 * top), 3.0 * top)
-        ax_e.set_ylabel("cumulative energy (J/m)")
-        ax_e.set_xlabel("time (ms)")
-        ax_e.set_title("Energy absorbed by the interfaces (solid) and input work (dotted)")
-        ax_e.legend(loc="lower right")
+        _label(ax_e, "time (ms)", "cumulative energy (J/m)",
+               "Energy absorbed by the interfaces (solid) and input work (dotted)",
+               loc="lower right")  # fmt: skip
         fig.tight_layout()
     return fig
 
@@ -776,10 +781,8 @@ def dispersion_figure(
             label = ", ".join(str(v).replace("_", " ") for v in key)
             ax.plot(grp[frequency_col] / 1e3, grp[wavenumber_col], ".", ms=5,
                     color=f"C{k % 7}", ls="none", label=label)  # fmt: skip
-        ax.set_xlabel("frequency (kHz)")
-        ax.set_ylabel("wavenumber k (rad/m)")
         ax.set_yscale("log")
-        ax.set_title("RMM validation: free waves of the plate")
-        ax.legend(loc="best")
+        _label(ax, "frequency (kHz)", "wavenumber k (rad/m)",
+               "RMM validation: free waves of the plate", loc="best")  # fmt: skip
         fig.tight_layout()
     return fig
