@@ -15,7 +15,6 @@ import pytest
 import yaml
 from plugin_helpers import (
     dump_command,
-    input_error,
     read_dump,
     run_plugin_input,
     write_sphere_data,
@@ -341,26 +340,6 @@ def test_overlap_fix_stops_the_run_on_the_first_step_above_the_bound(plugin_so, 
     ref_hit = re.search(r"fix-id halt met on step (\d+) with value (\S+)", str(ref.value))
     assert ref_hit is not None, str(ref.value)
     assert ref_hit.groups() == hit.groups()
-
-
-BAD_OVERLAP_FIXES = [
-    ("fix h all overlap/stf ov", "expected 'fix ID group overlap/stf compute-ID bound'"),
-    ("fix h all overlap/stf ov -0.1", "bound = -0.1 is negative"),
-    ("fix h all overlap/stf nothere 0.1", "compute 'nothere' does not exist"),
-    ("fix h all overlap/stf ke 0.1", "compute 'ke' is a ke compute, not overlap/stf"),
-]
-
-
-@pytest.mark.parametrize(("fix", "message"), BAD_OVERLAP_FIXES)
-def test_bad_overlap_fix_input_gives_its_error(plugin_so, tmp_path, fix, message):
-    commands = f"""comm_modify vel yes
-pair_style zero 3.0
-pair_coeff * *
-create_atoms 1 single 0 0 0
-compute ov all overlap/stf
-compute ke all ke
-{fix}"""
-    assert message in input_error(commands, plugin_so, tmp_path)
 
 
 def test_drag_keeps_a_virial_compute_of_its_variables_current(plugin_so, tmp_path):

@@ -9,8 +9,14 @@ from plugin_helpers import input_error, setup_error
 ETA = 1.0 / (6.0 * np.pi)
 #: before a fix drag/stf: one sphere and a vector-style variable (not a valid drag input)
 DRAG = "create_atoms 1 single 0 0 0\nvariable vec vector [1,2,3]\n"
-#: before a compute or fix overlap/stf: a pair style (the compute's neighbour list needs one)
-OVERLAP = "create_atoms 1 single 0 0 0\npair_style zero 1.0\npair_coeff * *\n"
+#: before a compute or fix overlap/stf: a pair style (the compute's neighbour list needs one),
+#: an overlap/stf compute and a compute of another style
+OVERLAP = """pair_style zero 3.0
+pair_coeff * *
+create_atoms 1 single 0 0 0
+compute ov all overlap/stf
+compute ke all ke
+"""
 #: after a pair_style lubricate/stf
 COEFF = "\npair_coeff * *"
 
@@ -20,9 +26,10 @@ BAD_INPUTS = [
     (DRAG + "fix d all drag/stf 1.0 v_nothere 0 0 0 0 0", "'nothere' for ux does not exist"),
     (DRAG + "fix d all drag/stf 1.0 0 0 0 0 v_vec 0", "'vec' for wy is neither equal- nor atom"),
     (OVERLAP + "compute c all overlap/stf 1", "expected 'compute ID group overlap/stf', got 1"),
-    (OVERLAP + "fix o all overlap/stf c", "expected 'fix ID group overlap/stf compute-ID bound'"),
-    (OVERLAP + "fix o all overlap/stf c -0.1", "bound = -0.1 is negative"),
-    (OVERLAP + "fix o all overlap/stf c 0.1", "compute 'c' does not exist"),
+    (OVERLAP + "fix h all overlap/stf ov", "expected 'fix ID group overlap/stf compute-ID bound'"),
+    (OVERLAP + "fix h all overlap/stf ov -0.1", "bound = -0.1 is negative"),
+    (OVERLAP + "fix h all overlap/stf nothere 0.1", "compute 'nothere' does not exist"),
+    (OVERLAP + "fix h all overlap/stf ke 0.1", "compute 'ke' is a ke compute, not overlap/stf"),
     ("pair_style lubricate/stf 1.0 0.01" + COEFF, "expected 'eta hmin hmax"),
     ("pair_style lubricate/stf -1.0 0.01 0.1" + COEFF, "viscosity eta = -1 is negative"),
     ("pair_style lubricate/stf 1.0 0.1 0.1" + COEFF, "hmin = 0.1 >= hmax = 0.1"),
