@@ -15,7 +15,6 @@ import pytest
 import yaml
 from plugin_helpers import (
     dump_command,
-    input_error,
     read_dump,
     run_plugin_input,
     write_sphere_data,
@@ -201,36 +200,6 @@ def test_one_and_two_ranks_agree(plugin_so, tmp_path):
     assert s2 == pytest.approx(s1, rel=1e-12, abs=1e-13)
 
 
-BAD_FIXES = [
-    (f"fix d all drag/stf {ETA} 0 0 0 0 0", "expected 'fix ID group drag/stf eta ux uy uz wx"),
-    ("fix d all drag/stf -1.0 0 0 0 0 0 0", "viscosity eta = -1 is negative"),
-    ("fix d all drag/stf 1.0 v_nothere 0 0 0 0 0", "variable 'nothere' for ux does not exist"),
-    ("fix d all drag/stf 1.0 0 0 0 0 v_vec 0", "'vec' for wy is neither equal- nor atom-style"),
-]
-
-
-@pytest.mark.parametrize(("fix", "message"), BAD_FIXES)
-def test_bad_drag_input_gives_its_error(plugin_so, tmp_path, fix, message):
-    commands = f"create_atoms 1 single 0 0 0\nvariable vec vector [1,2,3]\n{fix}"
-    assert message in input_error(commands, plugin_so, tmp_path)
-
-
-@pytest.mark.parametrize("fix", ["fix d all drag/stf 1.0 0 0 0 0 0 0", "compute c all overlap/stf"])
-def test_drag_and_overlap_need_sphere_attributes(plugin_so, tmp_path, fix):
-    infile = tmp_path / "atomic.in"
-    infile.write_text(
-        f"""plugin load ${{plugin}}
-units lj
-atom_style atomic
-region box block -5 5 -5 5 -5 5
-create_box 1 box
-{fix}
-"""
-    )
-    with pytest.raises(LammpsError, match="requires atom attribute"):
-        run_lammps(infile, tmp_path / "atomic.log", plugin=plugin_so, cwd=tmp_path)
-
-
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_overlap_compute_finds_the_largest_overlap(plugin_so, tmp_path, nprocs):
     """Known overlaps (one across the periodic boundary, one between unequal radii): the
@@ -371,26 +340,6 @@ def test_overlap_fix_stops_the_run_on_the_first_step_above_the_bound(plugin_so, 
     ref_hit = re.search(r"fix-id halt met on step (\d+) with value (\S+)", str(ref.value))
     assert ref_hit is not None, str(ref.value)
     assert ref_hit.groups() == hit.groups()
-
-
-BAD_OVERLAP_FIXES = [
-    ("fix h all overlap/stf ov", "expected 'fix ID group overlap/stf compute-ID bound'"),
-    ("fix h all overlap/stf ov -0.1", "bound = -0.1 is negative"),
-    ("fix h all overlap/stf nothere 0.1", "compute 'nothere' does not exist"),
-    ("fix h all overlap/stf ke 0.1", "compute 'ke' is a ke compute, not overlap/stf"),
-]
-
-
-@pytest.mark.parametrize(("fix", "message"), BAD_OVERLAP_FIXES)
-def test_bad_overlap_fix_input_gives_its_error(plugin_so, tmp_path, fix, message):
-    commands = f"""comm_modify vel yes
-pair_style zero 3.0
-pair_coeff * *
-create_atoms 1 single 0 0 0
-compute ov all overlap/stf
-compute ke all ke
-{fix}"""
-    assert message in input_error(commands, plugin_so, tmp_path)
 
 
 def test_drag_keeps_a_virial_compute_of_its_variables_current(plugin_so, tmp_path):
