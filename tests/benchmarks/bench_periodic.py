@@ -16,18 +16,16 @@ from __future__ import annotations
 import argparse
 import copy
 import os
-import sys
 import tempfile
 from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "workflow"))
+from stf.config import check_config
+from stf.geometry import periodic
+from stf.run.lammps import Launch
 
-from stf import periodic  # noqa: E402
-from stf.config import check_config  # noqa: E402
-from stf.run.lammps import Launch  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def main() -> None:

@@ -21,17 +21,16 @@ import json
 import math
 import os
 import re
-import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "workflow"))
+from stf.geometry.packing import make_packing
+from stf.plugin_build import build_plugin
+from stf.run.lammps import LammpsError, run_lammps
 
-from stf.geometry.packing import make_packing  # noqa: E402
-from stf.plugin_build import build_plugin  # noqa: E402
-from stf.run.lammps import LammpsError, run_lammps  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
+
 
 ETA = 1.0 / (6.0 * math.pi)
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")

@@ -28,19 +28,19 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "workflow"))
+from stf.config import check_config
+from stf.geometry import periodic
+from stf.run import shared as runs
+from stf.run.lammps import lammps_arguments, run_lammps
+from stf.run.paths import lmp_executable
 
-from stf import periodic, runs  # noqa: E402
-from stf.config import check_config  # noqa: E402
-from stf.run.lammps import lammps_arguments, run_lammps  # noqa: E402
-from stf.run.paths import lmp_executable  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
+
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 SECTION = re.compile(r"^(Pair|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$", re.MULTILINE)
