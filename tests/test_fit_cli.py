@@ -224,9 +224,11 @@ def test_reference_data_fitted_per_source(tmp_path):
 def test_fit_figures_write_the_plotted_numbers(sweep_fit, tmp_path):
     """eta_r(sigma): every row of both states and control modes, the law at each phi equal to
     the formula; eta(gd): the rows at the plate's phi and the plate's law as load_law gives it."""
-    _, paths, rate, stress, out, _ = sweep_fit
+    _, paths, rate, stress, out, models = sweep_fit
     law = load_law(out)
-    table = figures.stress_space_table(*paths, law)
+    stress_law = figures.stress_law_from_models(models, "frictional")
+    assert stress_law.parameters == pytest.approx(law.parameters, rel=1e-12)
+    table = figures.stress_space_table(*paths, stress_law)
     data = table[table["kind"] == "data"]
     assert len(data) == len(rate) + len(stress)
     assert set(data["state"]) == {"frictional", "frictionless"}

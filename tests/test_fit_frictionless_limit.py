@@ -7,7 +7,7 @@ from fit_helpers import ETA_F, PHI, STRESS_TRUTH, stress_law_tables, write_table
 
 from rheology import cli
 from rheology.data import read_flow_rows
-from rheology.figures import stress_space_table
+from rheology.figures import stress_law_from_models, stress_space_table
 from rheology.fitting import fit_stress_law
 from rheology.law import load_law
 from rheology.models import frictionless_parameters, relative_viscosity
@@ -56,8 +56,8 @@ def test_joint_fit_recovers_every_parameter(tmp_path):
 
 
 def test_cli_takes_the_frictionless_state(tmp_path):
-    """The command fits with the frictionless rows, records the option in the law, and the
-    figure's table draws the frictionless limit over the frictionless rows."""
+    """The command fits the stress law with the frictionless rows (whichever law it hands on)
+    and the figure's table draws that law's frictionless limit over the frictionless rows."""
     paths = _two_state_tables(tmp_path)
     out = tmp_path / "law.json"
     opts = StressLawOptions(prefactor=None, beta=None, frictionless_state="frictionless")
@@ -65,21 +65,27 @@ def test_cli_takes_the_frictionless_state(tmp_path):
         *paths[:1],
         out,
         stress_table=paths[1],
-        model="wyart_cates_stress",
+        model="auto",
+        models_out=tmp_path / "models.csv",
         state="frictional",
         phi=PHI,
         fluid_viscosity=ETA_F,
         options=opts,
     )
-    assert chosen.n_points == 48 and chosen.check["passed"]
-    law = load_law(out)
-    assert law.metadata["stress_law_options"]["frictionless_state"] == "frictionless"
+    stress = next(r for r in results if r.model == "wyart_cates_stress")
+    assert stress.n_points == 48 and stress.check["passed"]
+    if chosen is stress:
+        options = load_law(out).metadata["stress_law_options"]
+        assert options["frictionless_state"] == "frictionless"
+    law = stress_law_from_models(tmp_path / "models.csv", "frictional", "frictionless")
+    assert law.parameters == pytest.approx(stress.parameters, rel=1e-12)
     table = stress_space_table(*paths, law)
     fl = table[(table["kind"] == "law") & (table["state"] == "frictionless")]
     assert sorted(fl["phi"].unique()) == list(PHIS)
     at = fl[fl["phi"] == PHI]
     expected = relative_viscosity(at["sigma_pa"], PHI, frictionless_parameters(law.parameters))
     np.testing.assert_allclose(at["eta_r"], expected, rtol=1e-12)
+    assert len(table[(table["kind"] == "phi_J") & (table["state"] == "frictionless")]) > 0
 
 
 @pytest.mark.parametrize(

@@ -1,8 +1,9 @@
 """The fit stage's figures and the numbers they plot (the CSV beside each figure).
 
 - :func:`stress_space_table` / :func:`plot_stress_space`: eta_r against sigma for every phi,
-  state and control mode (data with error bars), the fitted stress law at each phi of its
-  state, and phi_J(sigma);
+  state and control mode (data with error bars), the fitted stress law (from the models CSV,
+  whichever law the plate got) at each phi of its state and of its frictionless limit, and
+  phi_J(sigma);
 - :func:`flow_curve_table` / :func:`plot_flow_curve`: eta(gd) at the plate's phi, the rows
   and the law handed to the plate (through :func:`rheology.law.load_law`), and the comparison
   law.
@@ -12,7 +13,9 @@ Every table is long-format with a ``kind`` column (data, law, phi_J, comparison)
 
 from __future__ import annotations
 
+import json
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -42,17 +45,34 @@ def _states(rate_table: Path, stress_table: Path | None) -> list[str | None]:
     return sorted(states) or [None]
 
 
-def _state_parameters(law: ViscosityLaw, state: str | None) -> dict[str, float] | None:
-    """The stress law's parameters for ``state``: the fitted state's, or their frictionless
-    limit for the state fitted as such; None for other states and one-curve laws."""
-    if law.model != STRESS_MODEL:
+@dataclass(frozen=True)
+class StressLaw:
+    """The fitted stress law drawn over the data, whichever law the plate was handed: its
+    parameters, the state it was fitted to and the state fitted as its frictionless limit."""
+
+    parameters: dict[str, float]
+    state: str | None
+    frictionless_state: str | None = None
+
+    def for_state(self, state: str | None) -> dict[str, float] | None:
+        """Parameters for ``state``: the fitted ones, their frictionless limit, or None."""
+        if state == self.state:
+            return dict(self.parameters)
+        if state is not None and state == self.frictionless_state:
+            return frictionless_parameters(self.parameters)
         return None
-    if state == law.metadata.get("state"):
-        return dict(law.parameters)
-    options = law.metadata.get("stress_law_options") or {}
-    if state is not None and state == options.get("frictionless_state"):
-        return frictionless_parameters(law.parameters)
-    return None
+
+
+def stress_law_from_models(
+    models_csv: str | Path, state: str | None, frictionless_state: str | None = None
+) -> StressLaw | None:
+    """The ``wyart_cates_stress`` row of a models CSV as a :class:`StressLaw` (None if the
+    stress law was not fitted or did not converge)."""
+    models = pd.read_csv(models_csv)
+    row = models[(models["model"] == STRESS_MODEL) & models["converged"].astype(bool)]
+    if row.empty:
+        return None
+    return StressLaw(json.loads(row.iloc[0]["parameters_json"]), state, frictionless_state)
 
 
 def _law_frames(
@@ -91,7 +111,10 @@ def _law_frames(
 
 
 def stress_space_table(
-    rate_table: str | Path, stress_table: str | Path | None, law: ViscosityLaw, n: int = 120
+    rate_table: str | Path,
+    stress_table: str | Path | None,
+    law: StressLaw | None,
+    n: int = 120,
 ) -> pd.DataFrame:
     """Data rows of every state, and (for a stress law) eta_r(sigma) and phi_J(sigma) at every
     phi of the law's state over the data's stresses."""
@@ -112,7 +135,7 @@ def stress_space_table(
                 )
             )
         )
-        params = _state_parameters(law, state)
+        params = None if law is None else law.for_state(state)
         if params is not None:
             sig = np.concatenate(sigma_all)
             grid = np.geomspace(sig.min() / 3.0, sig.max() * 3.0, n)
@@ -185,7 +208,7 @@ def _points(ax, d: pd.DataFrame, x: str, y: str, err: str) -> None:
 
 def plot_stress_space(table: pd.DataFrame) -> Figure:
     """eta_r(sigma) (left) and phi_J(sigma) (right)."""
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.0, 4.2))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.0, 5.6))
     data = table[table["kind"] == "data"]
     _points(ax, data, "sigma_pa", "eta_r", "eta_r_err")
     phis = sorted(data["phi"].unique())
@@ -199,10 +222,11 @@ def plot_stress_space(table: pd.DataFrame) -> Figure:
         bx.plot(g["sigma_pa"], g["eta_r"], "k" + styles[state], label=f"law, {state}")
     ax.set(xscale="log", yscale="log", xlabel="shear stress sigma [Pa]", ylabel="eta_r")
     bx.set(xscale="log", xlabel="shear stress sigma [Pa]", ylabel="phi_J(sigma)")
-    ax.legend(fontsize=7)
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=6, frameon=False)
     if len(laws):
         bx.legend(fontsize=7)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.2, 1.0, 1.0))
     return fig
 
 

@@ -48,6 +48,7 @@ rule figure_fit:
     input:
         **_FIT_TABLES,
         law=rules.fit_viscosity.output.law,
+        models=rules.fit_viscosity.output.models,
         code=import_closure("workflow/scripts/figure_fit.py"),
     output:
         stress=multiext("results/figures/fit_stress_space", ".png", ".svg", ".csv"),
@@ -59,6 +60,8 @@ rule figure_fit:
         tasks=1,
     params:
         comparison_law=config["rmm"]["workflow"]["comparison_law"],
+        state=_FIT["state"],
+        frictionless_state=_FIT["stress_law"]["frictionless_state"],
     script:
         "../scripts/figure_fit.py"
 
