@@ -24,7 +24,7 @@ from pathlib import Path
 
 import pandas as pd
 
-#: the published tables (source under results/ -> name in OUT)
+#: the published tables and fit figures (source under results/ -> name in OUT)
 TABLES = {
     "results/micro/periodic/viscosity.csv": "periodic_viscosity.csv",
     "results/micro/periodic/flow_curve_stress.csv": "periodic_flow_curve_stress.csv",
@@ -34,6 +34,8 @@ TABLES = {
     "results/fit/law.json": "law.json",
     "results/fit/models.csv": "models.csv",
     "results/rmm/summary.json": "plate_summary.json",
+    "results/figures/fit_stress_space.png": "fit_stress_space.png",
+    "results/figures/fit_flow_curve.png": "fit_flow_curve.png",
 }
 LOG_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ +\d+:\d\d:\d\d \d{4})\]$")
 

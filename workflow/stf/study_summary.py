@@ -191,7 +191,7 @@ def cost_line(run: dict) -> str:
     return (
         f"Cost: {len(logs) or len(run['invocations'])} Snakemake invocation(s), "
         f"{wall / 60:.0f} min of wall time together, {cpu / 3600:.2f} h of job CPU time "
-        f"(commit {last['commit'][:10]})"
+        f"(the last at commit {last['commit'][:10]}; `run.json`)"
     )
 
 
