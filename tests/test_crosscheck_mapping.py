@@ -267,7 +267,7 @@ def test_study_overlay_adds_its_state_on_its_own_packing(config):
     assert set(config["crosscheck"]["states"]) < set(cfg["crosscheck"]["states"])
     for state in config["crosscheck"]["states"]:
         assert xc_matched.state_packing(cfg, state) == xc_matched.state_packing(config, state)
-    assert xc_matched.state_packing(cfg, "matched_network") == ("phi0.585_n300", 0.585, 300)
+    assert xc_matched.state_packing(cfg, "matched_network") == ("phi0.5875_n400", 0.5875, 400)
     bad = copy.deepcopy(merged)
     bad["crosscheck"]["states"]["matched_network"]["n_particles"] = 5
     with pytest.raises(
