@@ -190,7 +190,8 @@ def cost_line(run: dict) -> str:
     cpu = last.get("job_cpu_time_s", float("nan"))
     return (
         f"Cost: {len(logs) or len(run['invocations'])} Snakemake invocation(s), "
-        f"{wall / 60:.0f} min of wall time together, {cpu / 3600:.2f} h of job CPU time "
+        f"{wall / 60:.0f} min of wall time together, {cpu / 3600:.2f} h of job CPU time in "
+        "Snakemake's benchmarks "
         f"(the last at commit {last['commit'][:10]}; `run.json`)"
     )
 
