@@ -56,7 +56,7 @@ numerics:
 
 # ---- Periodic Lees-Edwards shear cell (the bulk reference) -----------------------------------
 periodic:
-  shear_rates_1_per_s: [10.0, 30.0, 100.0, 300.0, 1000.0]  # rate control: one LAMMPS job per rate and state ([] = none)
+  shear_rates_1_per_s: [10.0, 100.0, 1000.0]  # rate control: one LAMMPS job per rate and state ([] = none); below, at and above the onset
   shear_stresses_pa: [50.0, 500.0, 3000.0]  # stress control: imposed total shear stress (Pa), one job each, through the onset ([] = none)
   stress_control:                # the feedback loop of the stress-controlled runs (docs/periodic-cell.md)
     relaxation_strain: 0.1       # d ln gd/d strain = -(sigma - tau)/(tau x 0.1): a stress error relaxes over 0.1 strain
@@ -67,8 +67,8 @@ periodic:
   states:                        # named variants; each key overrides interactions/numerics (or sets its own
                                  # shear_rates_1_per_s / shear_stresses_pa)
     frictional: {}               # production: the settings above
-    frictionless:                # control: no friction (40x lower stress, softer contacts), three rates, rate control only
-      {friction_coefficient: 0.0, contact_force_per_rate: 300.0, shear_rates_1_per_s: [10.0, 100.0, 1000.0], shear_stresses_pa: []}
+    frictionless:                # control: no friction (40x lower stress, softer contacts), two rates, rate control only
+      {friction_coefficient: 0.0, contact_force_per_rate: 300.0, shear_rates_1_per_s: [10.0, 1000.0], shear_stresses_pa: []}
   solid_fractions: []            # phi values to run; [] = suspension.solid_fraction
   seeds: []                      # packing seeds; [] = packing.seed
   strain: 2.5                    # total strain of each run
@@ -130,18 +130,11 @@ crosscheck:
   shear_rates_1_per_s: [100.0, 1000.0]  # at and above the thickening onset (~100 1/s); a state may set its own
   states:                        # matched states (normal lubrication only, docs/crosscheck.md): overrides of
                                  # friction, numerics, roughness_a, solid_fraction and n_particles (own
-                                 # packing), shear_rates_1_per_s; profiles/study/crosscheck.yaml adds an N = 300 state
+                                 # packing), shear_rates_1_per_s; the study adds matched_dense and
+                                 # matched_frictional, profiles/study/crosscheck.yaml an N = 400 network state
     matched_frictionless: {friction_coefficient: 0.0, shear_rates_1_per_s: [100.0]}  # lubrication branch
-                                 # (matched_frictional, mu of interactions with few contacts, is in the study overlay)
-    matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)
-      solid_fraction: 0.58       # own, denser packing (same N, seed and relaxation)
-      roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
-      contact_force_per_rate: 1000.0  # stiffer contacts: jamming bursts stay below the bound
-      max_overlap_bound: 0.045
-      shear_rates_1_per_s: [1000.0]
   production_states:             # matched state -> production periodic state compared with it (same packing)
     matched_frictionless: frictionless
-    matched_dense: frictional
   roughness_a: 0.01              # YADE roughness eps; LAMMPS matched h_min = eps*2/(2+eps) (docs/crosscheck.md)
   lubrication_max_gap_a: 0.25    # lubrication range h_max / a_mean in both engines (also the repulsion cut)
   restitution_coefficient: 1.0   # no contact damping in the matched LAMMPS (YADE has none)

@@ -8,8 +8,9 @@
 # - the fit: the joint Wyart-Cates law across all solid fractions and both control modes;
 # - the plate model: the full design-map grid (4 layer materials x 8 film thicknesses from
 #   0.1 um to 1 mm x 3 frequencies; cost in docs/plate-physics.md).
-# - the cross-check: the matched frictional state at phi = 0.57 besides the default's two (the
-#   larger network state is the separate overlay profiles/study/crosscheck.yaml).
+# - the cross-check: the dense state at phi = 0.58 (bursts of a frictional network) and the matched
+#   frictional state at phi = 0.57 besides the default's lubricated one (the larger network state
+#   is the separate overlay profiles/study/crosscheck.yaml).
 # The cone-plate stage runs as in config.yaml.
 periodic:
   solid_fractions: [0.50, 0.54, 0.56, 0.57, 0.58]
@@ -26,8 +27,15 @@ fit:
 crosscheck:
   states:
     matched_frictional: {shear_rates_1_per_s: [1000.0]}  # mu = interactions.friction_coefficient, few contacts
+    matched_dense:               # thickening: frictional contacts under load in both engines (docs/crosscheck.md)
+      solid_fraction: 0.58       # own, denser packing (same N, seed and relaxation)
+      roughness_a: 0.03          # overlaps up to 4.5 % a stay inside YADE's film (bound 1.5 eps)
+      contact_force_per_rate: 1000.0  # stiffer contacts: jamming bursts stay below the bound
+      max_overlap_bound: 0.045
+      shear_rates_1_per_s: [1000.0]
   production_states:
     matched_frictional: frictional
+    matched_dense: frictional
 rmm:
   numerics:
     x_points: 301                   # slip synthesis: the map's 10 kHz needs dx <= pi/(4 K1) over |x| <= 0.5 m
