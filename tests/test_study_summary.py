@@ -27,7 +27,10 @@ def _tables(folder: Path) -> None:
         _row("frictional", 0.57, 1000.0, 577.9, 50.5),
         _row("frictionless", 0.57, 10.0, 40.6, 0.47),
     ]
-    stress = [_row("frictional", 0.57, 144.6, 402.3, 34.7, imposed_shear_stress_pa=3000.0)]
+    stress = [
+        _row("frictional", 0.57, 144.6, 402.3, 34.7, imposed_shear_stress_pa=3000.0),
+        _row("frictionless", 0.57, 69.2, 28.8, 0.3, imposed_shear_stress_pa=100.0),
+    ]
     pd.DataFrame(rate).to_csv(folder / "periodic_viscosity.csv", index=False)
     pd.DataFrame(stress).to_csv(folder / "periodic_flow_curve_stress.csv", index=False)
     params = {"phi_0": 0.6715, "phi_mu": 0.5922, "sigma_star": 179.0, "beta": 1.09, "A": 0.63}
@@ -44,8 +47,9 @@ def _tables(folder: Path) -> None:
 def test_summary_quotes_the_tables(tmp_path: Path) -> None:
     _tables(tmp_path)
     text = "\n".join(study_summary.summary(tmp_path))
-    assert "4 points, 3 packings each" in text
-    assert "| 0.57 | 41.33 +- 0.58 / 578 +- 50 | 40.60 +- 0.47 | 145 (402) |" in text
+    assert "5 points, 3 packings each" in text
+    assert "| frictionless at 100 Pa: 1/s (eta_r) |" in text  # every state's stress rows
+    assert "| 0.57 | 41.33 +- 0.58 / 578 +- 50 | 40.60 +- 0.47 | 145 (402) | 69.2 (28.8) |" in text
     assert "phi_0 = 0.6715 +- 0.0043" in text and "sigma_star = 179 +- 18 Pa" in text
     assert "within 25 % (4.1 standard errors)" in text
 
