@@ -101,15 +101,15 @@ def measured_fit(tmp_path_factory):
 
 
 def test_measured_table_passes_with_a_law_that_follows_it(measured_fit):
-    """The law handed to the plate, as load_law reads it, is within max(25 %, 2 SE) of every
-    frictional row; models.csv carries each law's check numbers."""
+    """The law handed to the plate, as load_law reads it, is within max(25 %, 1.96 SE: the 95 %
+    interval of one run) of every frictional row; models.csv carries each law's check numbers."""
     proc, rate, _, out, models = measured_fit
     assert proc.returncode == 0, proc.stderr
     law = load_law(out)
     rows = pd.read_csv(rate).query("state == 'frictional'")
     gd, eta, err = (rows[c].to_numpy() for c in
                     ("shear_rate_1_per_s", "viscosity_pa_s", "viscosity_err_pa_s"))  # fmt: skip
-    assert np.all(np.abs(law(gd) - eta) <= np.maximum(0.25 * eta, 2.0 * err))
+    assert np.all(np.abs(law(gd) - eta) <= np.maximum(0.25 * eta, 1.96 * err))
     d = json.loads(out.read_text())
     assert d["model"] == "wyart_cates_stress" and d["state"] == "frictional"
     assert d["check"]["passed"] and d["comparison_law"]["max_deviation_percent"] > 25.0
@@ -128,14 +128,15 @@ def test_measured_table_passes_with_a_law_that_follows_it(measured_fit):
 
 
 def test_a_law_that_contradicts_its_data_fails_in_one_line(measured_fit, tmp_path):
-    """A named law that misses a row by more than 25 % and 2 SE: exit 2, one line, no law."""
+    """A named law that misses a row by more than 25 % and its 95 % interval: exit 2, one line,
+    no law (the measured table is one seed: the normal 1.96 standard errors)."""
     _, rate, _, _, _ = measured_fit
     out = tmp_path / "law.json"
     named = stf_fit(str(rate), "--state", "frictional", "--model", "power_law", "--out", str(out))
     assert named.returncode == 2
     line = named.stderr.strip()
     assert "\n" not in line and "power_law misses its data at phi = 0.57" in line
-    assert "25 % or 2 standard errors" in line and not out.exists()
+    assert "25 % or its 95 % interval, 1.96 standard errors" in line and not out.exists()
 
 
 def test_auto_fails_when_no_law_follows_its_data(measured_fit):

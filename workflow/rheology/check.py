@@ -3,7 +3,9 @@ the choice among the laws that pass it.
 
 The law handed to the plate is a single-valued eta(gd). It must reproduce every tabulated
 viscosity of the rows at the plate's phi (rate and stress rows, evaluated at the row's measured
-rate) within ``TOLERANCE`` (25 %) or ``N_ERRORS`` (2) standard errors, whichever is larger.
+rate) within ``TOLERANCE`` (25 %) or the row's 95 % interval, whichever is larger: the row's
+``coverage_factor_95`` standard errors (Student's t of its k seeds, 4.30 for k = 3; the normal
+1.96 for a table without the column).
 """
 
 from __future__ import annotations
@@ -13,12 +15,11 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from rheology.data import FlowRows
+from rheology.data import NORMAL_95, FlowRows
 from rheology.fitting import CRITERIA, FitResult
 from rheology.models import MODEL_NAMES, flow_curve_window, stress_roots
 
 TOLERANCE = 0.25
-N_ERRORS = 2.0
 
 
 def branch_switch_rate(parameters: dict[str, float], rows: FlowRows, phi: float) -> float | None:
@@ -75,18 +76,22 @@ def follow_check(
 ) -> dict:
     """Deviations of ``law`` from the rows at ``phi``: the largest in % and in standard errors
     (:func:`effective_errors`: a stress row's measured rate counts through the law's slope),
-    whether every row lies within max(25 %, 2 SE), the chi^2 there and the worst row."""
+    whether every row lies within max(25 %, its 95 % interval), the chi^2 there and the worst
+    row (with its interval's half-width in standard errors)."""
     m = rows.at_phi(phi)
     gd, eta = rows.gd[m], rows.eta[m]
     gd_err = np.zeros_like(gd) if rows.gd_err is None else rows.gd_err[m]
+    factors = rows.coverage_factor
+    factor = np.full(gd.size, NORMAL_95) if factors is None else factors[m]
     err = effective_errors(law, gd, eta, rows.err[m], gd_err)
     with np.errstate(all="ignore"):
         model = np.asarray(law(gd), dtype=float)
     dev = np.abs(model - eta)
     dev = np.where(np.isfinite(dev), dev, np.inf)
     pct, se = 100.0 * dev / eta, dev / err
-    ok = dev <= np.maximum(TOLERANCE * eta, N_ERRORS * err)
-    worst = int(np.argmax(dev / np.maximum(TOLERANCE * eta, N_ERRORS * err)))
+    allowed = np.maximum(TOLERANCE * eta, factor * err)
+    ok = dev <= allowed
+    worst = int(np.argmax(dev / allowed))
     return {
         "passed": bool(ok.all()),
         "n_rows": int(m.sum()),
@@ -97,6 +102,7 @@ def follow_check(
         "worst_control": str(rows.control[m][worst]),
         "worst_percent": float(pct[worst]),
         "worst_se": float(se[worst]),
+        "worst_coverage_factor": float(factor[worst]),
     }
 
 
@@ -106,8 +112,8 @@ def check_line(model: str, check: dict, phi: float | None) -> str:
     return (
         f"{model} misses its data{at}: {check['worst_percent']:.0f} % "
         f"({check['worst_se']:.1f} standard errors) at the {check['worst_control']} row "
-        f"gd = {check['worst_rate_1_per_s']:.4g} 1/s (allowed: {100 * TOLERANCE:.0f} % or "
-        f"{N_ERRORS:g} standard errors)"
+        f"gd = {check['worst_rate_1_per_s']:.4g} 1/s (allowed: {100 * TOLERANCE:.0f} % or its "
+        f"95 % interval, {check['worst_coverage_factor']:.3g} standard errors)"
     )
 
 

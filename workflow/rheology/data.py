@@ -30,6 +30,8 @@ import pandas as pd
 
 CONTROLS = ("rate", "stress")
 PHI_TOLERANCE = 5e-4  # rows within this of a requested phi belong to it
+#: half-width of a 95 % interval in standard errors of a row without coverage_factor_95
+NORMAL_95 = 1.959963984540054
 #: relative standard error assumed for points without one (stf-fit --relative-error; the
 #: default of fit.reference_relative_error)
 RELATIVE_ERROR = 0.05
@@ -300,6 +302,9 @@ class FlowRows:
     #: standard error of the measured rate (1/s): 0 for rate-controlled rows (imposed) and for
     #: tables without a shear_rate_err_1_per_s column
     gd_err: np.ndarray | None = None
+    #: half-width of each row's 95 % interval in standard errors (the tables'
+    #: coverage_factor_95: Student's t of its seeds; None: NORMAL_95 for every row)
+    coverage_factor: np.ndarray | None = None
     sources: dict[str, str | None] = field(default_factory=dict)  # file -> sha256
     notes: list[str] = field(default_factory=list)
     relative_error: float | None = None
@@ -404,6 +409,13 @@ def _rate_errors(df: pd.DataFrame) -> np.ndarray:
     return np.where(df["control"].to_numpy(dtype=str) == "stress", np.maximum(err, 0.0), 0.0)
 
 
+def _coverage_factors(df: pd.DataFrame) -> np.ndarray:
+    """Each row's coverage_factor_95 (absent, NaN or non-positive: the normal quantile)."""
+    factor = pd.to_numeric(df.get("coverage_factor_95", np.nan), errors="coerce")
+    factor = np.broadcast_to(np.asarray(factor, dtype=float), (len(df),))
+    return np.where(np.isfinite(factor) & (factor > 0), factor, NORMAL_95)
+
+
 def read_flow_rows(
     rate_table: str | Path,
     stress_table: str | Path | None = None,
@@ -446,6 +458,7 @@ def read_flow_rows(
         eta_f=None if eta_f is None else float(eta_f),
         state=state,
         gd_err=_rate_errors(df),
+        coverage_factor=_coverage_factors(df),
         sources=sources,
         notes=notes,
         relative_error=relative_error,

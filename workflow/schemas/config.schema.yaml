@@ -926,7 +926,7 @@ properties:
         exclusiveMaximum: 0.74
         default: null
       model:
-        description: law handed downstream; it must follow its data (every row at solid_fraction within 25 % or 2 standard errors) or the fit fails; auto = among the converged, plausible laws that do, the lowest criterion on those rows; wyart_cates_stress = the Wyart-Cates law in stress space fitted jointly to every phi and control mode of the state, the others one curve at one phi in rate space
+        description: law handed downstream; it must follow its data (every row at solid_fraction within 25 % or its 95 % interval) or the fit fails; auto = among the converged, plausible laws that do, the lowest criterion on those rows; wyart_cates_stress = the Wyart-Cates law in stress space fitted jointly to every phi and control mode of the state, the others one curve at one phi in rate space
         enum: [auto, quadratic, power_law, cross, carreau_yasuda, wyart_cates_stress]
         default: auto
       stress_law:

@@ -5,13 +5,20 @@ the YADE stress series all go through :func:`steady_state`.
 
 1. Start-up transient: the first ``min_start`` units of the abscissa (strain) are always
    discarded; the start then moves to the MSER-5 truncation point (White 1997) and is checked
-   by a two-halves stationarity test (the means of the first and second half of the window
-   agree within ``z`` combined standard errors, each from block averaging), advancing further
+   by a two-halves stationarity test (:func:`two_halves_p_value`: Student's t of the halves'
+   mean difference against the long-run variance pooled within the halves), advancing further
    if the test fails.
-2. Mean and standard error of the mean by the blocking method (Flyvbjerg & Petersen,
-   J. Chem. Phys. 91, 461, 1989): the standard error of block means is computed while the
-   block length doubles; the value on the plateau is taken (the first level whose successor
-   does not exceed it by more than its own uncertainty), never less than the naive one.
+2. Mean and standard error of the mean from the long-run variance
+   sigma^2 = lim n var(mean) (:func:`long_run_variance`): the block length is found by the
+   blocking method (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461, 1989; the first level whose
+   successor does not exceed it by more than half its own uncertainty), the variance is
+   estimated there by overlapping batch means (Meketon & Schmeiser, Proc. Winter Simulation
+   Conf. 1984, 227: 1.5 n/b degrees of freedom against n/b for disjoint blocks) and corrected
+   for the blocks' residual correlation by extrapolation over the block length (the estimate's
+   bias is -gamma_1/b to first order, Song & Schmeiser, Oper. Res. 43, 1995: twice the rise
+   from b to 2b is added), never below the naive one. Intervals use Student's t on the
+   estimate's degrees of freedom (:func:`mean_interval`); tests/benchmarks/statistics_coverage.py
+   measures their coverage on AR(1) series.
 3. The integrated autocorrelation time (Sokal's automatic window, Madras & Sokal, J. Stat.
    Phys. 50, 109, 1988) is reported as a cross-check: SE^2 ~ var tau_int / N.
 """
@@ -24,9 +31,16 @@ from dataclasses import asdict, dataclass
 from typing import Any, TypedDict, Unpack
 
 import numpy as np
+from scipy import stats as sps
 
-#: fewest blocks a blocking level may have to be used for the standard error
+#: fewest blocks a blocking level may have to be chosen as the plateau
 MIN_BLOCKS = 8
+#: fewest blocks of the level one past the plateau, whose rise corrects the plateau's bias
+MIN_CORRECTION_BLOCKS = 4
+#: a level is the plateau if its successor exceeds it by at most this many of its uncertainties
+PLATEAU_SLACK = 0.5
+#: false-alarm rate of the two-halves stationarity test (two-sided)
+STATIONARITY_ALPHA = 0.01
 
 
 @dataclass(frozen=True)
@@ -43,6 +57,7 @@ class SteadyStats:
     x_end: float  #: abscissa at the end of the window
     stationary: bool  #: the two-halves test passed at x_start
     block_size: int  #: block length (samples) of the chosen blocking level
+    stderr_dof: float  #: degrees of freedom of stderr (Student's t for its intervals)
 
     def as_dict(self) -> dict[str, float | int | bool]:
         return asdict(self)
@@ -57,44 +72,119 @@ def _as_array(values: Sequence[float] | np.ndarray) -> np.ndarray:
     return arr
 
 
-def blocking_levels(values: Sequence[float] | np.ndarray) -> list[tuple[int, int, float, float]]:
+def blocking_levels(
+    *segments: Sequence[float] | np.ndarray, min_blocks: int = MIN_BLOCKS
+) -> list[tuple[int, int, float, float]]:
     """(block size, number of blocks, standard error, its uncertainty) for every level of
-    the blocking transformation with at least :data:`MIN_BLOCKS` blocks.
+    the blocking transformation with at least ``min_blocks`` blocks (and two per segment).
 
-    SE_k = std(block means, ddof=1) / sqrt(n_k); uncertainty SE_k / sqrt(2 (n_k - 1)).
+    Block means are taken within each segment and their variance pooled about each segment's
+    own block average (one segment: the series). SE_k = sqrt(s_k^2 / n_k) with n_k blocks and
+    n_k - (segments) degrees of freedom d_k; its uncertainty SE_k / sqrt(2 d_k).
     """
-    x = _as_array(values)
+    xs = [_as_array(v) for v in segments]
     levels: list[tuple[int, int, float, float]] = []
     size = 1
     while True:
-        n_blocks = x.size // size
-        if n_blocks < MIN_BLOCKS:
+        counts = [x.size // size for x in xs]
+        if sum(counts) < min_blocks or min(counts) < 2:
             break
-        means = x[: n_blocks * size].reshape(n_blocks, size).mean(axis=1)
-        se = float(np.std(means, ddof=1) / math.sqrt(n_blocks))
-        levels.append((size, n_blocks, se, se / math.sqrt(2.0 * (n_blocks - 1))))
+        squares = 0.0
+        for x, m in zip(xs, counts, strict=True):
+            means = x[: m * size].reshape(m, size).mean(axis=1)
+            squares += float(np.sum((means - means.mean()) ** 2))
+        dof = sum(counts) - len(xs)
+        se = math.sqrt(squares / dof / sum(counts))
+        levels.append((size, sum(counts), se, se / math.sqrt(2.0 * dof)))
         size *= 2
     return levels
 
 
-def block_standard_error(values: Sequence[float] | np.ndarray) -> tuple[float, int]:
-    """Standard error of the mean by blocking and the block size used.
-
-    The plateau is the first level k with SE_{k+1} <= SE_k + dSE_k; if the standard
-    error keeps growing (correlations longer than the series allows to resolve), the
-    largest value over the levels is returned (a conservative lower bound).
-    """
-    x = _as_array(values)
-    if x.size < 2:
-        raise ValueError("need at least two samples for a standard error")
-    levels = blocking_levels(x)
+def plateau_block_size(*segments: Sequence[float] | np.ndarray) -> int:
+    """Block length of the blocking plateau: the first level k (of at least :data:`MIN_BLOCKS`
+    blocks) with SE_{k+1} <= SE_k + :data:`PLATEAU_SLACK` dSE_k; if the standard error keeps
+    growing (correlations longer than the series resolves), the level of the largest."""
+    levels = blocking_levels(*segments)
     if not levels:
-        return float(np.std(x, ddof=1) / math.sqrt(x.size)), 1
+        return 1
     for (size, _n, se, dse), (_s2, _n2, se_next, _d2) in zip(levels, levels[1:], strict=False):
-        if se_next <= se + dse:
-            return max(se, levels[0][2]), size
-    best = max(levels, key=lambda lev: lev[2])
-    return best[2], best[0]
+        if se_next <= se + PLATEAU_SLACK * dse:
+            return size
+    return max(levels, key=lambda lev: lev[2])[0]
+
+
+def overlapping_batch_variance(segments: Sequence[np.ndarray], size: int) -> tuple[float, float]:
+    """Long-run variance sigma^2 = lim n var(mean) by overlapping batch means of length ``size``,
+    pooled over ``segments`` (each about its own mean), and its degrees of freedom.
+
+    Per segment of n samples with the n - b + 1 batch means M_j: n b sum (M_j - mean)^2 /
+    ((n - b + 1)(n - b)), with 1.5 (n/b - 1) degrees of freedom (Meketon & Schmeiser 1984;
+    b = 1 is the sample variance, n - 1).
+    """
+    weighted, dofs = 0.0, 0.0
+    for x in segments:
+        n = x.size
+        csum = np.concatenate(([0.0], np.cumsum(x)))
+        batch = (csum[size:] - csum[:-size]) / size
+        variance = n * size * float(np.sum((batch - x.mean()) ** 2)) / ((n - size + 1) * (n - size))
+        dof = (1.5 if size > 1 else 1.0) * (n / size - 1.0)
+        weighted += variance * dof
+        dofs += dof
+    return weighted / dofs, dofs
+
+
+def long_run_variance(*segments: Sequence[float] | np.ndarray) -> tuple[float, float, int]:
+    """sigma^2 = lim n var(mean) of a stationary series (or pooled within ``segments``, each
+    about its own mean), its degrees of freedom and the block length.
+
+    At the blocking plateau b (:func:`plateau_block_size`) the overlapping-batch estimate
+    V(b) is biased low by ~gamma_1 / b (gamma_1 = 2 sum_l l R(l); Song & Schmeiser, Oper. Res.
+    43, 1995), so the estimate is V(b) + 2 max(0, V(2b) - V(b)) (Richardson extrapolation to
+    b -> infinity) with the degrees of freedom of V(2b), when 2b leaves at least
+    :data:`MIN_CORRECTION_BLOCKS` blocks; never below the pooled sample variance.
+    """
+    xs = [_as_array(v) for v in segments]
+    if min(x.size for x in xs) < 2:
+        raise ValueError("need at least two samples per segment for a standard error")
+    size = plateau_block_size(*xs)
+    variance, dof = overlapping_batch_variance(xs, size)
+    if sum(x.size // (2 * size) for x in xs) >= MIN_CORRECTION_BLOCKS and all(
+        x.size > 2 * size for x in xs
+    ):
+        coarse, dof = overlapping_batch_variance(xs, 2 * size)
+        variance += 2.0 * max(0.0, coarse - variance)
+    naive = sum(float(np.sum((x - x.mean()) ** 2)) for x in xs) / sum(x.size - 1 for x in xs)
+    return max(variance, naive), dof, size
+
+
+def standard_error(values: Sequence[float] | np.ndarray) -> tuple[float, float, int]:
+    """Standard error of the mean (:func:`long_run_variance`), its degrees of freedom and the
+    block length."""
+    x = _as_array(values)
+    variance, dof, size = long_run_variance(x)
+    return math.sqrt(variance / x.size), dof, size
+
+
+def block_standard_error(values: Sequence[float] | np.ndarray) -> tuple[float, int]:
+    """Standard error of the mean (:func:`standard_error`) and the block length used."""
+    se, _dof, size = standard_error(values)
+    return se, size
+
+
+def t_quantile(coverage: float, dof: float) -> float:
+    """Half-width of a two-sided ``coverage`` interval in standard errors: Student's t on
+    ``dof`` degrees of freedom (the normal quantile for infinite ``dof``)."""
+    return float(sps.t.ppf(0.5 + 0.5 * coverage, dof))
+
+
+def mean_interval(
+    values: Sequence[float] | np.ndarray, coverage: float = 0.95
+) -> tuple[float, float]:
+    """Mean of ``values`` and the half-width of its two-sided ``coverage`` interval
+    (t quantile on the standard error's degrees of freedom times :func:`standard_error`)."""
+    x = _as_array(values)
+    se, dof, _size = standard_error(x)
+    return float(x.mean()), t_quantile(coverage, dof) * se
 
 
 def integrated_autocorrelation_time(values: Sequence[float] | np.ndarray, c: float = 5.0) -> float:
@@ -121,16 +211,29 @@ def integrated_autocorrelation_time(values: Sequence[float] | np.ndarray, c: flo
     return max(tau, 1.0)
 
 
-def two_halves_consistent(values: Sequence[float] | np.ndarray, z: float = 3.0) -> bool:
-    """Stationarity test: means of the two halves agree within z combined block errors."""
+def two_halves_p_value(values: Sequence[float] | np.ndarray) -> float:
+    """Two-sided p-value of "the two halves have one mean": t = (mean_2 - mean_1) /
+    sqrt(sigma^2 (1/n_1 + 1/n_2)), sigma^2 the :func:`long_run_variance` pooled within the
+    halves (each about its own mean, so a step between them does not inflate it), against
+    Student's t on its degrees of freedom."""
     x = _as_array(values)
     half = x.size // 2
     if half < 2:
-        return False
+        return 0.0
     a, b = x[:half], x[half : 2 * half]
-    ea, _ = block_standard_error(a)
-    eb, _ = block_standard_error(b)
-    return abs(a.mean() - b.mean()) <= z * math.hypot(ea, eb) + 1e-300
+    variance, dof, _size = long_run_variance(a, b)
+    spread = math.sqrt(variance * 2.0 / half)
+    if spread == 0.0:
+        return 1.0 if a.mean() == b.mean() else 0.0
+    return float(2.0 * sps.t.sf(abs(b.mean() - a.mean()) / spread, dof))
+
+
+def two_halves_consistent(
+    values: Sequence[float] | np.ndarray, alpha: float = STATIONARITY_ALPHA
+) -> bool:
+    """Stationarity test: :func:`two_halves_p_value` is at least ``alpha`` (the false-alarm
+    rate on a stationary series)."""
+    return two_halves_p_value(values) >= alpha
 
 
 def mser_truncation(
@@ -165,7 +268,7 @@ def detect_start(
     min_start: float = 1.0,
     min_window: float = 1.0,
     step: float | None = None,
-    z: float = 3.0,
+    alpha: float = STATIONARITY_ALPHA,
 ) -> tuple[int, bool]:
     """Index where the steady state starts and whether it passed the stationarity test.
 
@@ -193,14 +296,14 @@ def detect_start(
     span_fraction = (latest - first) / max(va.size - first, 1)
     mser = first + mser_truncation(va[first:], max_fraction=max(span_fraction, 0.0))
     mser = min(max(mser, first), latest)
-    if va.size - mser >= 2 * MIN_BLOCKS and two_halves_consistent(va[mser:], z=z):
+    if va.size - mser >= 2 * MIN_BLOCKS and two_halves_consistent(va[mser:], alpha):
         return mser, True
     span = xa[-1] - xa[mser]
     step = step if step is not None else max((xa[-1] - min_start) / 10.0, 1e-12)
     start = xa[mser] + step
     while xa[-1] - start >= min_window - slack - 1e-12 and span > 0:
         idx = int(np.searchsorted(xa, start - 1e-12))
-        if va.size - idx >= 2 * MIN_BLOCKS and two_halves_consistent(va[idx:], z=z):
+        if va.size - idx >= 2 * MIN_BLOCKS and two_halves_consistent(va[idx:], alpha):
             return idx, True
         start += step
     return mser, False
@@ -212,7 +315,7 @@ class Detection(TypedDict, total=False):
     min_start: float
     min_window: float
     step: float | None
-    z: float
+    alpha: float
 
 
 def steady_state(
@@ -226,7 +329,7 @@ def steady_state(
 
     The window starts where :func:`detect_start` (with ``detection``) finds the transient over;
     ``start_index`` overrides that detection (use it to average a second series, e.g. the
-    contact number, over the window found for the stress; only ``z`` is used then).
+    contact number, over the window found for the stress; only ``alpha`` is used then).
     Raises ValueError if fewer than ``min_window`` units of x remain after the transient.
     """
     xa = _as_array(x)
@@ -234,11 +337,12 @@ def steady_state(
     if start_index is None:
         start_index, stationary = detect_start(xa, va, **detection)
     else:
-        stationary = two_halves_consistent(va[start_index:], z=detection.get("z", 3.0))
+        alpha = detection.get("alpha", STATIONARITY_ALPHA)
+        stationary = two_halves_consistent(va[start_index:], alpha)
     window = va[start_index:]
     if window.size < 2:
         raise ValueError("steady window holds fewer than two samples")
-    se, block = block_standard_error(window)
+    se, dof, block = standard_error(window)
     return SteadyStats(
         mean=float(window.mean()),
         stderr=float(se),
@@ -250,6 +354,7 @@ def steady_state(
         x_end=float(xa[-1]),
         stationary=bool(stationary),
         block_size=int(block),
+        stderr_dof=float(dof),
     )
 
 

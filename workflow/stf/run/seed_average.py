@@ -1,5 +1,10 @@
 """The seed averages of the periodic stage's tables: one row per (state, phi, rate or imposed
-stress) over the seeds (``results/micro/periodic/viscosity.csv``, ``flow_curve_stress.csv``)."""
+stress) over the seeds (``results/micro/periodic/viscosity.csv``, ``flow_curve_stress.csv``).
+
+Each error column is :func:`combined_error` (a standard error); the seeds' consistency with
+their within-run errors is tested per point (:func:`seed_consistency`), and a stated interval
+is ``coverage_factor_95`` standard errors wide on either side (Student's t on k - 1 degrees
+of freedom for k seeds: the seed scatter of few seeds is itself uncertain)."""
 
 from __future__ import annotations
 
@@ -8,16 +13,36 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
+from stf.analysis import t_quantile
 from stf.run.rows import ROW_COLUMNS
+
+#: the seeds of a point are inconsistent with their within-run errors below this p-value
+SEED_CONSISTENCY_P = 0.05
+#: coverage of the intervals the tables state (``coverage_factor_95``)
+INTERVAL_COVERAGE = 0.95
+#: columns of the seed-consistency test and the stated interval (:func:`seed_consistency`)
+CONSISTENCY_COLUMNS = [
+    "seed_chi2",
+    "seed_chi2_p",
+    "seed_consistent",
+    "relative_viscosity_err_inflation",
+    "coverage_factor_95",
+    "relative_viscosity_ci95",
+]
 
 #: columns of the seed-averaged tables (seed -> seeds, n_seeds); flow_curve_stress.csv keeps
 #: imposed_shear_stress_pa, viscosity.csv (rate control) drops it
-TABLE_COLUMNS = [c for c in ROW_COLUMNS if c not in ("seed", "imposed_shear_stress_pa")] + [
-    "seeds",
-    "n_seeds",
-    "steady_strain",
-]
+TABLE_COLUMNS = (
+    [c for c in ROW_COLUMNS if c not in ("seed", "imposed_shear_stress_pa")]
+    + [
+        "seeds",
+        "n_seeds",
+        "steady_strain",
+    ]
+    + CONSISTENCY_COLUMNS
+)
 
 
 #: value column -> its standard-error column (the pairs the seed average combines)
@@ -44,10 +69,48 @@ def combined_error(means: np.ndarray, errors: np.ndarray) -> float:
     each run's blocking error already says. One run: its blocking error.
     """
     k = means.size
-    within = float(np.sqrt(np.sum(np.square(errors)))) / k
+    within = within_error(errors)
     if k < 2:
         return within
     return max(float(np.std(means, ddof=1)) / math.sqrt(k), within)
+
+
+def within_error(errors: np.ndarray) -> float:
+    """Standard error of the mean of k runs from their own errors: sqrt(sum errors^2) / k."""
+    return float(np.sqrt(np.sum(np.square(errors)))) / errors.size
+
+
+def coverage_factor(k: int, coverage: float = INTERVAL_COVERAGE) -> float:
+    """Half-width of the ``coverage`` interval of a k-seed mean in standard errors: Student's t
+    on k - 1 degrees of freedom (k = 3: 4.30 at 95 %); one run: the normal quantile (its
+    blocking error's own degrees of freedom are many)."""
+    return t_quantile(coverage, k - 1 if k > 1 else math.inf)
+
+
+def seed_consistency(means: np.ndarray, errors: np.ndarray) -> dict[str, Any]:
+    """Are k seeds' means consistent with their within-run errors s_i? chi^2 =
+    sum (x_i - x_w)^2 / s_i^2 about the weighted mean x_w (weights 1/s_i^2), its p-value on
+    k - 1 degrees of freedom, consistent if p >= :data:`SEED_CONSISTENCY_P` (one run, or an
+    error of 0: NaN and consistent). ``relative_viscosity_err_inflation`` is
+    :func:`combined_error` / :func:`within_error`: how much the seeds' scatter widens the
+    error beyond the runs' own (1: not at all)."""
+    k = means.size
+    chi2, p = math.nan, math.nan
+    if k > 1 and np.all(errors > 0):
+        weights = 1.0 / np.square(errors)
+        centre = float(np.sum(weights * means) / np.sum(weights))
+        chi2 = float(np.sum(weights * np.square(means - centre)))
+        p = float(stats.chi2.sf(chi2, k - 1))
+    within = within_error(errors)
+    return {
+        "seed_chi2": chi2,
+        "seed_chi2_p": p,
+        "seed_consistent": bool(not p < SEED_CONSISTENCY_P),
+        "relative_viscosity_err_inflation": combined_error(means, errors) / within
+        if within > 0
+        else 1.0,
+        "coverage_factor_95": coverage_factor(k),
+    }
 
 
 def average_group(
@@ -81,16 +144,23 @@ def average_group(
 def seed_average(runs_table: pd.DataFrame, control: str) -> pd.DataFrame:
     """One row per (state, phi, rate or imposed stress) of the runs of one ``control`` mode,
     averaged over seeds (:func:`combined_error` for the columns of :data:`ERROR_OF`; the mean
-    otherwise; ``stationary`` only if every run is; ``max_overlap`` the largest)."""
+    otherwise; ``stationary`` only if every run is; ``max_overlap`` the largest), with the
+    seeds' consistency (:func:`seed_consistency`, on the relative viscosity) and the half-width
+    ``relative_viscosity_ci95`` of its 95 % interval (``coverage_factor_95`` standard errors)."""
     rows = runs_table[runs_table["control"] == control]
     point = "shear_rate_1_per_s" if control == "rate" else "imposed_shear_stress_pa"
     columns = TABLE_COLUMNS + (["imposed_shear_stress_pa"] if control == "stress" else [])
     out = []
     keys = [rows["state"], rows["phi"].round(4), rows[point]]
     for _, group in rows.groupby(keys, sort=True):
-        averaged = [c for c in columns if c not in ("seeds", "n_seeds", "steady_strain")]
-        row = average_group(group, averaged, ERROR_OF)
+        own = {"seeds", "n_seeds", "steady_strain", *CONSISTENCY_COLUMNS}
+        row = average_group(group, [c for c in columns if c not in own], ERROR_OF)
         row["steady_strain"] = float((group["strain_end"] - group["strain_start"]).mean())
+        row |= seed_consistency(
+            group["relative_viscosity"].to_numpy(float),
+            group["relative_viscosity_err"].to_numpy(float),
+        )
+        row["relative_viscosity_ci95"] = row["coverage_factor_95"] * row["relative_viscosity_err"]
         out.append(row)
     return pd.DataFrame(out, columns=columns)
 
