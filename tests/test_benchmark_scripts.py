@@ -19,7 +19,7 @@ SCRIPTS = sorted(
 
 
 def test_every_benchmark_is_found() -> None:
-    assert len(SCRIPTS) == 12 and "bench_periodic.py" in {s.name for s in SCRIPTS}
+    assert len(SCRIPTS) == 13 and "bench_periodic.py" in {s.name for s in SCRIPTS}
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=[s.name for s in SCRIPTS])

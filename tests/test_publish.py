@@ -122,3 +122,38 @@ def test_published_records_name_no_absolute_path(record: Path) -> None:
         for word in text.split():
             path = word.partition("=")[2] if "=" in word else word
             assert not (path.startswith(("/", "~")) or path[1:3] == ":\\"), (record, text)
+
+
+def test_run_json_records_one_commit_and_the_commands_cpu_time(tmp_path: Path, monkeypatch):
+    """A tiny command that burns CPU in a child of the command (as Snakemake's jobs are): its
+    CPU time is recorded (resource usage of the finished children), the one commit is named,
+    and no string of run.json holds an absolute path."""
+    monkeypatch.chdir(tmp_path)
+    burn = "import subprocess, sys; subprocess.run([sys.executable, '-c', 'sum(range(10**7))'])"
+    assert publish.main(["--out", "published", "--", sys.executable, "-c", burn]) == 0
+    assert publish.main(["--out", "published", "--", sys.executable, "-c", "pass"]) == 0
+    record = json.loads((tmp_path / "published/run.json").read_text())
+    first, second = record["invocations"]
+    assert 0.05 < first["cpu_time_s"] <= first["wall_time_s"] + 0.2
+    assert second["cpu_time_s"] < first["cpu_time_s"]
+    assert record["cpu_time_s"] == pytest.approx(first["cpu_time_s"] + second["cpu_time_s"])
+    assert record["one_commit"] and record["commit"] == first["commit"] == publish.commit()
+    assert publish.absolute_paths(record, tmp_path) == []
+    assert str(tmp_path) not in (tmp_path / "published/run.json").read_text()
+
+
+def test_a_run_json_of_another_commit_is_refused(tmp_path: Path, monkeypatch, capsys) -> None:
+    """Invocations of two commits are not one result: exit 2 before the command runs."""
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "published"
+    out.mkdir()
+    old = {"invocations": [{"commit": "0" * 40, "wall_time_s": 1.0, "exit_status": 0}]}
+    (out / "run.json").write_text(json.dumps(old))
+    marker = tmp_path / "ran"
+    touch = f"open({str(marker)!r}, 'w').close()"
+    assert publish.main(["--out", str(out), "--", sys.executable, "-c", touch]) == 2
+    assert not marker.exists() and json.loads((out / "run.json").read_text()) == old
+    line = capsys.readouterr().err.strip()
+    assert "\n" not in line and "records commit 0000000000" in line and "one commit" in line
+    with pytest.raises(ValueError, match="absolute paths"):
+        publish.record(out, {"commit": "0" * 40, "wall_time_s": 1.0, "log": str(tmp_path)})

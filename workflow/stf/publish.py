@@ -2,11 +2,14 @@
 
 ``python -m stf.publish --out docs/results/study -- snakemake --cores 2 --configfile ...``,
 from the repository root, runs the command, appends one entry (command, commit, start, end,
-wall time, exit status) to ``OUT/run.json`` per invocation (the command as run from the
-repository root, with no absolute path of the machine: ``relative_command``; an interrupted
-study resumes with the same command, so the wall time of the study is the sum over entries),
-and on success copies the study's tables into ``OUT`` with the summed CPU time of the jobs
-(Snakemake's ``benchmarks/``).
+wall time, the CPU time of the command's processes, exit status) to ``OUT/run.json`` per
+invocation (the command as run from the repository root, with no absolute path of the
+machine: ``relative_command``; an interrupted study resumes with the same command, so the wall
+and CPU times of the study are the sums over entries), and on success copies the study's
+tables into ``OUT`` with the summed CPU time of the jobs (Snakemake's ``benchmarks/``, where
+rules have ``benchmark:`` files). A result is published from one commit: a ``run.json`` that
+records another commit is refused (exit 2) before the command runs; publish into a fresh
+folder (or remove it) to start over.
 ``run.json`` also lists every Snakemake invocation of the checkout from its log's first and
 last job time stamps (``snakemake_invocations``), which counts killed invocations too.
 """
@@ -17,6 +20,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -122,13 +126,51 @@ def snakemake_invocations(folder: Path = Path(".snakemake/log")) -> list[dict]:
     return entries
 
 
+def children_cpu_seconds() -> float:
+    """User + system CPU time of this process's finished (and waited-for) descendants: the
+    command's processes and theirs, e.g. every Snakemake job run locally."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def recorded_commits(out: Path) -> list[str]:
+    """The commits of the invocations OUT/run.json records, in order of first appearance."""
+    path = out / "run.json"
+    if not path.exists():
+        return []
+    invocations = json.loads(path.read_text()).get("invocations", [])
+    return list(dict.fromkeys(str(e.get("commit")) for e in invocations))
+
+
+def absolute_paths(value: object, root: Path) -> list[str]:
+    """The strings in ``value`` (nested dicts and lists) that hold an absolute path: one
+    starting with "/" or naming ``root``."""
+    if isinstance(value, dict):
+        return [s for v in value.values() for s in absolute_paths(v, root)]
+    if isinstance(value, list):
+        return [s for v in value for s in absolute_paths(v, root)]
+    if isinstance(value, str) and (value.startswith("/") or str(root) in value):
+        return [value]
+    return []
+
+
 def record(out: Path, entry: dict) -> dict:
-    """Append ``entry`` to OUT/run.json and return the whole record."""
+    """Append ``entry`` to OUT/run.json and return the whole record: the sums of wall and CPU
+    time over the invocations, their commit and whether there is one (``one_commit``).
+    Raises ValueError (writing nothing) if the record would hold an absolute path."""
     path = out / "run.json"
     data = json.loads(path.read_text()) if path.exists() else {"invocations": []}
     data["invocations"].append(entry)
-    data["wall_time_s"] = sum(e["wall_time_s"] for e in data["invocations"])
+    commits = list(dict.fromkeys(str(e.get("commit")) for e in data["invocations"]))
+    data["commit"] = commits[0] if len(commits) == 1 else commits
+    data["one_commit"] = len(commits) == 1
+    data["wall_time_s"] = round(sum(e["wall_time_s"] for e in data["invocations"]), 1)
+    cpu = [e.get("cpu_time_s", 0.0) for e in data["invocations"]]
+    data["cpu_time_s"] = round(sum(cpu), 1)
     data["snakemake_invocations"] = snakemake_invocations()
+    leaked = absolute_paths(data, Path.cwd())
+    if leaked:
+        raise ValueError(f"{path}: would record absolute paths {leaked[:3]}")
     write_json(path, data, sort_keys=False)
     return data
 
@@ -147,14 +189,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     command = [c for c in args.command if c != "--"]
     if not command:
         parser.error("give the study's command after --")
+    current = commit()
+    others = [c for c in recorded_commits(args.out) if c != current]
+    if others:
+        print(
+            f"stf.publish: error: {args.out / 'run.json'} records commit {others[0]}, this "
+            f"checkout is {current}: a result is published from one commit (publish into a "
+            "fresh folder, or remove run.json)",
+            file=sys.stderr,
+        )
+        return 2
     args.out.mkdir(parents=True, exist_ok=True)
     start = datetime.now(UTC)
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), children_cpu_seconds()
     status = 130  # an interruption is recorded too: the study's wall time is the sum
     try:
         status = subprocess.run(command, check=False).returncode
     finally:
-        publish(args.out, command, start, time.perf_counter() - t0, status, TABLE_SETS[args.tables])
+        times = (time.perf_counter() - t0, children_cpu_seconds() - cpu0)
+        publish(args.out, command, start, times, status, TABLE_SETS[args.tables])
     return status
 
 
@@ -162,17 +215,20 @@ def publish(
     out: Path,
     command: list[str],
     start: datetime,
-    wall: float,
+    times: tuple[float, float],
     status: int,
     tables: dict[str, str] = TABLES,
 ) -> None:
-    """Record one invocation; on success copy ``tables`` (source -> name in ``out``; a stale
-    copy of a table the run no longer produces is dropped)."""
+    """Record one invocation (``times``: its wall and its processes' CPU time, s); on success
+    copy ``tables`` (source -> name in ``out``; a stale copy of a table the run no longer
+    produces is dropped)."""
+    wall, cpu = times
     entry = {
         "command": relative_command(command, Path.cwd()),
         "commit": commit(),
         "start_utc": start.isoformat(timespec="seconds"),
         "wall_time_s": round(wall, 1),
+        "cpu_time_s": round(cpu, 1),
         "exit_status": status,
     }
     if status == 0:
