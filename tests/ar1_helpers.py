@@ -48,18 +48,30 @@ def coverage(
     return covered / trials, float(np.median(ratios))
 
 
+def plateau_error(x: np.ndarray, min_blocks: int = 8) -> float:
+    """The previous steady-window error: blocking (Flyvbjerg & Petersen 1989) at the first
+    level k of at least ``min_blocks`` blocks with SE_{k+1} <= SE_k + SE_k / sqrt(2 (n_k - 1)),
+    else the largest SE; never below the naive error."""
+    levels, size = [], 1
+    while x.size // size >= min_blocks:
+        count = x.size // size
+        means = x[: count * size].reshape(count, size).mean(axis=1)
+        se = float(np.std(means, ddof=1) / math.sqrt(count))
+        levels.append((se, se / math.sqrt(2.0 * (count - 1))))
+        size *= 2
+    for (se, dse), (se_next, _) in zip(levels, levels[1:], strict=False):
+        if se_next <= se + dse:
+            return max(se, levels[0][0])
+    return max(se for se, _ in levels)
+
+
 def plateau_coverage(
     trials: int, n: int, n_eff: float, rng: np.random.Generator, z: float = 1.96
 ) -> float:
-    """Coverage of +-z of the disjoint-blocks standard error at the blocking plateau (the
-    estimate without the overlapping batches, the bias correction and the t quantile)."""
-    r = coefficient(n, n_eff)
-    covered = 0
-    for series in ar1(trials, n, r, rng):
-        size = analysis.plateau_block_size(series)
-        levels = {lev[0]: lev[2] for lev in analysis.blocking_levels(series)}
-        covered += abs(series.mean()) <= z * levels.get(size, np.std(series) / math.sqrt(n))
-    return covered / trials
+    """Coverage of +-z :func:`plateau_error` (the estimate before the bias correction and the
+    t quantile) of the true mean."""
+    series = ar1(trials, n, coefficient(n, n_eff), rng)
+    return float(np.mean([abs(s.mean()) <= z * plateau_error(s) for s in series]))
 
 
 def alarm_rate(

@@ -9,18 +9,16 @@ the YADE stress series all go through :func:`steady_state`.
    mean difference against the long-run variance pooled within the halves), advancing further
    if the test fails.
 2. Mean and standard error of the mean from the long-run variance
-   sigma^2 = lim n var(mean) (:func:`long_run_variance`): the block length is found by the
-   blocking method (Flyvbjerg & Petersen, J. Chem. Phys. 91, 461, 1989; the first level whose
-   successor does not exceed it by more than half its own uncertainty), the variance is
-   estimated there by overlapping batch means (Meketon & Schmeiser, Proc. Winter Simulation
-   Conf. 1984, 227: 1.5 n/b degrees of freedom against n/b for disjoint blocks) and corrected
-   for the blocks' residual correlation by extrapolation over the block length (the estimate's
-   bias is -gamma_1/b to first order, Song & Schmeiser, Oper. Res. 43, 1995: twice the rise
-   from b to 2b is added), never below the naive one. Intervals use Student's t on the
-   estimate's degrees of freedom (:func:`mean_interval`); tests/benchmarks/statistics_coverage.py
-   measures their coverage on AR(1) series.
+   sigma^2 = lim n var(mean) (:func:`long_run_variance`): batch means (the blocking method of
+   Flyvbjerg & Petersen, J. Chem. Phys. 91, 461, 1989) over blocks of ~3 integrated
+   autocorrelation times (at least 8 blocks), corrected for the blocks' residual correlation
+   by extrapolation over the block length (the estimate's bias is -gamma_1/b to first order,
+   Song & Schmeiser, Oper. Res. 43, 1995: twice the rise from b to 2b is added), never below
+   the naive one. Intervals use Student's t on the estimate's degrees of freedom
+   (:func:`mean_interval`); tests/benchmarks/statistics_coverage.py measures their coverage
+   on AR(1) series of known variance of the mean.
 3. The integrated autocorrelation time (Sokal's automatic window, Madras & Sokal, J. Stat.
-   Phys. 50, 109, 1988) is reported as a cross-check: SE^2 ~ var tau_int / N.
+   Phys. 50, 109, 1988) sets the block length and is reported: SE^2 ~ var tau_int / N.
 """
 
 from __future__ import annotations
@@ -33,14 +31,16 @@ from typing import Any, TypedDict, Unpack
 import numpy as np
 from scipy import stats as sps
 
-#: fewest blocks a blocking level may have to be chosen as the plateau
+#: fewest blocks the standard error's block length leaves
 MIN_BLOCKS = 8
-#: fewest blocks of the level one past the plateau, whose rise corrects the plateau's bias
+#: fewest blocks of twice that length, whose rise corrects the batch means' bias
 MIN_CORRECTION_BLOCKS = 4
-#: a level is the plateau if its successor exceeds it by at most this many of its uncertainties
-PLATEAU_SLACK = 0.5
+#: the block length is the largest power of two up to this many autocorrelation times
+BLOCK_TAUS = 3.0
 #: false-alarm rate of the two-halves stationarity test (two-sided)
 STATIONARITY_ALPHA = 0.01
+#: fewest independent samples n / tau_int a window must hold to be called stationary
+MIN_EFFECTIVE_SAMPLES = 8.0
 
 
 @dataclass(frozen=True)
@@ -72,87 +72,54 @@ def _as_array(values: Sequence[float] | np.ndarray) -> np.ndarray:
     return arr
 
 
-def blocking_levels(
-    *segments: Sequence[float] | np.ndarray, min_blocks: int = MIN_BLOCKS
-) -> list[tuple[int, int, float, float]]:
-    """(block size, number of blocks, standard error, its uncertainty) for every level of
-    the blocking transformation with at least ``min_blocks`` blocks (and two per segment).
-
-    Block means are taken within each segment and their variance pooled about each segment's
-    own block average (one segment: the series). SE_k = sqrt(s_k^2 / n_k) with n_k blocks and
-    n_k - (segments) degrees of freedom d_k; its uncertainty SE_k / sqrt(2 d_k).
-    """
-    xs = [_as_array(v) for v in segments]
-    levels: list[tuple[int, int, float, float]] = []
-    size = 1
-    while True:
-        counts = [x.size // size for x in xs]
-        if sum(counts) < min_blocks or min(counts) < 2:
-            break
-        squares = 0.0
-        for x, m in zip(xs, counts, strict=True):
-            means = x[: m * size].reshape(m, size).mean(axis=1)
-            squares += float(np.sum((means - means.mean()) ** 2))
-        dof = sum(counts) - len(xs)
-        se = math.sqrt(squares / dof / sum(counts))
-        levels.append((size, sum(counts), se, se / math.sqrt(2.0 * dof)))
-        size *= 2
-    return levels
-
-
-def plateau_block_size(*segments: Sequence[float] | np.ndarray) -> int:
-    """Block length of the blocking plateau: the first level k (of at least :data:`MIN_BLOCKS`
-    blocks) with SE_{k+1} <= SE_k + :data:`PLATEAU_SLACK` dSE_k; if the standard error keeps
-    growing (correlations longer than the series resolves), the level of the largest."""
-    levels = blocking_levels(*segments)
-    if not levels:
-        return 1
-    for (size, _n, se, dse), (_s2, _n2, se_next, _d2) in zip(levels, levels[1:], strict=False):
-        if se_next <= se + PLATEAU_SLACK * dse:
-            return size
-    return max(levels, key=lambda lev: lev[2])[0]
-
-
-def overlapping_batch_variance(segments: Sequence[np.ndarray], size: int) -> tuple[float, float]:
-    """Long-run variance sigma^2 = lim n var(mean) by overlapping batch means of length ``size``,
-    pooled over ``segments`` (each about its own mean), and its degrees of freedom.
-
-    Per segment of n samples with the n - b + 1 batch means M_j: n b sum (M_j - mean)^2 /
-    ((n - b + 1)(n - b)), with 1.5 (n/b - 1) degrees of freedom (Meketon & Schmeiser 1984;
-    b = 1 is the sample variance, n - 1).
-    """
-    weighted, dofs = 0.0, 0.0
+def batch_variance(segments: Sequence[np.ndarray], size: int) -> tuple[float, float]:
+    """Long-run variance by disjoint batch means of length ``size``, pooled over ``segments``
+    (each about its own batch average), and its degrees of freedom sum (m_s - 1):
+    size sum_s sum_j (M_sj - M_s)^2 / sum_s (m_s - 1) for the m_s batch means M_sj."""
+    squares, dof = 0.0, 0
     for x in segments:
-        n = x.size
-        csum = np.concatenate(([0.0], np.cumsum(x)))
-        batch = (csum[size:] - csum[:-size]) / size
-        variance = n * size * float(np.sum((batch - x.mean()) ** 2)) / ((n - size + 1) * (n - size))
-        dof = (1.5 if size > 1 else 1.0) * (n / size - 1.0)
-        weighted += variance * dof
-        dofs += dof
-    return weighted / dofs, dofs
+        count = x.size // size
+        means = x[: count * size].reshape(count, size).mean(axis=1)
+        squares += size * float(np.sum((means - means.mean()) ** 2))
+        dof += count - 1
+    return squares / dof, float(dof)
+
+
+def block_length(segments: Sequence[np.ndarray]) -> int:
+    """The largest power of two up to :data:`BLOCK_TAUS` integrated autocorrelation times of
+    the series (the segments, each about its own mean, joined) that leaves at least
+    :data:`MIN_BLOCKS` blocks, and two per segment."""
+    tau = integrated_autocorrelation_time(np.concatenate([x - x.mean() for x in segments]))
+    total = sum(x.size for x in segments)
+    size = 1
+    while (
+        2 * size <= BLOCK_TAUS * tau
+        and total // (2 * size) >= MIN_BLOCKS
+        and min(x.size // (2 * size) for x in segments) >= 2
+    ):
+        size *= 2
+    return size
 
 
 def long_run_variance(*segments: Sequence[float] | np.ndarray) -> tuple[float, float, int]:
     """sigma^2 = lim n var(mean) of a stationary series (or pooled within ``segments``, each
-    about its own mean), its degrees of freedom and the block length.
+    about its own mean), its degrees of freedom and the block length b (:func:`block_length`).
 
-    At the blocking plateau b (:func:`plateau_block_size`) the overlapping-batch estimate
-    V(b) is biased low by ~gamma_1 / b (gamma_1 = 2 sum_l l R(l); Song & Schmeiser, Oper. Res.
-    43, 1995), so the estimate is V(b) + 2 max(0, V(2b) - V(b)) (Richardson extrapolation to
-    b -> infinity) with the degrees of freedom of V(2b), when 2b leaves at least
-    :data:`MIN_CORRECTION_BLOCKS` blocks; never below the pooled sample variance.
+    The batch-means estimate V(b) (:func:`batch_variance`) is biased low by ~gamma_1 / b
+    (gamma_1 = 2 sum_l l R(l); Song & Schmeiser, Oper. Res. 43, 1995), so the estimate is
+    V(b) + 2 max(0, V(2b) - V(b)) (Richardson extrapolation to b -> infinity) with the degrees
+    of freedom of V(2b), where 2b leaves :data:`MIN_CORRECTION_BLOCKS` blocks (two per
+    segment); never below the pooled sample variance.
     """
     xs = [_as_array(v) for v in segments]
     if min(x.size for x in xs) < 2:
         raise ValueError("need at least two samples per segment for a standard error")
-    size = plateau_block_size(*xs)
-    variance, dof = overlapping_batch_variance(xs, size)
-    if sum(x.size // (2 * size) for x in xs) >= MIN_CORRECTION_BLOCKS and all(
-        x.size > 2 * size for x in xs
-    ):
-        coarse, dof = overlapping_batch_variance(xs, 2 * size)
-        variance += 2.0 * max(0.0, coarse - variance)
+    size = block_length(xs)
+    variance, dof = batch_variance(xs, size)
+    coarse = [x.size // (2 * size) for x in xs]
+    if sum(coarse) >= MIN_CORRECTION_BLOCKS and min(coarse) >= 2:
+        rise, dof = batch_variance(xs, 2 * size)
+        variance += 2.0 * max(0.0, rise - variance)
     naive = sum(float(np.sum((x - x.mean()) ** 2)) for x in xs) / sum(x.size - 1 for x in xs)
     return max(variance, naive), dof, size
 
@@ -232,8 +199,15 @@ def two_halves_consistent(
     values: Sequence[float] | np.ndarray, alpha: float = STATIONARITY_ALPHA
 ) -> bool:
     """Stationarity test: :func:`two_halves_p_value` is at least ``alpha`` (the false-alarm
-    rate on a stationary series)."""
-    return two_halves_p_value(values) >= alpha
+    rate on a stationary series) and the window holds at least :data:`MIN_EFFECTIVE_SAMPLES`
+    independent samples n / tau_int. Below that the halves cannot be told apart from a drift:
+    a linear drift has n / tau_int = 6.85 whatever its length and noise-free (Sokal's window on
+    its autocorrelation 1 - 3s + 2s^3 at lag s n closes at s = 0.73), while Sokal's estimate on
+    a stationary AR(1) series of 8 independent samples falls below 8 in under 1 % of series."""
+    x = _as_array(values)
+    if x.size / integrated_autocorrelation_time(x) < MIN_EFFECTIVE_SAMPLES:
+        return False
+    return two_halves_p_value(x) >= alpha
 
 
 def mser_truncation(

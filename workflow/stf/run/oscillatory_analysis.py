@@ -45,8 +45,8 @@ class CycleModuli:
         return halves_agree(self.storage) and halves_agree(self.loss)
 
 
-#: the halves' means may differ by this many combined standard errors (as
-#: :func:`stf.analysis.two_halves_consistent`)
+#: the halves' means may differ by this many combined standard errors (the per-cycle values
+#: are treated as independent: no blocking, unlike :func:`stf.analysis.two_halves_consistent`)
 HALVES_Z = 3.0
 
 
