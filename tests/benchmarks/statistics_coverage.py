@@ -8,9 +8,10 @@ seconds). From the repository root:
     .venv/bin/python tests/benchmarks/statistics_coverage.py --trials 400
 
 Prints one markdown row per (n, n_eff): the 95 % interval's coverage (2000 trials: +-1 %
-sampling error) of the plain blocking error at its plateau with +-1.96 SE and of
+sampling error) of the previous estimate (blocking at its plateau, +-1.96 SE) and of
 stf.analysis.mean_interval, the median stated/true standard error, the two-halves test's
-false-alarm rate and its power against a step of one standard deviation between the halves.
+false-alarm rate and its power against a step of one and of two standard deviations of the
+process between the halves.
 """
 
 from __future__ import annotations
@@ -47,16 +48,17 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     rng = np.random.default_rng(args.seed)
-    print("| n | n_eff | plateau +-1.96 SE | t interval | SE/true | false alarms | power (1 sd) |")
-    print("|---|---|---|---|---|---|---|")
+    header = ["n", "n_eff", "before: +-1.96 SE", "after: t interval", "SE/true", "false alarms"]
+    print("| " + " | ".join(header + ["power 1 sd", "2 sd"]) + " |")
+    print("|---|---|---|---|---|---|---|---|")
     for n, n_eff in CELLS:
         before = plateau_coverage(args.trials, n, n_eff, rng)
         after, ratio = coverage(args.trials, n, n_eff, rng)
         alarms = alarm_rate(args.trials, n, n_eff, rng)
-        power = alarm_rate(args.trials, n, n_eff, rng, step=1.0)
+        power = [alarm_rate(args.trials, n, n_eff, rng, step=s) for s in (1.0, 2.0)]
         print(
             f"| {n} | {n_eff} | {100 * before:.1f} % | {100 * after:.1f} % | {ratio:.2f} "
-            f"| {100 * alarms:.1f} % | {100 * power:.0f} % |",
+            f"| {100 * alarms:.1f} % | {100 * power[0]:.0f} % | {100 * power[1]:.0f} % |",
             flush=True,
         )
 
