@@ -42,9 +42,9 @@ def coverage(
     true_se = math.sqrt(mean_variance(n, r))
     covered, ratios = 0, []
     for series in ar1(trials, n, r, rng):
-        se, dof, _size = analysis.standard_error(series)
-        covered += abs(series.mean()) <= analysis.t_quantile(level, dof) * se
-        ratios.append(se / true_se)
+        mean, half_width = analysis.mean_interval(series, level)
+        covered += abs(mean) <= half_width
+        ratios.append(analysis.standard_error(series)[0] / true_se)
     return covered / trials, float(np.median(ratios))
 
 
