@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst clean
 
 all: run
 
@@ -104,12 +104,19 @@ study: bootstrap
 	$(BIN)/python -m stf.study_summary docs/results/study --readme README.md
 
 # The onset sweep (profiles/onset/onset.yaml: the stress-controlled flow curve through the
-# thickening onset at three solid fractions, ~1 h on 2 cores, resumable), then its tables,
+# thickening onset at three solid fractions, ~2.5 h on 2 cores, resumable), then its tables,
 # figure and provenance into docs/results/onset/.
 onset: bootstrap
 	$(BIN)/python -m stf.publish --out docs/results/onset --tables periodic -- \
 	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
 	  --cores $(CORES) --keep-going --configfile profiles/onset/onset.yaml
+
+# The controller on a known S-curve (profiles/dst/dst.yaml: friction coefficient 1 at phi 0.57,
+# rate and stress control side by side, ~1.1 h on 2 cores, resumable) into docs/results/dst/.
+dst: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/dst --tables periodic -- \
+	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
+	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml
 
 # The manual (docs/, mkdocs.yml) as a site in site/: its generated numbers must be current, and
 # mkdocs treats every warning (a broken link or anchor, a page missing from the nav) as an error

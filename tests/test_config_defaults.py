@@ -30,6 +30,7 @@ USES = {
     "profiles/study/crosscheck.yaml": ("config.yaml",),
     "profiles/paper/paper.yaml": ("config.yaml",),
     "profiles/onset/onset.yaml": ("config.yaml",),
+    "profiles/dst/dst.yaml": ("config.yaml",),
     "profiles/oscillatory/oscillatory.yaml": ("config.yaml",),
     "tests/config/tiny.yaml": (None, "config.yaml"),
 }
