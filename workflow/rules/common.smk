@@ -36,6 +36,13 @@ def periodic_files(phi, seed, name, state, rates):
     return expand(pattern, state=state, phi=phi, seed=seed, rate=rates)
 
 
+def periodic_tasks(wildcards):
+    """MPI ranks of a periodic run: its state's mpi_tasks, else periodic.mpi_tasks."""
+    from stf.geometry.periodic_plan import state_value
+
+    return state_value(config, wildcards.state, "mpi_tasks")
+
+
 def figure_outputs(name, category, subcategory=None):
     """PNG (in the report, caption workflow/report/<name>.rst), SVG and the CSV of the plotted
     numbers (stf.plotting.plotted_data) of a figure."""

@@ -45,10 +45,40 @@ rule periodic_packing:
         "../scripts/packing_make.py"
 
 
+rule periodic_packing_sized:
+    # Packings of a state with its own n_particles (same template and script, that number).
+    input:
+        code=import_closure("workflow/scripts/packing_make.py"),
+        template=LMP_INPUTS / "packing.in",
+    output:
+        data=f"{periodic_plan.PACKINGS}/n{{n}}/phi{{phi}}_seed{{seed}}.data",
+        summary=f"{periodic_plan.PACKINGS}/n{{n}}/phi{{phi}}_seed{{seed}}.json",
+    log:
+        "logs/periodic/packing_n{n}_phi{phi}_seed{seed}.log",
+    benchmark:
+        "benchmarks/periodic/packing_n{n}_phi{phi}_seed{seed}.tsv"
+    wildcard_constraints:
+        n=r"\d+",
+        phi=r"[0-9.]+",
+        seed=r"\d+",
+    threads: config["packing"]["mpi_tasks"]
+    resources:
+        tasks=config["packing"]["mpi_tasks"],
+    params:
+        n_particles=lambda wildcards: int(wildcards.n),
+        max_overlap=config["packing"]["max_overlap"],
+        radius_ratio=config["suspension"]["radius_ratio"],
+        volume_ratio=config["suspension"]["volume_ratio"],
+        solid_fraction=lambda wildcards: float(wildcards.phi),
+        seed=lambda wildcards: int(wildcards.seed),
+    script:
+        "../scripts/packing_make.py"
+
+
 rule periodic_shear:
     input:
         packing=lambda w: periodic_plan.packing_file(
-            config, w.phi, w.seed, rules.make_packing.output.data
+            config, w.phi, w.seed, rules.make_packing.output.data, w.state
         ),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
@@ -70,9 +100,9 @@ rule periodic_shear:
         phi=r"[0-9.]+",
         seed=r"\d+",
         rate=r"[0-9.e+-]+",
-    threads: PER["mpi_tasks"]
+    threads: periodic_tasks
     resources:
-        tasks=PER["mpi_tasks"],
+        tasks=periodic_tasks,
     params:
         spec=lambda w: run_spec(
             config, w.state, float(w.rate), phi=float(w.phi), seed=int(w.seed)
@@ -87,7 +117,7 @@ rule periodic_shear_stress:
     # stress_control.initial_rate_from = lower_stress from its run at the next lower stress too.
     input:
         packing=lambda w: periodic_plan.packing_file(
-            config, w.phi, w.seed, rules.make_packing.output.data
+            config, w.phi, w.seed, rules.make_packing.output.data, w.state
         ),
         rate_runs=lambda w: [
             f"{run}/summary.json"
@@ -115,9 +145,9 @@ rule periodic_shear_stress:
         phi=r"[0-9.]+",
         seed=r"\d+",
         stress=r"[0-9.e+-]+",
-    threads: PER["mpi_tasks"]
+    threads: periodic_tasks
     resources:
-        tasks=PER["mpi_tasks"],
+        tasks=periodic_tasks,
     params:
         spec=lambda w: stress_run_spec(
             config, w.state, float(w.stress), phi=float(w.phi), seed=int(w.seed)

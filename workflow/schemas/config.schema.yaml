@@ -343,6 +343,9 @@ properties:
               description: "this state's imposed stresses in Pa (absent = periodic.shear_stresses_pa)"
               type: array
               items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+            n_particles: {description: "this state's number of particles in the cell (absent = packing.n_particles); another number gets packings of its own (results/micro/periodic/packings/n{N}/)", type: integer, minimum: 20, maximum: 10000000}
+            strain: {description: "this state's total strain of each run (absent = periodic.strain)", type: number, exclusiveMinimum: 0, maximum: 1000}
+            mpi_tasks: {description: "MPI ranks of each run of this state (absent = periodic.mpi_tasks)", type: integer, minimum: 1, maximum: 4096}
             contact_model: {description: "this state's interactions.contact_model", enum: [hertz_mindlin, linear]}
             friction_coefficient: {description: "this state's interactions.friction_coefficient", type: number, minimum: 0, maximum: 10}
             youngs_modulus_pa: {description: "this state's interactions.youngs_modulus_pa", type: number, exclusiveMinimum: 0}
@@ -472,6 +475,33 @@ properties:
         minimum: 1
         maximum: 100000
         default: 8
+  convergence:
+    description: "the convergence matrix of the periodic cell (profiles/convergence, docs/convergence.md): which periodic.states vary which numerical factor, one factor at a time around the production state; results/micro/periodic/convergence.csv (one row per run of these states) and extrapolated.csv (per solid fraction and rate or stress: the St -> 0, rigid, large-N and long-strain limits and the production point's systematic error per factor)"
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      production_state:
+        description: "the periodic state run at the production settings (its seed mean is the production value the systematic errors are measured from)"
+        type: string
+        pattern: "^[A-Za-z][A-Za-z0-9_-]*$"
+        default: frictional
+      factors:
+        description: "factor -> the periodic.states of its series, the first at the production setting of that factor ({} = no convergence matrix); each series needs >= 2 states whose factor differs: stokes (numerics.stokes_number), stiffness (numerics.contact_force_per_rate, contact_force_floor, target_max_overlap), size (n_particles), strain (strain)"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          stokes: {description: "states of the Stokes-number series (eta_r linear in St, extrapolated to St = 0)", type: array, items: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}}
+          stiffness: {description: "states of the contact-stiffness series (eta_r linear in 1/k, extrapolated to the rigid limit 1/k = 0)", type: array, items: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}}
+          size: {description: "states of the system-size series (eta_r linear in 1/N, extrapolated to N = infinity)", type: array, items: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}}
+          strain: {description: "states of the steady-strain series (eta_r linear in 1/(steady strain), extrapolated to an infinite window)", type: array, items: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_-]*$"}}
+      misfit_level:
+        description: "a series whose lack-of-fit test (the linear form against its points, F test against the seeds' scatter) has a p-value below this is flagged form = misfit"
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.05
   cone_plate:
     description: "the scaled cone-plate cell, the simulated rheometer (stf.geometry.cone_plate, docs/micro-cone-plate.md): a cone above a plate, both single layers of glued spheres (rough rigid walls that see the same contact, repulsion and lubrication forces), the apex truncated flat, and a smooth rim wall (radial force only, no torque, like a rheometer's free surface) keeping the suspension in. Rate control (the cone turns at Omega = gd I(alpha), I = integral of csc^3, the exact Newtonian relation) or stress control (a free cone under a torque). The pair torque averaged over the gap gives tau = 3T/(2 pi R^3 f) (f: truncation factor at the cell's angle), eta = tau / gd and the torque the user's rheometer would read; the velocity profile gives the core rate and the slip. Lengths in units of the small radius a"
     type: object

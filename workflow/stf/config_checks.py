@@ -34,6 +34,7 @@ def constraint_errors(config: Config) -> list[str]:
         *_core_range(config),
         *_repulsion_bound(config),
         *_oscillation(config),
+        *_convergence(config),
     ]
 
 
@@ -55,6 +56,9 @@ def _window(section: str, values: Config, strain_key: str, strain: float) -> Ite
 def _strain_windows(config: Config) -> Iterator[str]:
     per, cone, xc = config["periodic"], config["cone_plate"], config["crosscheck"]
     yield from _window("periodic", per, "strain", per["strain"])
+    for state, own in per["states"].items():
+        if "strain" in (own or {}):
+            yield from _window("periodic", per, f"states.{state}.strain", own["strain"])
     for i, strain in enumerate(cone["strains"]):
         yield from _window("cone_plate", cone, f"strains[{i}]", strain)
     if not cone["strains"] or cone["shear_stresses_pa"]:  # the stress runs always use strain
@@ -254,3 +258,56 @@ def _oscillation(config: Config) -> Iterator[str]:
     states = list(config["periodic"]["states"])
     for i, state in enumerate(osc["states"]):
         yield from _one_of(f"oscillatory.states[{i}]", state, states, "periodic.states")
+
+
+#: what each convergence factor varies: the state keys that set it (their section's default
+#: when the state does not set them)
+CONVERGENCE_FACTOR_KEYS = {
+    "stokes": (("numerics", "stokes_number"),),
+    "stiffness": (
+        ("numerics", "contact_force_per_rate"),
+        ("numerics", "contact_force_floor"),
+        ("numerics", "target_max_overlap"),
+        ("interactions", "contact_model"),
+    ),
+    "size": (("packing", "n_particles"),),
+    "strain": (("periodic", "strain"),),
+}
+
+
+def factor_setting(config: Config, state: str, factor: str) -> tuple[Any, ...]:
+    """The values of ``state`` that set convergence ``factor`` (CONVERGENCE_FACTOR_KEYS)."""
+    own = config["periodic"]["states"][state] or {}
+    return tuple(
+        own.get(key, config[section][key]) for section, key in CONVERGENCE_FACTOR_KEYS[factor]
+    )
+
+
+def _convergence(config: Config) -> Iterator[str]:
+    """Every convergence series names >= 2 periodic states that differ in its factor, and the
+    production state is one of periodic.states (a matrix that varies nothing is refused)."""
+    conv = config["convergence"]
+    factors = conv["factors"]
+    if not factors:
+        return
+    states = list(config["periodic"]["states"])
+    yield from _one_of(
+        "convergence.production_state", conv["production_state"], states, "periodic.states"
+    )
+    for factor, series in factors.items():
+        key = f"convergence.factors.{factor}"
+        missing = [s for s in series if s not in states]
+        if missing:
+            yield (
+                f"{key} = {series!r} is invalid: {', '.join(missing)} must be one of "
+                f"periodic.states ({', '.join(states)})"
+            )
+            continue
+        settings = {factor_setting(config, s, factor) for s in series}
+        if len(series) < 2 or len(settings) < 2:
+            keys = ", ".join(k for _, k in CONVERGENCE_FACTOR_KEYS[factor])
+            yield (
+                f"{key} = {series!r} is invalid: must name >= 2 states that differ in {keys} "
+                f"(these give {len(settings)} value{'s' if len(settings) != 1 else ''}: the "
+                "series varies nothing to extrapolate in)"
+            )

@@ -45,8 +45,9 @@ INTERACTION_KEYS = (
     "lubrication_max_gap_a",
     "drag",
 )
-#: the run lists a state may set for itself (read by the rules)
-STATE_RUN_KEYS = ("shear_rates_1_per_s", "shear_stresses_pa")
+#: what a state may set for itself besides the force field: its run lists, its particle number
+#: and ranks (read by the rules: its packing, its threads) and its strain (:func:`run_spec`)
+STATE_RUN_KEYS = ("shear_rates_1_per_s", "shear_stresses_pa", "n_particles", "mpi_tasks", "strain")
 #: keys of the numerics section a state may override
 NUMERICS_KEYS = (
     "stokes_number",
@@ -78,7 +79,7 @@ def run_spec(
     """Everything one periodic run depends on, as a plain dict (Snakemake ``params:``).
 
     ``state`` names an entry of ``config['periodic']['states']``; its keys override the
-    interactions and numerics sections.
+    interactions and numerics sections, and its ``strain`` that of the periodic section.
     """
     per = config["periodic"]
     states = per["states"]
@@ -111,14 +112,16 @@ def run_spec(
             k: v for k, v in (config.get("cone_plate") or {}).items() if k.startswith("rheometer_")
         },
         "run": {
-            k: per[k]
-            for k in (
-                "strain",
-                "transient_strain",
-                "min_steady_strain",
-                "samples_per_strain",
-                "dump_interval_strain",
-            )
+            "strain": float(overrides.get("strain", per["strain"])),
+            **{
+                k: per[k]
+                for k in (
+                    "transient_strain",
+                    "min_steady_strain",
+                    "samples_per_strain",
+                    "dump_interval_strain",
+                )
+            },
         },
     }
 

@@ -2,7 +2,9 @@
 
 One run per (state, solid fraction, seed, shear rate) under rate control and per (state,
 solid fraction, seed, shear stress) under stress control; a state may set its own
-``shear_rates_1_per_s`` / ``shear_stresses_pa`` (else the section's lists apply).
+``shear_rates_1_per_s`` / ``shear_stresses_pa`` (else the section's lists apply), its own
+``n_particles`` (its own packings: :func:`packing_file`), ``strain`` and ``mpi_tasks`` (else
+``packing.n_particles``, ``periodic.strain`` and ``periodic.mpi_tasks``).
 """
 
 from __future__ import annotations
@@ -11,6 +13,8 @@ from collections.abc import Mapping
 from typing import Any
 
 RUNS = "results/micro/periodic/runs"
+#: the periodic stage's own packings (another phi, seed or particle number than the lead's)
+PACKINGS = "results/micro/periodic/packings"
 #: a rate-controlled run's folder and a stress-controlled run's folder
 RATE_RUN = RUNS + "/{state}/phi{phi}_seed{seed}/gd{rate}"
 STRESS_RUN = RUNS + "/{state}/phi{phi}_seed{seed}/tau{stress}"
@@ -39,6 +43,14 @@ def state_list(config: Mapping[str, Any], state: str, key: str) -> list[float]:
     """``key`` (shear_rates_1_per_s or shear_stresses_pa) of ``state``, or the section's."""
     per = config["periodic"]
     return list((per["states"][state] or {}).get(key, per[key]))
+
+
+def state_value(config: Mapping[str, Any], state: str, key: str) -> Any:
+    """``key`` (n_particles, strain or mpi_tasks) of ``state``, or the default it falls back to
+    (``packing.n_particles``, ``periodic.strain``, ``periodic.mpi_tasks``)."""
+    section = "packing" if key == "n_particles" else "periodic"
+    own = config["periodic"]["states"][state] or {}
+    return own.get(key, config[section][key])
 
 
 def rate_runs(
@@ -100,10 +112,20 @@ def _runs(config, key, pattern, name, state, phi, seed) -> list[str]:
     ]
 
 
-def packing_file(config: Mapping[str, Any], phi: str, seed: str, lead: str) -> str:
-    """The packing of (phi, seed): the lead packing ``lead`` for the default phi and seed,
-    else the periodic stage's own."""
+def packing_file(
+    config: Mapping[str, Any], phi: str, seed: str, lead: str, state: str | None = None
+) -> str:
+    """The packing of (phi, seed) and the particle number of ``state`` (None: packing.n_particles):
+    the lead packing ``lead`` for the default phi, seed and number, the periodic stage's own
+    for another phi or seed, and one per number under ``packings/n{N}/`` for another number."""
+    n = (
+        config["packing"]["n_particles"]
+        if state is None
+        else state_value(config, state, "n_particles")
+    )
+    if n != config["packing"]["n_particles"]:
+        return f"{PACKINGS}/n{n}/phi{phi}_seed{seed}.data"
     same_phi = abs(float(phi) - config["suspension"]["solid_fraction"]) < 5e-5
     if same_phi and int(seed) == config["packing"]["seed"]:
         return lead
-    return f"results/micro/periodic/packings/phi{phi}_seed{seed}.data"
+    return f"{PACKINGS}/phi{phi}_seed{seed}.data"
