@@ -43,6 +43,26 @@ def periodic_tasks(wildcards):
     return state_value(config, wildcards.state, "mpi_tasks")
 
 
+def convergence_summaries(wildcards):
+    """summary.json of every run of the convergence matrix's states (convergence.factors);
+    refused with one line when the config has no convergence series."""
+    from stf.geometry import periodic_plan
+
+    states = periodic_plan.convergence_states(config)
+    if not states:
+        raise ValueError(
+            "convergence.factors = {} is invalid here: the convergence tables need the "
+            "convergence profile (--configfile profiles/convergence/convergence.yaml)"
+        )
+    runs = [
+        run
+        for state in states
+        for run in periodic_plan.rate_runs(config, state)
+        + periodic_plan.stress_runs(config, state)
+    ]
+    return [f"{run}/summary.json" for run in runs]
+
+
 def figure_outputs(name, category, subcategory=None):
     """PNG (in the report, caption workflow/report/<name>.rst), SVG and the CSV of the plotted
     numbers (stf.plotting.plotted_data) of a figure."""

@@ -291,3 +291,22 @@ if rule_defined("rmm_dispersion"):
             "../scripts/figure_dispersion.py"
 
     FINAL_TARGETS.extend([f"{_FIG_DIR}/dispersion.png", f"{_FIG_DIR}/dispersion.svg"])
+
+
+# ---- the convergence matrix: eta_r against St, 1/k and 1/N (profiles/convergence) -------------
+rule figure_convergence:
+    input:
+        table=rules.convergence_table.output.table,
+        code=import_closure("workflow/scripts/figure_convergence.py"),
+    output:
+        **figure_outputs("convergence", "Micro-rheology"),
+    log:
+        "logs/figures/convergence.log",
+    threads: 1
+    resources:
+        tasks=1,
+    params:
+        factors=config["convergence"]["factors"],
+        dpi=_FIG["dpi"],
+    script:
+        "../scripts/figure_convergence.py"

@@ -80,9 +80,19 @@ def initial_rate_runs(
     return runs
 
 
-def stress_runs(config: Mapping[str, Any]) -> list[str]:
-    """Folders of the stress-controlled runs."""
-    return _runs(config, "shear_stresses_pa", STRESS_RUN, "stress", None, None, None)
+def stress_runs(config: Mapping[str, Any], state: str | None = None) -> list[str]:
+    """Folders of the stress-controlled runs (optionally of one state)."""
+    return _runs(config, "shear_stresses_pa", STRESS_RUN, "stress", state, None, None)
+
+
+def convergence_states(config: Mapping[str, Any]) -> list[str]:
+    """The periodic states of the convergence matrix: the production state and every state of
+    a factor's series (convergence.factors), in order; [] when it has no series."""
+    conv = config["convergence"]
+    if not conv["factors"]:
+        return []
+    names = [conv["production_state"], *(s for ss in conv["factors"].values() for s in ss)]
+    return list(dict.fromkeys(names))
 
 
 def oscillatory_runs(config: Mapping[str, Any]) -> list[str]:
