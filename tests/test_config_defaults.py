@@ -32,6 +32,7 @@ USES = {
     "profiles/onset/onset.yaml": ("config.yaml",),
     "profiles/dst/dst.yaml": ("config.yaml",),
     "profiles/oscillatory/oscillatory.yaml": ("config.yaml",),
+    "profiles/convergence/convergence.yaml": ("config.yaml",),
     "tests/config/tiny.yaml": (None, "config.yaml"),
 }
 

@@ -54,6 +54,34 @@ def test_full_dag_dry_runs(configfile: str | None, rate_jobs: int, stress_jobs: 
     assert counts["periodic_shear"] == rate_jobs
     assert counts["periodic_shear_stress"] == stress_jobs
     assert "periodic_oscillatory" not in counts and "oscillatory_table" not in counts
+    assert not {"convergence_table", "convergence_extrapolated", "figure_convergence"} & set(counts)
+    assert "periodic_packing_sized" not in counts
+
+
+def test_the_convergence_profile_runs_its_matrix() -> None:
+    """profiles/convergence: 8 states x 2 phi x 2 seeds x (2 rates + 1 stress) and N = 4000 at
+    1000 1/s (4 runs), the N = 2000 and 4000 packings of each phi and seed (8), one table each;
+    the default target (all) stays the default run's (the rates of config.yaml)."""
+    targets = ["results/micro/periodic/extrapolated.csv", "results/figures/convergence.png"]
+    counts = job_counts(
+        dry_run("--configfile", "profiles/convergence/convergence.yaml", "--", *targets)
+    )
+    assert counts["periodic_shear"] == 8 * 2 * 2 * 2 + 4
+    assert counts["periodic_shear_stress"] == 8 * 2 * 2
+    assert counts["periodic_packing_sized"] == 2 * 2 * 2
+    assert counts["convergence_table"] == counts["convergence_extrapolated"] == 1
+    assert counts["figure_convergence"] == 1
+
+
+def test_the_convergence_tables_refuse_a_config_without_a_matrix() -> None:
+    proc = subprocess.run(
+        [SNAKEMAKE, "-n", "--quiet", "rules", "--", "results/micro/periodic/convergence.csv"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode != 0
+    assert "convergence.factors = {} is invalid here" in proc.stdout + proc.stderr
 
 
 def test_the_oscillatory_profile_adds_its_runs_to_the_default_target() -> None:

@@ -44,11 +44,14 @@ set-resources:
   build_plugin: {runtime: 15, mem_mb: 2000}
   make_packing: {runtime: 60, mem_mb: 4000}
   periodic_packing: {runtime: 60, mem_mb: 4000}
+  periodic_packing_sized: {runtime: 120, mem_mb: 4000}  # profiles/convergence: N up to 4000
   periodic_shear: {runtime: 240, mem_mb: 8000}       # paper: 4000 particles, 20 strain, 16 ranks
   periodic_shear_stress: {runtime: 240, mem_mb: 8000}
   periodic_table: {runtime: 10, mem_mb: 2000}
   periodic_oscillatory: {runtime: 240, mem_mb: 8000}  # 500 spheres: <= 35 min a point of 12 cycles (docs/oscillatory.md)
   oscillatory_table: {runtime: 10, mem_mb: 2000}
+  convergence_table: {runtime: 10, mem_mb: 2000}
+  convergence_extrapolated: {runtime: 10, mem_mb: 2000}
   cone_plate_build: {runtime: 120, mem_mb: 4000}
   cone_plate_shear: {runtime: 480, mem_mb: 8000}     # paper: larger cone, all rates
   cone_plate_stress: {runtime: 480, mem_mb: 8000}
@@ -75,6 +78,7 @@ set-resources:
   figure_particles: {runtime: 10, mem_mb: 4000}
   figure_timeseries: {runtime: 10, mem_mb: 2000}
   figure_onset: {runtime: 10, mem_mb: 2000}
+  figure_convergence: {runtime: 10, mem_mb: 2000}
   figure_plate_response: {runtime: 10, mem_mb: 2000}
   figure_blast: {runtime: 10, mem_mb: 2000}
   figure_dispersion: {runtime: 10, mem_mb: 2000}

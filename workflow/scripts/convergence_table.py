@@ -8,11 +8,8 @@ from stf.run.rows import combine_rows
 snakemake = globals()["snakemake"]
 
 with fail_cleanly(snakemake.log[0]):
-    table = convergence_table(
-        combine_rows(list(snakemake.input.summaries)), snakemake.params.states
-    )
+    states = snakemake.params.states
+    table = convergence_table(combine_rows(list(snakemake.input.summaries)), states)
     table.to_csv(snakemake.output.table, index=False, float_format="%.8g")
     with open(snakemake.log[0], "a") as fh:
-        fh.write(
-            f"{len(table)} runs of {len(snakemake.params.states)} states -> {snakemake.output.table}\n"
-        )
+        fh.write(f"{len(table)} runs of {len(states)} states -> {snakemake.output.table}\n")
