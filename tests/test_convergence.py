@@ -15,6 +15,7 @@ import pytest
 import yaml
 from snakemake.utils import update_config
 
+from stf import convergence_cost
 from stf.config import ConfigError, check_config
 from stf.convergence import (
     FACTORS,
@@ -273,3 +274,16 @@ def test_a_states_strain_must_hold_the_steady_window(profile_config: dict) -> No
         "periodic.transient_strain = 1.0 is invalid: must be <= periodic.states.strain5.strain - "
         "periodic.min_steady_strain = 0.8"
     ]
+
+
+def test_the_cost_estimate_scales_as_its_numerics_say() -> None:
+    """Contact-limited time steps (every run of the profile): steps ~ sqrt(k) (x4 stiffness: x2)
+    and ~ 1/sqrt(St) (St / 4: x2); atom-steps ~ N at a fixed strain; strain 12 / 2.5."""
+    costs = convergence_cost.run_costs(convergence_cost.load_config([PROFILE]))
+    at = costs[(costs["control"] == "rate") & (costs["point"] == 1000.0)].set_index("state")
+    base = at.loc["frictional", "steps_per_run"]
+    assert at.loc["stiff4", "steps_per_run"] == pytest.approx(2.0 * base, rel=1e-4)
+    assert at.loc["st005", "steps_per_run"] == pytest.approx(2.0 * base, rel=1e-4)
+    assert at.loc["strain12", "steps_per_run"] == pytest.approx(12.0 / 2.5 * base, rel=1e-4)
+    assert at.loc["n4000", "atom_steps"] == pytest.approx(8.0 * at.loc["strain12", "atom_steps"])
+    assert costs["runs"].sum() == 100
