@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst convergence clean
 
 all: run
 
@@ -117,6 +117,15 @@ dst: bootstrap
 	$(BIN)/python -m stf.publish --out docs/results/dst --tables periodic -- \
 	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
 	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml
+
+# The convergence matrix (profiles/convergence/convergence.yaml: Stokes number, stiffness, size
+# and strain one at a time at phi 0.57 and 0.58; 100 runs, 10-21 CPU-h, i.e. 5-10 h on 2 cores,
+# docs/convergence.md; resumable), then convergence.csv, extrapolated.csv, the figure and the
+# provenance into docs/results/convergence/.
+convergence: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/convergence --tables convergence -- \
+	  $(BIN)/snakemake results/micro/periodic/extrapolated.csv results/figures/convergence.png \
+	  --cores $(CORES) --keep-going --configfile profiles/convergence/convergence.yaml
 
 # The manual (docs/, mkdocs.yml) as a site in site/: its generated numbers must be current, and
 # mkdocs treats every warning (a broken link or anchor, a page missing from the nav) as an error

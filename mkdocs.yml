@@ -33,6 +33,7 @@ nav:
       - Periodic cell: periodic-cell.md
       - The repulsion: repulsion.md
       - The thickening onset: onset.md
+      - Convergence matrix: convergence.md
       - Oscillatory shear: oscillatory.md
       - Drag, stress, gaps, overlaps: micro-drag-and-stress.md
       - Cone-plate cell: cone-plate-cell.md

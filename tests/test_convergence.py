@@ -72,9 +72,10 @@ def test_noise_free_line_is_exact_and_its_form_ok() -> None:
 
 
 def test_a_curved_series_is_flagged_by_the_lack_of_fit_test() -> None:
-    """eta_r = 500 - 8e6 St^2 (a -64 % drop at St 0.02, none at 0.005) with 1 % noise: a line
-    misses the middle point by ~16 sigma; flagged misfit in nearly every draw, while straight
-    series with the same noise are flagged at about the test's level (5 %)."""
+    """eta_r = 500 - 8e5 St^2 (-64 % at St 0.02, -4 % at 0.005) with 1 % noise: the best line
+    misses the middle state's runs by 5.1 errors each (7.3 errors of their mean); flagged
+    misfit in nearly every draw, while straight series with the same noise are flagged at
+    about the test's level (5 %)."""
     rng = np.random.default_rng(7)
     x = [0.02, 0.01, 0.005]
     curved = [fit_line(*series(x, 500.0, 0.0, 5.0, 2, rng, -8.0e5)).form(0.05) for _ in range(200)]
