@@ -288,3 +288,23 @@ def test_the_cost_estimate_scales_as_its_numerics_say() -> None:
     assert at.loc["strain12", "steps_per_run"] == pytest.approx(12.0 / 2.5 * base, rel=1e-4)
     assert at.loc["n4000", "atom_steps"] == pytest.approx(8.0 * at.loc["strain12", "atom_steps"])
     assert costs["runs"].sum() == 100
+
+
+def test_the_figure_draws_each_series_down_to_its_limit(tmp_path: Path) -> None:
+    """Three panels (St, 1/k, 1/N); each with its states' means and the line's intercept at
+    x = 0 (the limit along that factor: 500 + the other factors' production terms)."""
+    from stf import convergence_figures, plotting
+
+    fig = convergence_figures.convergence_figure(synthetic_table(500.0), FACTOR_STATES)
+    assert len(fig.axes) == 3
+    limits = [
+        [ln.get_ydata()[0] for ln in ax.get_lines() if ln.get_label() == "_limit"]
+        for ax in fig.axes
+    ]
+    # St panel: 500 + 100 (k) + 100 (N) - 20 (strain); k panel: 500 - 80 + 100 - 20;
+    # N panel (at strain 10.5): 500 - 80 + 100 - 30 / 10.5
+    assert limits[0] == [pytest.approx(680.0)]
+    assert limits[1] == [pytest.approx(500.0)]
+    assert limits[2] == [pytest.approx(520.0 - 30.0 / 10.5)]
+    plotting.save_figure(fig, tmp_path / "c.png", data=str(tmp_path / "c.csv"))
+    assert (tmp_path / "c.png").stat().st_size > 0

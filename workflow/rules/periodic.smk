@@ -45,11 +45,8 @@ rule periodic_packing:
         "../scripts/packing_make.py"
 
 
-rule periodic_packing_sized:
-    # Packings of a state with its own n_particles (same template and script, that number).
-    input:
-        code=import_closure("workflow/scripts/packing_make.py"),
-        template=LMP_INPUTS / "packing.in",
+use rule periodic_packing as periodic_packing_sized with:
+    # Packings of a state with its own n_particles: the same job at that number.
     output:
         data=f"{periodic_plan.PACKINGS}/n{{n}}/phi{{phi}}_seed{{seed}}.data",
         summary=f"{periodic_plan.PACKINGS}/n{{n}}/phi{{phi}}_seed{{seed}}.json",
@@ -59,20 +56,8 @@ rule periodic_packing_sized:
         "benchmarks/periodic/packing_n{n}_phi{phi}_seed{seed}.tsv"
     wildcard_constraints:
         n=r"\d+",
-        phi=r"[0-9.]+",
-        seed=r"\d+",
-    threads: config["packing"]["mpi_tasks"]
-    resources:
-        tasks=config["packing"]["mpi_tasks"],
     params:
         n_particles=lambda wildcards: int(wildcards.n),
-        max_overlap=config["packing"]["max_overlap"],
-        radius_ratio=config["suspension"]["radius_ratio"],
-        volume_ratio=config["suspension"]["volume_ratio"],
-        solid_fraction=lambda wildcards: float(wildcards.phi),
-        seed=lambda wildcards: int(wildcards.seed),
-    script:
-        "../scripts/packing_make.py"
 
 
 rule periodic_shear:

@@ -10,6 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from stf.convergence import (
     TABLE_COLUMNS,
@@ -23,7 +24,7 @@ from stf.plotting import label_panel, require_columns, style
 #: the panels: factor, x label, title
 PANELS = (
     ("stokes", "Stokes number St", "inertia: St -> 0"),
-    ("stiffness", "1 / k (a / F0)", "stiffness: rigid limit 1/k -> 0"),
+    ("stiffness", "k_production / k", "stiffness: rigid limit 1/k -> 0"),
     ("size", "1 / N", "size: N -> infinity"),
 )
 
@@ -37,7 +38,8 @@ def point_label(control: str, phi: float, point: float) -> str:
 def convergence_figure(table: pd.DataFrame, factors: Mapping[str, Sequence[str]]) -> Figure:
     """Three panels (:data:`PANELS`): per (phi, control, rate or stress), the state means of a
     factor's series (``factors``: factor -> its states, the convergence config) with their
-    weighted errors (stf.convergence.weighted_mean) against the factor's variable, and the
+    weighted errors (stf.convergence.weighted_mean) against the factor's variable (1/k over
+    its production value: k scales with the rate), and the
     fitted line (stf.convergence.series_fit) drawn down to the limit 0 (open marker: the
     intercept). A factor without a series is an empty panel saying so."""
     require_columns(table, TABLE_COLUMNS, "convergence table")
@@ -52,7 +54,10 @@ def convergence_figure(table: pd.DataFrame, factors: Mapping[str, Sequence[str]]
                 if own.empty:
                     continue
                 colour = f"C{k % 10}"
-                x = factor_variable(own, factor)
+                fit, x_production = series_fit(own, factor, states)
+                # 1/k goes as 1/rate: the stiffness panel shows it over the production value
+                scale = x_production if factor == "stiffness" else 1.0
+                x = factor_variable(own, factor) / scale
                 means = [
                     (
                         float(np.mean(x[(own["state"] == s).to_numpy()])),
@@ -67,15 +72,23 @@ def convergence_figure(table: pd.DataFrame, factors: Mapping[str, Sequence[str]]
                 xs, ys, es = (np.array(v) for v in zip(*means, strict=True))
                 label = point_label(control, phi, point)
                 ax.errorbar(xs, ys, yerr=es, fmt="o", color=colour, label=label)
-                fit, _ = series_fit(own, factor, states)
                 if np.isfinite(fit.slope):
                     line = np.linspace(0.0, float(xs.max()), 20)
-                    ax.plot(line, fit.at(line), "--", color=colour, lw=0.8, label=f"_{label} fit")
+                    ax.plot(
+                        line,
+                        fit.at(line * scale),
+                        "--",
+                        color=colour,
+                        lw=0.8,
+                        label=f"_{label} fit",
+                    )
                     ax.plot([0.0], [fit.intercept], "o", color=colour, mfc="none", label="_limit")
             if not states:
                 ax.text(0.5, 0.5, "no series", transform=ax.transAxes, ha="center")
             ax.set_yscale("log")
             ax.set_xlim(left=0.0)
+            ax.xaxis.set_major_locator(MaxNLocator(4))
+            ax.ticklabel_format(axis="x", style="sci", scilimits=(-2, 3))
             label_panel(ax, xlabel, "relative viscosity eta_r", title, fontsize=7)
         fig.tight_layout()
     return fig
