@@ -139,7 +139,7 @@ def synthetic_table(eta_limit: float, skip: tuple[str, ...] = ()) -> pd.DataFram
             rows.append(
                 {
                     "state": state,
-                    "phi": 0.57,
+                    "phi": 0.57 + 1e-5 * (seed - 1.5) * (n / 500),  # each packing's own phi
                     "control": "rate",
                     "shear_rate_1_per_s": 1000.0,
                     "imposed_shear_stress_pa": float("nan"),

@@ -239,7 +239,7 @@ def extrapolate(
     production_state: str,
     misfit_level: float = 0.05,
 ) -> pd.DataFrame:
-    """Per (phi, control, rate or stress) of the production state's runs
+    """Per (phi to 4 decimals, control, rate or stress) of the production state's runs
     (:func:`extrapolated_columns`):
 
     * each factor's line (:func:`series_fit`) is moved from its production variable x_p (its
@@ -256,6 +256,7 @@ def extrapolate(
       value and the sum (form ``missing``), a factor the config does not vary ``not_run``
       (left out of the sums); a misfitting form is kept and flagged ``misfit``.
     """
+    table = table.assign(phi=table["phi"].round(4))  # the packings' measured phi, per seed and N
     prod = table[table["state"] == production_state]
     keys = prod.assign(point=point_key(prod))[["phi", "control", "point"]].drop_duplicates()
     out = []

@@ -43,7 +43,7 @@ def convergence_figure(table: pd.DataFrame, factors: Mapping[str, Sequence[str]]
     fitted line (stf.convergence.series_fit) drawn down to the limit 0 (open marker: the
     intercept). A factor without a series is an empty panel saying so."""
     require_columns(table, TABLE_COLUMNS, "convergence table")
-    keyed = table.assign(point=point_key(table))
+    keyed = table.assign(point=point_key(table), phi=table["phi"].round(4))
     groups = list(keyed.groupby(["control", "phi", "point"], sort=True))
     with style():
         fig, axes = plt.subplots(1, len(PANELS), figsize=(12.0, 3.8))
