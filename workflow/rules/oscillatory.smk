@@ -10,7 +10,7 @@ PER_OSC_RUN = periodic_plan.OSCILLATORY_RUN
 rule periodic_oscillatory:
     input:
         packing=lambda w: periodic_plan.packing_file(
-            config, w.phi, w.seed, rules.make_packing.output.data
+            config, w.phi, w.seed, rules.make_packing.output.data, w.state
         ),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
@@ -33,9 +33,9 @@ rule periodic_oscillatory:
         seed=r"\d+",
         frequency=r"[0-9.e+-]+",
         amplitude=r"[0-9.e+-]+",
-    threads: PER["mpi_tasks"]
+    threads: periodic_tasks
     resources:
-        tasks=PER["mpi_tasks"],
+        tasks=periodic_tasks,
     params:
         spec=lambda w: oscillatory_run_spec(
             config,
