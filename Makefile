@@ -116,6 +116,7 @@ onset: bootstrap
 dst: bootstrap
 	$(BIN)/python -m stf.publish --out docs/results/dst --tables periodic -- \
 	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
+	  results/micro/periodic/controller_stability.csv \
 	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml
 
 # The manual (docs/, mkdocs.yml) as a site in site/: its generated numbers must be current, and

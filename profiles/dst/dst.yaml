@@ -4,6 +4,7 @@
 # same packings side by side. An overlay of config.yaml run with `make dst`, i.e.
 #   python -m stf.publish --out docs/results/dst --tables periodic -- .venv/bin/snakemake \
 #     results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
+#     results/micro/periodic/controller_stability.csv \
 #     --cores 2 --keep-going --configfile profiles/dst/dst.yaml
 # (resumable: rerun the same command). It holds only what differs from config.yaml:
 # - friction coefficient 1 for the frictional state (the frictionless control stays mu = 0);
@@ -16,7 +17,9 @@
 # - 4 strain units per run, two packings: 2 x (9 + 12 + 1) = 44 LAMMPS runs of 500 spheres
 #   (~3 CPU-min each: ~1.1 h on 2 cores);
 # - runs whose stress control misses the imposed stress are kept and flagged (stress_held = false,
-#   not stationary): on the unstable branch of an S-curve they are the measurement.
+#   not stationary): on the unstable branch of an S-curve they are the measurement;
+# - controller_stability.csv says, between neighbouring rates, whether the loop can hold the
+#   curve there (the slope s against the network's measured relaxation strain).
 periodic:
   seeds: [20261212, 20261213]
   strain: 4.0

@@ -144,3 +144,28 @@ rule periodic_table:
 
 
 FINAL_TARGETS.extend(rules.periodic_table.output)
+
+
+rule periodic_controller_stability:
+    # Whether the stress loop can hold the flow curve between neighbouring rates: the slope s of
+    # the rate-controlled curve against the network's relaxation strain (stf.run.controller_stability).
+    input:
+        code=import_closure("workflow/scripts/controller_stability.py"),
+        table=rules.periodic_table.output.table,
+        summaries=[f"{run}/summary.json" for run in periodic_plan.rate_runs(config)],
+        series=[f"{run}/series.csv" for run in periodic_plan.rate_runs(config)],
+    output:
+        "results/micro/periodic/controller_stability.csv",
+    log:
+        "logs/periodic/controller_stability.log",
+    params:
+        controller_strain=PER["stress_control"]["relaxation_strain"],
+    script:
+        "../scripts/controller_stability.py"
+
+
+if PER["shear_stresses_pa"] or any(
+    periodic_plan.state_list(config, state, "shear_stresses_pa")
+    for state in PER["states"]
+):
+    FINAL_TARGETS.extend(rules.periodic_controller_stability.output)
