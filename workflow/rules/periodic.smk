@@ -7,6 +7,7 @@
 from stf.geometry import periodic_plan
 from stf.geometry.periodic import run_spec, stress_run_spec
 
+PER = config["periodic"]
 PER_RUN = periodic_plan.RATE_RUN
 PER_STRESS_RUN = periodic_plan.STRESS_RUN
 PER_CONTROL_INPUTS = [
