@@ -16,7 +16,7 @@ with fail_cleanly(snakemake.log[0]):
     )
     table.to_csv(snakemake.output.table, index=False, float_format="%.8g")
     with open(snakemake.log[0], "a") as fh:
-        for factor in FACTORS:
+        for factor, variable in FACTORS.items():
             forms = table[f"form_{factor}"].value_counts().to_dict()
-            fh.write(f"{factor}: forms {forms}\n")
+            fh.write(f"{factor} (eta_r linear in {variable}): forms {forms}\n")
         fh.write(f"{len(table)} points -> {snakemake.output.table}\n")

@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-#: factor -> (its variable's column in the convergence table, how it is computed from it)
+#: factor -> the variable its form is linear in (computed by :func:`factor_variable`; limit 0)
 FACTORS: dict[str, str] = {
     "stokes": "St",
     "stiffness": "1/k",
