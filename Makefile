@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye clean
 
 all: run
 
@@ -118,6 +118,13 @@ dst: bootstrap
 	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
 	  results/micro/periodic/controller_stability.csv \
 	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml
+
+# How the onset scales with the Debye length (profiles/debye/debye.yaml: lambda_D 2.5, 5 and 10 nm
+# at phi 0.57, ~40 min on 2 cores, resumable) into docs/results/debye/.
+debye: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/debye --tables periodic -- \
+	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv \
+	  --cores $(CORES) --keep-going --configfile profiles/debye/debye.yaml
 
 # The manual (docs/, mkdocs.yml) as a site in site/: its generated numbers must be current, and
 # mkdocs treats every warning (a broken link or anchor, a page missing from the nav) as an error
