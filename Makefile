@@ -123,7 +123,7 @@ dst: bootstrap
 # at phi 0.57, ~40 min on 2 cores, resumable) into docs/results/debye/.
 debye: bootstrap
 	$(BIN)/python -m stf.publish --out docs/results/debye --tables periodic -- \
-	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv \
+	  $(BIN)/snakemake results/micro/periodic/onset_stress.csv \
 	  --cores $(CORES) --keep-going --configfile profiles/debye/debye.yaml
 
 # The manual (docs/, mkdocs.yml) as a site in site/: its generated numbers must be current, and

@@ -2,7 +2,7 @@
 # periodic cell at phi 0.57 for lambda_D = 2.5, 5 (the default) and 10 nm, an overlay of
 # config.yaml run with `make debye`, i.e.
 #   python -m stf.publish --out docs/results/debye --tables periodic -- .venv/bin/snakemake \
-#     results/micro/periodic/flow_curve_stress.csv --cores 2 --keep-going \
+#     results/micro/periodic/onset_stress.csv --cores 2 --keep-going \
 #     --configfile profiles/debye/debye.yaml
 # (resumable: rerun the same command). The double layer's force unit F0 = 2 pi eps_r eps_0
 # psi0^2 a / lambda_D moves every stress as psi0^2 exactly (tests/test_units.py); lambda_D enters

@@ -164,8 +164,24 @@ rule periodic_controller_stability:
         "../scripts/controller_stability.py"
 
 
-if PER["shear_stresses_pa"] or any(
-    periodic_plan.state_list(config, state, "shear_stresses_pa")
+rule periodic_onset_stress:
+    # The midpoint onset of each state's stress-controlled curve (stf.onset_stress).
+    input:
+        code=import_closure("workflow/scripts/onset_stress.py"),
+        table=rules.periodic_table.output.stress_table,
+    output:
+        "results/micro/periodic/onset_stress.csv",
+    log:
+        "logs/periodic/onset_stress.log",
+    script:
+        "../scripts/onset_stress.py"
+
+
+_PER_STRESS_COUNTS = [
+    len(periodic_plan.state_list(config, state, "shear_stresses_pa"))
     for state in PER["states"]
-):
+]
+if max(_PER_STRESS_COUNTS, default=0) > 0:
     FINAL_TARGETS.extend(rules.periodic_controller_stability.output)
+if min((n for n in _PER_STRESS_COUNTS if n > 0), default=0) >= 3:
+    FINAL_TARGETS.extend(rules.periodic_onset_stress.output)

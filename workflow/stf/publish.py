@@ -49,6 +49,7 @@ PERIODIC_TABLES = {
     "results/micro/periodic/viscosity.csv": "flow_curve_rate.csv",
     "results/micro/periodic/viscosity_runs.csv": "runs.csv",
     "results/micro/periodic/controller_stability.csv": "controller_stability.csv",
+    "results/micro/periodic/onset_stress.csv": "onset_stress.csv",
     "results/figures/onset.png": "onset.png",
     "results/figures/onset.csv": "onset.csv",
 }
