@@ -159,8 +159,11 @@ def law_files(cfg: Mapping[str, Any]) -> list[str]:
 
 
 def law_callable(spec: str | Mapping[str, Any], field: str, base_dir: str | Path = "."):
-    """Callable eta(gd) from a path or an inline dict (rheology.law); names ``field`` on error."""
+    """Callable eta(gd) from a path or an inline dict (rheology.law), or the oscillatory law
+    eta*(w, gamma0) of a JSON whose model is ``oscillatory`` (rheology.oscillatory_law);
+    names ``field`` on error."""
     from rheology.law import law_from_dict, load_law  # lazy: STF interfaces only
+    from rheology.oscillatory_law import OscillatoryLaw, is_oscillatory, load_oscillatory_law
 
     if isinstance(spec, str):
         path = Path(spec)
@@ -169,11 +172,13 @@ def law_callable(spec: str | Mapping[str, Any], field: str, base_dir: str | Path
         if not path.is_file():
             raise ValueError(f"{field} = {spec!r}: law file does not exist ({path})")
         try:
+            if is_oscillatory(json.loads(path.read_text())):
+                return load_oscillatory_law(path)
             return load_law(path)
         except (ValueError, KeyError, json.JSONDecodeError) as exc:
             raise ValueError(f"{field} = {spec!r}: {exc}") from exc
     try:
-        return law_from_dict(dict(spec))
+        return OscillatoryLaw(spec) if is_oscillatory(spec) else law_from_dict(dict(spec))
     except (ValueError, KeyError) as exc:
         raise ValueError(f"{field}: {exc}") from exc
 

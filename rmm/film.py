@@ -44,10 +44,12 @@ def couette_impedance(
     velocity of an oscillating Couette film (one wall fixed, one moving), Pa s / m.
 
     omega may be complex (the blast's shifted synthesis frequencies w + i eps: Z there is
-    the causal film's transfer function). Series for |q h| < 1e-3 (Z = eta/h + eta q^2 h / 3),
+    the causal film's transfer function); so may the viscosity (a linear viscoelastic film,
+    eta* = (G'' + i G') / w: the same momentum balance with eta* in place of eta). Series for |q h| < 1e-3 (Z = eta/h + eta q^2 h / 3),
     eta q for Re(q h) > 20."""
     om = np.asarray(omega)
-    eta = np.asarray(viscosity, dtype=float)
+    eta = np.asarray(viscosity)
+    eta = eta.astype(complex) if np.iscomplexobj(eta) else eta.astype(float)
     q = np.sqrt(-1j * om * density / eta)
     q = np.where(q.real < 0, -q, q)
     qh = q * thickness
@@ -103,5 +105,6 @@ def wall_rate_factor(impedance: np.ndarray, thickness: float, viscosity: np.ndar
     the moving wall z = h (|cosh(q z)|^2 = cosh^2(z/d) - sin^2(z/d) grows with z), where the
     wall traction eta dv/dz = Z V gives |dv/dz| = |Z| |V| / eta, i.e. the factor
     |Z| h / eta = |q h coth(q h)|: 1 for a Couette film (Z = eta / h, delta >> h), ~ sqrt(2)
-    h / delta once the Stokes layer of depth delta is thinner than the film."""
-    return np.abs(np.asarray(impedance)) * thickness / np.asarray(viscosity, dtype=float)
+    h / delta once the Stokes layer of depth delta is thinner than the film. A complex
+    (viscoelastic) eta* enters by its modulus: |dv/dz| = |Z| |V| / |eta*|."""
+    return np.abs(np.asarray(impedance)) * thickness / np.abs(np.asarray(viscosity))

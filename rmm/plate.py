@@ -8,19 +8,30 @@ Interfaces carry a uniform viscous slip law sigma_xz = C d(Delta u_x)/dt with
 Delta = (layer above) - (layer below), i.e. sigma_xz = -i w C Delta u_x; C = inf is a
 bonded interface, C = 0 a frictionless slip interface, and an STF interface has
 C = eta_eq / h_f with eta_eq found by the equivalent-linear iteration, or the complex
-Couette impedance eta q coth(q h_f) of a film with inertia (rmm.film).
+Couette impedance eta q coth(q h_f) of a film with inertia (rmm.film). An STF film on an
+oscillatory law (an object with ``complex_viscosity(omega, gamma0)``, e.g.
+rheology.oscillatory_law.OscillatoryLaw) has the complex C* = eta*(w, gamma0) / h_f,
+eta* = (G'' + i G') / w (Im C* > 0 stores), iterated on its wall strain amplitude gamma0.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any, Protocol
 
 import numpy as np
 
 from rmm.schema import default
 
 ViscosityLaw = Callable[[np.ndarray], np.ndarray]
+
+
+class OscillatoryViscosity(Protocol):
+    """A film law eta*(w, gamma0) (Pa s, complex, exp(-i w t)) at angular frequencies w and
+    wall strain amplitudes gamma0."""
+
+    def complex_viscosity(self, omega: Any, gamma0: Any) -> np.ndarray: ...
 
 INTERFACE_TYPES = ("bonded", "slip", "viscous", "stf", "viscoelastic")
 
@@ -100,13 +111,14 @@ class Interface:
     G* Delta u_x / h_f = -i w C Delta u_x, so C(w) = G* / (-i w h_f), Re C > 0; the
     constrained-layer polymer of Ross, Kerwin & Ungar). An stf film with
     ``film_density_kg_m3`` has the inertial (oscillating Couette) impedance
-    C = eta q coth(q h_f) instead (rmm.film).
+    C = eta q coth(q h_f) instead (rmm.film). An stf ``law`` is a callable eta(gd) (the
+    steady law) or an ``OscillatoryViscosity`` (``oscillatory``: C* = eta*(w, gamma0) / h_f).
     """
 
     kind: str = "bonded"
     c_eq_pa_s_per_m: complex | None = None
     film_thickness_m: float | None = None
-    law: ViscosityLaw | None = field(default=None, compare=False)
+    law: ViscosityLaw | OscillatoryViscosity | None = field(default=None, compare=False)
     law_name: str = ""
     film_density_kg_m3: float | None = None
     shear_modulus_pa: float | None = None
@@ -124,8 +136,10 @@ class Interface:
         if self.kind == "stf":
             if not (self.film_thickness_m is not None and self.film_thickness_m > 0):
                 raise ValueError("an stf interface needs film_thickness_m > 0")
-            if self.law is None or not callable(self.law):
-                raise ValueError("an stf interface needs a callable law eta(gd)")
+            if self.law is None or not (callable(self.law) or self.oscillatory):
+                raise ValueError(
+                    "an stf interface needs a callable law eta(gd) or an oscillatory law"
+                )
         if self.kind == "viscoelastic" and not (
             (self.film_thickness_m or 0) > 0
             and (self.shear_modulus_pa or 0) > 0
@@ -160,20 +174,46 @@ class Interface:
             return c.real if c.imag == 0 else c
         raise ValueError("an stf interface has no fixed C")
 
+    @property
+    def oscillatory(self) -> bool:
+        """An stf film on an oscillatory law eta*(w, gamma0)."""
+        return self.kind == "stf" and hasattr(self.law, "complex_viscosity")
+
     def c_from_viscosity(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
-        """STF: C = eta / h_f, or the Couette impedance eta q coth(q h_f) with film inertia."""
+        """STF: C = eta / h_f, or the Couette impedance eta q coth(q h_f) with film inertia
+        (eta complex for a viscoelastic film: eta* = (G'' + i G') / w)."""
         assert self.film_thickness_m is not None
-        eta = np.asarray(eta, dtype=float)
+        eta = np.asarray(eta)
+        eta = eta.astype(complex) if np.iscomplexobj(eta) else eta.astype(float)
         if self.film_density_kg_m3 is None:
             return eta / self.film_thickness_m
         from rmm.film import couette_impedance
 
         return couette_impedance(omega, self.film_thickness_m, self.film_density_kg_m3, eta)
 
+    def complex_viscosity(self, omega: np.ndarray, strain: np.ndarray) -> np.ndarray:
+        """Oscillatory STF: eta*(w, gamma0) of the film's law (Pa s, complex); ValueError if
+        Re eta* <= 0 or not finite (an active or a garbage film)."""
+        assert self.oscillatory
+        eta = np.asarray(self.law.complex_viscosity(omega, strain), dtype=complex)
+        bad = ~(np.isfinite(eta) & (eta.real > 0))
+        if np.any(bad):
+            i = np.flatnonzero(bad)[0]
+            raise ValueError(
+                f"oscillatory stf law {self.law_name or 'eta*'!r} returned eta* = "
+                f"{eta.ravel()[i]:.4g} Pa s; Re eta* must be finite and > 0"
+            )
+        return eta
+
     def viscosity(self, rate: np.ndarray) -> np.ndarray:
         """STF: eta(gd) of the film's law (Pa s); ValueError if the law gives eta <= 0 or NaN
         (a negative C would be an active film, NaN a silent garbage result)."""
         assert self.law is not None
+        if self.oscillatory:
+            raise ValueError(
+                f"stf law {self.law_name or 'eta*'!r} is an oscillatory law eta*(w, gamma0): "
+                "it has no steady viscosity eta(gd) (a blast or a Newtonian reference needs one)"
+            )
         rate = np.asarray(rate, dtype=float)
         eta = np.asarray(self.law(rate), dtype=float)
         bad = ~(np.isfinite(eta) & (eta > 0))

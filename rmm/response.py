@@ -17,7 +17,10 @@ loaded face and pushing into the plate):
 
 STF interfaces: C = eta_eq / h_f (or the inertial film impedance, rmm.film), eta_eq the
 energy-equivalent viscosity of the cycle and the window (or eta at a rate statistic, see
-``StfOptions`` and ``effective_rate``), iterated (log relaxation) to a fixed point.
+``StfOptions`` and ``effective_rate``), iterated (log relaxation) to a fixed point. A film on
+an oscillatory law (rmm.plate.OscillatoryViscosity) iterates on its wall strain amplitude
+instead: gamma0 = (the ``effective_rate`` statistic of its wall rate) / w, and
+C* = eta*(w, gamma0) / h_f (or the inertial impedance with eta*), complex.
 
 A little over the project's ~500 lines: the response synthesis and the STF fixed point share
 one sweep plan and one set of per-frequency fields; splitting them would pass those around.
@@ -369,6 +372,11 @@ class FrequencyResponse:
     max_rate: np.ndarray  # (N-1, F) peak slip rate over x, 1/s
     observation_half_width_m: float = float("nan")
     eta_eq: np.ndarray | None = None  # (N-1, F) Pa s (STF films only, NaN otherwise)
+    #: (N-1, F) complex eta*(w, gamma0) of films on an oscillatory law (Pa s), NaN otherwise;
+    #: their eta_eq is Re eta* = G''/w
+    complex_viscosity: np.ndarray | None = None
+    #: (N-1, F) the oscillatory films' strain amplitude gamma0 at which C* was taken
+    strain_amplitude: np.ndarray | None = None
     #: the contour of each frequency's last solve (fixed-C solves around the result reuse it)
     plan: SweepPlan | None = field(default=None, repr=False, compare=False)
 
@@ -410,6 +418,8 @@ class FrequencyResponse:
             if inertial:
                 cols[f"c_eq_imag_{i + 1}_pa_s_per_m"] = np.imag(self.c_eq[i])
             cols[f"eta_eq_{i + 1}_pa_s"] = eta[i]
+            if self.complex_viscosity is not None and np.any(np.isfinite(self.complex_viscosity[i])):
+                cols[f"eta_imag_{i + 1}_pa_s"] = np.imag(self.complex_viscosity[i])
             cols[f"strain_amp_eff_{i + 1}"] = self.strain_eff[i]
             cols[f"strain_amp_max_{i + 1}"] = self.max_strain[i]
         for i in range(self.c_eq.shape[0]):
@@ -475,6 +485,14 @@ def frequency_response(
     with it on the corrected contour. A frequency whose pole corrections could not be
     verified (``rmm.near_poles``: a circle not shown to hold its pole alone, or a pole's dip
     parameter not converged) has converged = False.
+
+    A film on an oscillatory law iterates the same way on log gamma0 instead of log eta:
+    start gamma0 = initial_rate / w, C* = eta*(w, gamma0) / h_f (the inertial impedance with
+    eta* when the film has a density), target gamma0 = the film's wall-rate statistic
+    ``effective_rate`` (``energy_equivalent``: the dissipation-weighted one; the wall rate
+    as for a steady film, ``_rates``) over w; converged when |gamma0_target / gamma0 - 1| <
+    tolerance. The cycle needs no average here: the first harmonic's G'' gives the energy a
+    nonlinear film dissipates per cycle exactly (pi G'' gamma0^2).
     """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.min() < 20.0:
@@ -493,11 +511,25 @@ def frequency_response(
         )
     n_if = plate.n_layers - 1
     stf_idx = [i for i, itf in enumerate(plate.interfaces) if itf.kind == "stf"]
+    osc_idx = [i for i in stf_idx if plate.interfaces[i].oscillatory]
+    steady_idx = [i for i in stf_idx if i not in osc_idx]
+    if osc_idx and stf.threshold_strain is not None:
+        raise ValueError(
+            "stf_iteration.threshold_strain does not apply to a film on an oscillatory law "
+            "(its strain dependence is measured); set it to null"
+        )
     om_all = 2 * np.pi * f
-    eta = np.full((n_if, f.size), np.nan)
+    eta = np.full((n_if, f.size), np.nan)  # steady films: eta; oscillatory films: |eta*|
+    eta_star = np.full((n_if, f.size), np.nan, dtype=complex)
+    strain = np.full((n_if, f.size), np.nan)  # the oscillatory films' iterated gamma0
     c = np.empty((n_if, f.size), dtype=complex)
     for i, itf in enumerate(plate.interfaces):
-        if itf.kind == "stf":
+        if itf.oscillatory:
+            strain[i] = stf.initial_rate_1_per_s / om_all
+            eta_star[i] = itf.complex_viscosity(om_all, strain[i])
+            eta[i] = np.abs(eta_star[i])
+            c[i] = itf.c_from_viscosity(eta_star[i], om_all)
+        elif itf.kind == "stf":
             eta[i] = itf.viscosity(np.full(f.size, stf.initial_rate_1_per_s))
             c[i] = itf.c_from_viscosity(eta[i], om_all)
         else:
@@ -509,6 +541,8 @@ def frequency_response(
     peak = np.full((n_if, f.size), np.nan)
     c_out = c.copy()
     eta_out = eta.copy()
+    star_out = eta_star.copy()
+    strain_out = strain.copy()
     converged = np.zeros(f.size, dtype=bool)
     iterations = np.zeros(f.size, dtype=int)
     active = np.arange(f.size)
@@ -530,6 +564,8 @@ def frequency_response(
         peak[:, active] = pk
         c_out[:, active] = c[:, active]
         eta_out[:, active] = eta[:, active]
+        star_out[:, active] = eta_star[:, active]
+        strain_out[:, active] = strain[:, active]
         iterations[active] = it
         if not stf_idx:
             converged[:] = True
@@ -537,10 +573,15 @@ def frequency_response(
         done = np.ones(active.size, dtype=bool)
         resid = np.zeros(active.size)
         fac = _wall_factor(plate, res, eta[:, active])
-        targets = {i: _target_viscosity(plate, i, res, e[i], stf, fac[i]) for i in stf_idx}
+        # the iterated variable: eta of a steady film, gamma0 of an oscillatory one
+        now = {i: eta[i, active] for i in steady_idx}
+        now.update({i: strain[i, active] for i in osc_idx})
+        targets = {i: _target_viscosity(plate, i, res, e[i], stf, fac[i]) for i in steady_idx}
+        # the oscillatory film's wall strain amplitude: its wall-rate statistic over w
+        targets.update({i: np.maximum(e[i] / om_all[active], 1e-300) for i in osc_idx})
         for i in stf_idx:
-            step = np.log(targets[i] / eta[i, active])
-            done &= np.abs(targets[i] / eta[i, active] - 1.0) < stf.tolerance
+            step = np.log(targets[i] / now[i])
+            done &= np.abs(targets[i] / now[i] - 1.0) < stf.tolerance
             resid = np.maximum(resid, np.abs(step))
         # adaptive relaxation: halve r where the log-eta residual grew (oscillation)
         r = relax[active]
@@ -548,10 +589,18 @@ def frequency_response(
         relax[active] = r
         prev_resid[active] = resid
         for i in stf_idx:
-            x = np.log(eta[i, active])
+            x = np.log(now[i])
             relaxed = (1 - r) * x + r * np.log(targets[i])
-            eta[i, active] = np.exp(bracket.step(i, active, x, np.log(targets[i]) - x, relaxed))
-            c[i, active] = plate.interfaces[i].c_from_viscosity(eta[i, active], om_all[active])
+            new = np.exp(bracket.step(i, active, x, np.log(targets[i]) - x, relaxed))
+            itf = plate.interfaces[i]
+            if itf.oscillatory:
+                strain[i, active] = new
+                eta_star[i, active] = itf.complex_viscosity(om_all[active], new)
+                eta[i, active] = np.abs(eta_star[i, active])
+                c[i, active] = itf.c_from_viscosity(eta_star[i, active], om_all[active])
+            else:
+                eta[i, active] = new
+                c[i, active] = itf.c_from_viscosity(new, om_all[active])
         converged[active[done]] = True
         active = active[~done]
         if active.size == 0:
@@ -575,6 +624,7 @@ def frequency_response(
             peak[i] = np.nan
     if not np.any(c_out.imag != 0):
         c_out = c_out.real
+    eta_out[osc_idx] = star_out[osc_idx].real  # an oscillatory film reports eta' = G''/w
     return FrequencyResponse(
         frequency_hz=f,
         uz_top=uz,
@@ -589,6 +639,8 @@ def frequency_response(
         observation_half_width_m=float(numerics.observation_half_width_m),
         eta_eq=eta_out,
         plan=plan,
+        complex_viscosity=star_out if osc_idx else None,
+        strain_amplitude=strain_out if osc_idx else None,
     )
 
 

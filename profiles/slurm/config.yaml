@@ -66,6 +66,7 @@ set-resources:
   fit_viscosity: {runtime: 20, mem_mb: 2000}
   figure_fit: {runtime: 10, mem_mb: 2000}
   fit_reference: {runtime: 20, mem_mb: 2000}
+  fit_oscillatory_law: {runtime: 10, mem_mb: 2000}
   rmm_response: {runtime: 120, mem_mb: 4000}
   rmm_blast: {runtime: 120, mem_mb: 4000}
   rmm_dispersion: {runtime: 60, mem_mb: 2000}

@@ -4,6 +4,9 @@
 #   fit_viscosity: results/micro/{geometry}/viscosity.csv (+ flow_curve_stress.csv) -> law.json + models.csv
 #   figure_fit: the tables and the law -> results/figures/fit_stress_space.* and fit_flow_curve.*
 #   fit_reference: the user's reference_data CSV (optional) -> reference_models.csv
+#   fit_oscillatory_law: results/micro/periodic/oscillatory.csv -> oscillatory_law.json, the
+#                   complex viscosity eta*(omega, gamma0) of the plate's oscillatory films
+#                   (rheology.oscillatory_law; in the target only with oscillatory.enabled)
 _FIT = config["fit"]
 _FIT_DIR = "results/fit"
 _FIT_PHI = _FIT["solid_fraction"]
@@ -89,3 +92,25 @@ if _FIT["reference_data"]:
             "../scripts/fit_viscosity.py"
 
     FINAL_TARGETS.extend(rules.fit_reference.output)
+
+
+rule fit_oscillatory_law:
+    input:
+        table=rules.oscillatory_table.output.table,
+        code=import_closure("workflow/scripts/fit_oscillatory_law.py"),
+    output:
+        law=f"{_FIT_DIR}/oscillatory_law.json",
+    log:
+        "logs/fit/fit_oscillatory_law.log",
+    threads: 1
+    resources:
+        tasks=1,
+    params:
+        phi=_FIT_PHI,
+        state=_FIT["state"],
+    script:
+        "../scripts/fit_oscillatory_law.py"
+
+
+if config["oscillatory"]["enabled"]:
+    FINAL_TARGETS.extend(rules.fit_oscillatory_law.output)

@@ -1,0 +1,204 @@
+"""The plate's STF film on an oscillatory law eta*(w, gamma0) (rheology.oscillatory_law):
+the viscous and elastic limits against the plate's fixed interfaces, the wall-strain fixed
+point, and the law's interpolation and refusals. Synthetic laws only (no LAMMPS)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from rheology.oscillatory_export import oscillatory_law_dict, write_oscillatory_law
+from rheology.oscillatory_law import OscillatoryLaw, load_oscillatory_law
+from rmm.config import build_model, validate_plate_config
+from rmm.plate import Interface, Layer, Plate
+from rmm.response import Load, Numerics, StfOptions, frequency_response, harmonic_solve
+
+STEEL = Layer(0.02, 2.0e11, 0.3, 7850.0)
+H_FILM = 1.0e-4
+FREQS = np.array([300.0, 1000.0, 3000.0])
+AMPS = np.array([1e-4, 1e-3, 1e-2, 1e-1, 1.0])
+NUMERICS = Numerics(x_points=101)
+
+
+def table(storage, loss, freqs=FREQS, amps=AMPS, phi=0.57, state="frictional") -> pd.DataFrame:
+    """An oscillatory table (the columns of results/micro/periodic/oscillatory.csv the law
+    reads) of G'(f, gamma0) = storage(f, gamma0), G'' = loss(f, gamma0), errors 5 %."""
+    rows = []
+    for f in freqs:
+        for a in amps:
+            g1, g2 = float(storage(f, a)), float(loss(f, a))
+            rows.append({"phi": phi, "state": state, "frequency_hz": f, "strain_amplitude": a,
+                         "storage_modulus_pa": g1, "storage_modulus_err_pa": 0.05 * abs(g1),
+                         "loss_modulus_pa": g2, "loss_modulus_err_pa": 0.05 * g2,
+                         "i3_over_i1": 0.0, "stationary": True})  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def law(storage, loss, **kw) -> OscillatoryLaw:
+    return OscillatoryLaw(oscillatory_law_dict(table(storage, loss, **kw), 0.57, "frictional"))
+
+
+def plate(itf: Interface, n: int = 3) -> Plate:
+    return Plate.uniform(STEEL, n, itf)
+
+
+def osc_film(lw, density=None) -> Interface:
+    return Interface("stf", film_thickness_m=H_FILM, law=lw, law_name="osc",
+                     film_density_kg_m3=density)  # fmt: skip
+
+
+LOAD = Load(amplitude_n_per_m=1.0e6)
+
+
+def test_viscous_oscillatory_law_is_the_viscous_film():
+    """G' = 0, eta' = 2 Pa s at every frequency and amplitude: the film is C = eta'/h exactly
+    (same input power as a viscous interface of that C to 1e-9), and with the film's inertia
+    the steady film of a constant eta = 2 Pa s (the same Couette impedance)."""
+    eta = 2.0
+    lw = law(lambda f, a: 0.0, lambda f, a: eta * 2 * np.pi * f)
+    res = frequency_response(plate(osc_film(lw)), FREQS, LOAD, NUMERICS)
+    ref = frequency_response(
+        plate(Interface("viscous", c_eq_pa_s_per_m=eta / H_FILM)), FREQS, LOAD, NUMERICS
+    )
+    assert res.converged.all()
+    np.testing.assert_allclose(res.input_power, ref.input_power, rtol=1e-9)
+    np.testing.assert_allclose(np.real(res.c_eq), eta / H_FILM, rtol=1e-12)
+    np.testing.assert_allclose(np.imag(res.c_eq), 0.0, atol=1e-9 * eta / H_FILM)
+    np.testing.assert_allclose(res.eta_eq, eta, rtol=1e-12)
+    rho = 1738.0
+    res_i = frequency_response(plate(osc_film(lw, rho)), FREQS, LOAD, NUMERICS)
+    steady = Interface("stf", film_thickness_m=H_FILM, law=lambda g: np.full(np.shape(g), eta),
+                       film_density_kg_m3=rho)  # fmt: skip
+    ref_i = frequency_response(plate(steady), FREQS, LOAD, NUMERICS)
+    np.testing.assert_allclose(res_i.input_power, ref_i.input_power, rtol=1e-9)
+    np.testing.assert_allclose(res_i.c_eq, ref_i.c_eq, rtol=1e-9)
+
+
+def test_elastic_oscillatory_law_is_the_viscoelastic_layer():
+    """G' = 1 MPa, G'' = 0.3 MPa at every frequency and amplitude (eta* = (G'' + i G')/w, so
+    Im C* > 0): the plate of the viscoelastic interface G' (1 - 0.3 i), C = G* / (-i w h), to
+    1e-9 in the input power and C; and with G'' -> 0 (a spring layer: 1e-9 G'), the lossless
+    viscoelastic layer, which dissipates nothing."""
+    g1 = 1.0e6
+    for tan_delta in (0.3, 1e-9):
+        lw = law(lambda f, a: g1, lambda f, a, t=tan_delta: t * g1)
+        res = frequency_response(plate(osc_film(lw)), FREQS, LOAD, NUMERICS)
+        ve = Interface("viscoelastic", film_thickness_m=H_FILM, shear_modulus_pa=g1,
+                       shear_loss_factor=tan_delta)  # fmt: skip
+        ref = frequency_response(plate(ve), FREQS, LOAD, NUMERICS)
+        assert res.converged.all()
+        c_ref = ve.c_at(2 * np.pi * FREQS)
+        assert np.all(c_ref.imag > 0)
+        np.testing.assert_allclose(res.c_eq, np.broadcast_to(c_ref, res.c_eq.shape), rtol=1e-9)
+        np.testing.assert_allclose(res.input_power, ref.input_power, rtol=1e-9)
+        np.testing.assert_allclose(res.dissipated_power, ref.dissipated_power, rtol=1e-8,
+                                   atol=1e-12 * np.max(ref.input_power))  # fmt: skip
+
+
+def _thickening(f, a):
+    """G'' = w eta'(gamma0), eta' = 1 Pa s (1 + (gamma0 / 1e-3)): thickening with strain."""
+    return 2 * np.pi * f * 1.0 * (1.0 + a / 1e-3)
+
+
+@pytest.mark.parametrize("statistic", ["max", "energy_equivalent"])
+def test_wall_strain_iteration_converges_to_its_fixed_point(statistic):
+    """A strain-thickening law (eta' x 11 from gamma0 = 1e-4 to 1e-2, G' = G''/2) at a load
+    that takes the film into it: the iteration converges, and at the returned C* a fixed-C
+    solve of the plate gives back the strain: gamma0 = (statistic of |Delta v(x)|) / (w h)
+    within the tolerance, and C* = eta*(w, gamma0) / h at that gamma0."""
+    lw = law(lambda f, a: 0.5 * _thickening(f, a), _thickening)
+    itf = osc_film(lw)
+    pl = plate(itf)
+    stf = StfOptions(effective_rate=statistic, tolerance=1e-6, max_iterations=60)
+    load = Load(amplitude_n_per_m=1.0e4)
+    res = frequency_response(pl, FREQS, load, NUMERICS, stf)
+    assert res.converged.all() and np.all(res.iterations > 2)
+    gamma = res.strain_amplitude
+    assert np.all((gamma > 1e-3) & (gamma < 5e-2))  # inside the grid, where eta* varies
+    om = 2 * np.pi * FREQS
+    np.testing.assert_allclose(res.c_eq, lw.complex_viscosity(om, gamma) / H_FILM, rtol=1e-12)
+    fixed = harmonic_solve(pl, FREQS, load, res.c_eq, NUMERICS)
+    slip_rate = om[:, None, None] * np.abs(fixed.slip)  # |Delta v(x)| (F, N-1, X)
+    if statistic == "max":
+        stat = slip_rate.max(axis=-1)
+    else:  # dissipation weighted
+        x = fixed.x
+        stat = np.trapezoid(slip_rate**3, x, axis=-1) / np.trapezoid(slip_rate**2, x, axis=-1)
+    gamma_back = stat.T / (om * H_FILM)
+    np.testing.assert_allclose(gamma_back, gamma, rtol=1e-5)
+    np.testing.assert_allclose(res.strain_eff, gamma, rtol=1e-5)
+
+
+def test_interpolation_is_log_log_exact_for_power_laws_and_clamps_the_amplitude():
+    """log|G*| and the loss angle bilinear in (log w, log gamma0): G' ~ f^0.5 gamma0^-0.2 and
+    G'' ~ f gamma0^-0.2 (loss angle varying) are recovered between the nodes to 1e-12 where
+    the angle is constant along the segment; gamma0 below and above the grid takes the end
+    values; the error interpolates the nodes' 5 %."""
+    lw = law(lambda f, a: 1e3 * f**0.5 * a**-0.2, lambda f, a: 2e3 * f**0.5 * a**-0.2)
+    om = 2 * np.pi * np.array([500.0, 2000.0])
+    gam = np.array([3e-3, 0.3])
+    g1, g2 = lw.moduli(om, gam)
+    f = om / (2 * np.pi)
+    np.testing.assert_allclose(g1, 1e3 * f**0.5 * gam**-0.2, rtol=1e-12)
+    np.testing.assert_allclose(g2, 2e3 * f**0.5 * gam**-0.2, rtol=1e-12)
+    eta = lw.complex_viscosity(om, gam)
+    np.testing.assert_allclose(eta, (g2 + 1j * g1) / om, rtol=1e-14)
+    low = lw.complex_viscosity(om, 1e-9)
+    np.testing.assert_allclose(low, lw.complex_viscosity(om, AMPS[0]), rtol=1e-14)
+    high = lw.complex_viscosity(om, 50.0)
+    np.testing.assert_allclose(high, lw.complex_viscosity(om, AMPS[-1]), rtol=1e-14)
+    err_re, err_im = lw.complex_viscosity_error(2 * np.pi * 1000.0, 1e-2)
+    assert err_re == pytest.approx(0.05 * eta_at(lw, 1000.0, 1e-2).real, rel=1e-12)
+    assert err_im == pytest.approx(0.05 * eta_at(lw, 1000.0, 1e-2).imag, rel=1e-12)
+
+
+def eta_at(lw, f, a):
+    return complex(lw.complex_viscosity(2 * np.pi * f, a))
+
+
+def test_law_refuses_frequencies_outside_its_range_and_missing_keys(tmp_path):
+    """A frequency outside the grid is refused (no extrapolation in w); a law JSON without a
+    frequency range, a table without a grid point, or one with G'' <= 0, with one line."""
+    lw = law(lambda f, a: 1.0, lambda f, a: 1.0)
+    with pytest.raises(ValueError, match=r"outside its frequency_range_hz \[300, 3000\]"):
+        lw.complex_viscosity(2 * np.pi * 100.0, 1e-3)
+    d = oscillatory_law_dict(table(lambda f, a: 1.0, lambda f, a: 1.0), 0.57, "frictional")
+    del d["laws"][0]["frequency_range_hz"]
+    path = tmp_path / "law.json"
+    path.write_text(json.dumps(d))
+    with pytest.raises(ValueError) as exc:
+        load_oscillatory_law(path)
+    msg = str(exc.value)
+    assert "\n" not in msg and "no 'frequency_range_hz' [lo, hi]" in msg and str(path) in msg
+    gap = table(lambda f, a: 1.0, lambda f, a: 1.0).iloc[1:]
+    with pytest.raises(ValueError, match=r"no row at 300 Hz, strain amplitude 0.0001"):
+        oscillatory_law_dict(gap, 0.57, "frictional")
+    with pytest.raises(ValueError, match=r"loss_modulus_pa <= 0"):
+        law(lambda f, a: 1.0, lambda f, a: 0.0)
+    with pytest.raises(ValueError, match=r"no entry for phi = 0.5, state = 'frictional'"):
+        oscillatory_law_dict(table(lambda f, a: 1.0, lambda f, a: 1.0), 0.5, "frictional")
+
+
+def test_plate_file_reads_an_oscillatory_law_json_and_the_blast_refuses_it(tmp_path):
+    """A plate section whose stf ``law`` names an oscillatory law JSON gets the oscillatory
+    film (rmm.config.law_callable); a blast, which needs a steady eta(gd), refuses it."""
+    from rmm.blast import BlastSpec, blast_response
+
+    csv = tmp_path / "oscillatory.csv"
+    table(lambda f, a: 0.0, lambda f, a: 2 * np.pi * f).to_csv(csv, index=False)
+    out = tmp_path / "oscillatory_law.json"
+    write_oscillatory_law(csv, out, 0.57, "frictional")
+    cfg = validate_plate_config(
+        {"layer_count": 2, "frequencies_hz": [1000.0],
+         "interfaces": [{"type": "stf", "film_thickness_m": H_FILM, "law": str(out)}]}
+    )  # fmt: skip
+    model = build_model(cfg)
+    itf = model["plate"].interfaces[0]
+    assert itf.oscillatory
+    res = frequency_response(model["plate"], model["frequencies"], LOAD, NUMERICS)
+    assert res.c_eq[0, 0] == pytest.approx(1.0 / H_FILM, rel=1e-12)
+    with pytest.raises(ValueError, match="oscillatory law"):
+        blast_response(model["plate"], BlastSpec(time_samples=16), NUMERICS)
