@@ -15,6 +15,13 @@ thickness h_f and fluid, each of the N - 1 interfaces carries the film:
 - ``polymer``: a constrained viscoelastic layer of complex shear modulus G* (``POLYMER``,
   Interface kind ``viscoelastic``, C = G* / (-i w h_f)).
 
+``film_law`` names the STF film's law: ``steady`` (the rows above) and, given an oscillatory
+law eta*(w, gamma0) (rheology.oscillatory_law), ``oscillatory`` rows of the stf fluid at
+the map frequencies inside the law's frequency range (the wall-strain iteration of
+rmm.response; no blast: a transient has no strain amplitude at a frequency, so their blast
+columns are empty). The Newtonian and polymer films do not depend on the STF law: listed
+once, with film_law ``steady``.
+
 Columns: ``added_mass_kg_m2`` = (N - 1) rho_film h_f (all films of the stack per plate
 area; the STF and Newtonian films at ``design_map.film_density_kg_m3``);
 ``film_continuum_valid``, false for a suspension film thinner than ``min_film_diameters``
@@ -169,6 +176,25 @@ def point(
     return out
 
 
+def harmonic_point(
+    plate: Plate,
+    frequency_hz: np.ndarray,
+    load: Load,
+    numerics: Numerics,
+    stf: StfOptions,
+    plan,
+) -> dict[str, np.ndarray]:
+    """``point`` without the blast: the films' C, their geometric-mean |C|, the windowed
+    dissipated fraction and convergence (an oscillatory film's map point)."""
+    fr = frequency_response(plate, frequency_hz, load, numerics, stf, plan=plan)
+    return {
+        "c": fr.c_eq,
+        "c_eq_pa_s_per_m": np.exp(np.mean(np.log(np.abs(fr.c_eq)), axis=0)),
+        "dissipated_fraction": fr.dissipated_fraction,
+        "converged": fr.converged,
+    }
+
+
 def add_flexural(plate: Plate, frequency_hz: np.ndarray, points: list[dict]) -> None:
     """Modal loss factor (rmm.modal) and flexural_converged (its real root found) of every
     point (same layers, own C) from one call over all their (C, frequency) pairs; drops ``c``.
@@ -228,6 +254,7 @@ def design_map(
     dm: Mapping[str, Any],
     stf_law,
     bands=None,
+    oscillatory_law=None,
 ) -> tuple[dict[str, list], dict[str, list]]:
     """Rows of design_map.csv and of design_map_c_sweep.csv from a validated plate section
     ``cfg`` and the map's grid ``dm`` (materials, film_thickness_m, frequencies_hz,
@@ -237,7 +264,8 @@ def design_map(
     ``bands``: None, or a callable (plate, settings, plans, nominal point) -> (flexural
     points, finish) of an STF point (stf.plate.cases.design_bands): the points (dicts with
     ``c``) join the material's batched flexural search, finish() returns the band columns
-    merged into the point's rows."""
+    merged into the point's rows. ``oscillatory_law``: None, or an oscillatory law
+    eta*(w, gamma0) whose stf rows (film_law ``oscillatory``) join the map."""
     from rmm.config import continuum_valid
 
     s = map_settings(cfg, dm)
@@ -268,6 +296,7 @@ def design_map(
                 # continuum: kept, flagged (the polymer is a continuum at any thickness)
                 valid = fluid == "polymer" or continuum_valid(h, s["diameter"], s["min_diameters"])
                 res[h, fluid]["film_continuum_valid"] = np.full(f.size, bool(valid))
+        osc, f_osc = _oscillatory_points(mat, h_layer, count, dm, s, oscillatory_law, plans[0])
         c_imp = impedance_optimum(bare)
         cs = c_imp * np.geomspace(1e-3, 1e3, dm["c_sweep_count"])
         swept = [{"c": np.full((count - 1, f.size), c)} for c in cs]
@@ -278,23 +307,48 @@ def design_map(
             }
         band_points = [p for pts, _ in pending.values() for p in pts]
         add_flexural(bare, f, [*res.values(), *swept, *band_points])
+        if osc:
+            add_flexural(bare, f_osc, list(osc.values()))
         _sweep_rows(sweep, mat, f, cs, c_imp, swept)
         for (h, fluid), r in res.items():
             r.pop("eta_harmonic")
             r.pop("eta_blast")
             if fluid == "stf" and bands is not None:
                 r.update(pending[h][1]())
-            records += _records(mat, h, fluid, f, r, numerics, s["blast"])
+            records += _records(mat, h, fluid, f, r, numerics, "steady")
+        for h, r in osc.items():
+            records += _records(mat, h, "stf", f_osc, r, numerics, "oscillatory")
     return _columns(records), sweep
 
 
-def _records(mat, h, fluid, f, res, numerics, blast) -> list[dict]:
+def _oscillatory_points(mat, h_layer, count, dm, s, law, plan) -> tuple[dict, np.ndarray]:
+    """The stf film on an oscillatory ``law`` at each map film thickness, at the map
+    frequencies inside the law's range ({} without a law or without such a frequency)."""
+    from rmm.config import continuum_valid
+
+    f = s["frequencies"]
+    inside = np.flatnonzero(law.covers(f)) if law is not None else np.array([], dtype=int)
+    out = {}
+    for h in dm["film_thickness_m"] if inside.size else []:
+        itf = Interface("stf", film_thickness_m=h, law=law, law_name="oscillatory",
+                        film_density_kg_m3=s["density"])  # fmt: skip
+        plate = material_plate(mat, h_layer, count, itf)
+        r = harmonic_point(plate, f[inside], s["load"], s["numerics"], s["stf"], plan.subset(inside))
+        r["added_mass_kg_m2"] = np.full(inside.size, (count - 1) * s["density"] * h)
+        valid = continuum_valid(h, s["diameter"], s["min_diameters"])
+        r["film_continuum_valid"] = np.full(inside.size, bool(valid))
+        out[h] = r
+    return out, f[inside]
+
+
+def _records(mat, h, fluid, f, res, numerics, film_law: str) -> list[dict]:
     """One row per map frequency."""
     tag = window_tag(numerics.observation_half_width_m)
     fixed = {
         "layer_material": mat,
         "film_thickness_m": h,
         "fluid": fluid,
+        "film_law": film_law,
         "blast_window_half_width_m": numerics.observation_half_width_m,
     }
     out = []

@@ -13,9 +13,10 @@ ROOT = Path(__file__).resolve().parents[1]
 SNAKEMAKE = str(Path(sys.executable).parent / "snakemake")
 
 
-def dry_run(*args: str) -> str:
+def dry_run(*args: str, target: str | None = None) -> str:
+    """The dry run's output (of ``target``, default the default target); ``args`` options."""
     proc = subprocess.run(
-        [SNAKEMAKE, "-n", "--forceall", "--quiet", "rules", *args],
+        [SNAKEMAKE, *([target] if target else []), "-n", "--forceall", "--quiet", "rules", *args],
         cwd=ROOT,
         capture_output=True,
         text=True,
@@ -54,14 +55,43 @@ def test_full_dag_dry_runs(configfile: str | None, rate_jobs: int, stress_jobs: 
     assert counts["periodic_shear"] == rate_jobs
     assert counts["periodic_shear_stress"] == stress_jobs
     assert "periodic_oscillatory" not in counts and "oscillatory_table" not in counts
+    assert "fit_oscillatory_law" not in counts
 
 
 def test_the_oscillatory_profile_adds_its_runs_to_the_default_target() -> None:
-    """profiles/oscillatory enables the opt-in stage: 2 states x 1 frequency x 2 amplitudes."""
-    counts = job_counts(dry_run("--configfile", "profiles/oscillatory/oscillatory.yaml"))
+    """profiles/oscillatory enables the opt-in stage: 2 states x 1 frequency x 2 amplitudes,
+    the table and the oscillatory film law (fit_oscillatory_law), which the design map reads;
+    the default run's jobs are as they were."""
+    profile = ("--configfile", "profiles/oscillatory/oscillatory.yaml")
+    counts = job_counts(dry_run(*profile))
+    default = job_counts(dry_run())
     assert counts["periodic_oscillatory"] == 4
     assert counts["oscillatory_table"] == 1
-    assert counts["periodic_shear"] == 2 + 1  # the default run's jobs are unchanged
+    assert counts["fit_oscillatory_law"] == 1
+    added = {"periodic_oscillatory": 4, "oscillatory_table": 1, "fit_oscillatory_law": 1}
+    assert {k: v for k, v in counts.items() if k not in added and k != "total"} == {
+        k: v for k, v in default.items() if k != "total"
+    }
+    assert counts["total"] == default["total"] + sum(added.values())
+    design = job_counts(dry_run(*profile, target="results/rmm/design_map.csv"))
+    assert design["fit_oscillatory_law"] == 1 and design["periodic_oscillatory"] == 4
+    assert "fit_oscillatory_law" not in job_counts(dry_run(target="results/rmm/design_map.csv"))
+    # fit.film_law: steady (the profile's): the responses keep the steady law only
+    assert "fit_oscillatory_law" not in job_counts(
+        dry_run(*profile, target="results/rmm/response_stf_unit.csv")
+    )
+
+
+def test_film_law_oscillatory_puts_the_law_under_the_stf_responses_only(tmp_path: Path) -> None:
+    """fit.film_law: oscillatory (with the plate's frequencies inside the oscillatory ones):
+    the STF responses need the oscillatory law, the bonded one does not."""
+    overlay = tmp_path / "film_law.yaml"
+    overlay.write_text("fit: {film_law: oscillatory}\nrmm: {frequencies_hz: [1000.0]}\n")
+    args = ("--configfile", "profiles/oscillatory/oscillatory.yaml", str(overlay))
+    stf = job_counts(dry_run(*args, target="results/rmm/response_stf_thick.csv"))
+    assert stf["fit_oscillatory_law"] == 1
+    bonded = job_counts(dry_run(*args, target="results/rmm/response_bonded.csv"))
+    assert "fit_oscillatory_law" not in bonded
 
 
 # Cluster executors name a job's script with Job.format_wildcards: Snakemake's default

@@ -9,7 +9,10 @@
 # The STF films read the fitted law (results/fit/law.json, rule fit_viscosity) or whatever
 # law files config["rmm"]["interfaces"] names; the study's quadratic is the inline
 # comparison law config["rmm"]["workflow"]["comparison_law"]. config["rmm"] is the section as
-# stf.config resolved it (plate keys normalised by rmm, frequencies listed).
+# stf.config resolved it (plate keys normalised by rmm, frequencies listed). The oscillatory
+# law (results/fit/oscillatory_law.json, rule fit_oscillatory_law): the STF responses' films
+# with fit.film_law = oscillatory, the design map's film_law = oscillatory rows whenever
+# oscillatory.enabled.
 from rmm.config import law_files as _rmm_law_files
 from stf.plate.cases import BLAST_CASES as _RMM_BLAST_CASES
 from stf.plate.cases import RESPONSE_CASES as _RMM_RESPONSE_CASES
@@ -21,12 +24,23 @@ _RMM_MODELS = [
     f"{Path(p).parent}/models.csv" for p in _RMM_LAWS if p == "results/fit/law.json"
 ]
 _RMM_DIR = "results/rmm"
+_RMM_OSC_LAW = (
+    [rules.fit_oscillatory_law.output.law] if config["oscillatory"]["enabled"] else []
+)
+# the STF response cases' films on the oscillatory law (fit.film_law: oscillatory)
+_RMM_FILM_LAW = _RMM_OSC_LAW if config["fit"]["film_law"] == "oscillatory" else []
+
+
+def _rmm_film_law(case):
+    """The oscillatory law file of a response case's STF films ([] for the others)."""
+    return _RMM_FILM_LAW if case.startswith("stf_") else []
 
 
 rule rmm_response:
     input:
         laws=_RMM_LAWS,
         models=_RMM_MODELS,
+        oscillatory_law=lambda w: _rmm_film_law(w.case),
         code=import_closure("workflow/scripts/rmm_response.py"),
     output:
         table=f"{_RMM_DIR}/response_{{case}}.csv",
@@ -42,6 +56,7 @@ rule rmm_response:
     params:
         cfg=_RMM,
         case="{case}",
+        oscillatory_law=lambda w: (_rmm_film_law(w.case) or [None])[0],
     script:
         "../scripts/rmm_response.py"
 
@@ -89,6 +104,7 @@ rule rmm_design_map:
     input:
         laws=_RMM_LAWS,
         models=_RMM_MODELS,
+        oscillatory_law=_RMM_OSC_LAW,
         code=import_closure("workflow/scripts/rmm_design_map.py"),
     output:
         table=f"{_RMM_DIR}/design_map.csv",
@@ -102,6 +118,7 @@ rule rmm_design_map:
         tasks=1,
     params:
         cfg=_RMM,
+        oscillatory_law=(_RMM_OSC_LAW or [None])[0],
     script:
         "../scripts/rmm_design_map.py"
 

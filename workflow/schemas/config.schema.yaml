@@ -968,6 +968,10 @@ properties:
         description: what load_law does outside the fitted shear-rate range (clamp = hold the end values, extrapolate = evaluate the formula); it warns once either way
         enum: [clamp, extrapolate]
         default: clamp
+      film_law:
+        description: "law of the plate's STF films in the response cases stf_unit and stf_thick: steady = the fitted steady-shear law eta(gd) at the film's rate amplitude (results/fit/law.json); oscillatory = the complex viscosity eta*(omega, gamma0) = (G'' + i G')/omega of the oscillatory stage (results/fit/oscillatory_law.json, rule fit_oscillatory_law) at the film's wall strain amplitude, C* = eta*/h (docs/plate-model.md); it needs oscillatory.enabled, fit.state among oscillatory.states, fit.solid_fraction among periodic.solid_fractions and rmm.frequencies_hz inside the oscillatory frequencies (the law is not extrapolated in frequency). The thickening load, the Newtonian and quadratic references and the blast keep the steady law; the design map holds rows of both laws whenever oscillatory.enabled"
+        enum: [steady, oscillatory]
+        default: steady
       reference_data:
         description: optional CSV of the user's own flow curves (columns gd [1/s], eta [Pa s] or sigma [Pa], optional eta_err [Pa s], source), fitted the same way into results/fit/reference_models.csv; null = none
         type: [string, "null"]

@@ -13,7 +13,9 @@ snakemake = globals()["snakemake"]
 
 with logged(snakemake.log[0]):
     t0 = time.perf_counter()
-    cols = run_response_case(snakemake.params.cfg, snakemake.params.case)
+    cols = run_response_case(
+        snakemake.params.cfg, snakemake.params.case, snakemake.params.oscillatory_law
+    )
     write_table(cols, Path(snakemake.output.table))
     logging.info(
         "case %s: %d frequencies, %d not converged, %.1f s",

@@ -34,6 +34,7 @@ def constraint_errors(config: Config) -> list[str]:
         *_core_range(config),
         *_repulsion_bound(config),
         *_oscillation(config),
+        *_film_law(config),
     ]
 
 
@@ -254,3 +255,40 @@ def _oscillation(config: Config) -> Iterator[str]:
     states = list(config["periodic"]["states"])
     for i, state in enumerate(osc["states"]):
         yield from _one_of(f"oscillatory.states[{i}]", state, states, "periodic.states")
+
+
+def _film_law(config: Config) -> Iterator[str]:
+    """The plate's oscillatory film law (results/fit/oscillatory_law.json) is the oscillatory
+    table's at fit.state and fit.solid_fraction: with oscillatory.enabled both must be run;
+    fit.film_law = oscillatory needs the stage, and rmm.frequencies_hz inside the oscillatory
+    frequencies (the law is not extrapolated in frequency)."""
+    osc, fit = config["oscillatory"], config["fit"]
+    if fit["film_law"] == "oscillatory" and not osc["enabled"]:
+        yield (
+            "fit.film_law = 'oscillatory' is invalid: needs oscillatory.enabled = true (the "
+            "film law results/fit/oscillatory_law.json comes from the oscillatory table)"
+        )
+    if not osc["enabled"]:
+        return
+    if fit["state"] not in osc["states"]:
+        yield (
+            f"oscillatory.states = {osc['states']!r} is invalid: must include fit.state = "
+            f"{fit['state']!r} (the plate's oscillatory film law is that state's)"
+        )
+    phis = config["periodic"]["solid_fractions"]
+    if not any(math.isclose(p, fit["solid_fraction"], abs_tol=1e-6) for p in phis):
+        yield (
+            f"fit.solid_fraction = {fit['solid_fraction']!r} is invalid: must be one of "
+            f"periodic.solid_fractions ({', '.join(_g(p) for p in phis)}) with "
+            "oscillatory.enabled (the plate's oscillatory film law is at that phi)"
+        )
+    lo, hi = min(osc["frequencies_hz"]), max(osc["frequencies_hz"])
+    outside = [
+        f for f in config["rmm"]["frequencies_hz"] if not lo * (1 - 1e-9) <= f <= hi * (1 + 1e-9)
+    ]
+    if fit["film_law"] == "oscillatory" and outside:
+        yield (
+            f"rmm.frequencies_hz = {outside[0]:g} is invalid: with fit.film_law = 'oscillatory' "
+            f"each must lie in [{_g(lo)}, {_g(hi)}] Hz, the range of oscillatory.frequencies_hz "
+            "(the oscillatory law is not extrapolated in frequency)"
+        )

@@ -12,6 +12,13 @@ parameters, validated with workflow/schemas/config.schema.yaml):
 - ``quadratic_thick``: the STF films with ``workflow.comparison_law`` (by default the
   original study's quadratic) at the thickening load;
 - blast cases ``bonded``, ``stf``, ``newtonian``.
+
+``oscillatory_law`` (the path of an oscillatory law JSON, rheology.oscillatory_law, or None):
+with ``fit.film_law: oscillatory`` the STF films of the stf_unit and stf_thick responses read
+it instead of their configured steady law (the wall-strain iteration of rmm.response); the
+thickening load, the Newtonian and quadratic references and the blast keep the steady law (a
+transient has no strain amplitude at a frequency). The design map adds its oscillatory rows
+whenever the oscillatory stage is on.
 """
 
 from __future__ import annotations
@@ -49,8 +56,11 @@ def _newtonian_overrides(cfg: Mapping[str, Any], model: dict) -> dict[int, Any]:
     return out
 
 
-def case_model(cfg: Mapping[str, Any], case: str, blast: bool = False) -> dict:
-    """Solver objects (rmm.config.build_model) for a workflow case."""
+def case_model(
+    cfg: Mapping[str, Any], case: str, blast: bool = False, oscillatory_law: str | None = None
+) -> dict:
+    """Solver objects (rmm.config.build_model) for a workflow case; ``oscillatory_law``: the
+    law file of the stf case's STF films (harmonic cases only), None: the configured law."""
     c = copy.deepcopy(dict(cfg))
     name = case
     if not blast and case.endswith("_thick"):
@@ -72,6 +82,12 @@ def case_model(cfg: Mapping[str, Any], case: str, blast: bool = False) -> dict:
         model = build_model(c, laws=_newtonian_overrides(cfg, model))
     elif name != "stf":
         raise ValueError(f"unknown rmm case {case!r}")
+    elif oscillatory_law is not None and not blast:
+        c["interfaces"] = [
+            dict(itf, law=oscillatory_law) if itf["type"] == "stf" else itf
+            for itf in c["interfaces"]
+        ]
+        model = build_model(c)
     return model
 
 
@@ -150,14 +166,17 @@ BAND_COLUMNS = {"response_per_power_m_per_w": "response_per_power_m_per_w",
                 "flexural_loss_factor": "loss_factor"}  # fmt: skip
 
 
-def run_response_case(cfg: Mapping[str, Any], case: str) -> dict[str, np.ndarray]:
+def run_response_case(
+    cfg: Mapping[str, Any], case: str, oscillatory_law: str | None = None
+) -> dict[str, np.ndarray]:
     """Response table of a case; STF cases listed in workflow.uncertainty.cases get the law
     uncertainty band of BAND_COLUMNS (stf.plate.uncertainty: ``_p05``/``_p50``/``_p95``, and
-    ``_sd`` for the linearised method), through stf.plate.emulator on the sweep's plan."""
+    ``_sd`` for the linearised method), through stf.plate.emulator on the sweep's plan (NaN
+    bands for films on an oscillatory law: it carries no parameter covariance)."""
     from rmm.response import frequency_response
     from stf.plate.emulator import harmonic_grid
 
-    m = case_model(cfg, case)
+    m = case_model(cfg, case, oscillatory_law=oscillatory_law)
     f, plate = m["frequencies"], m["plate"]
     plan = m["numerics"].plan(plate, 2 * np.pi * f)
     res = frequency_response(plate, f, m["load"], m["numerics"], m["stf"], plan=plan)
@@ -223,9 +242,14 @@ def blast_summary(cfg: Mapping[str, Any], case: str, res) -> dict[str, Any]:
     return out
 
 
-def run_design_map(cfg: Mapping[str, Any]) -> tuple[dict[str, list], dict[str, list]]:
+def run_design_map(
+    cfg: Mapping[str, Any], oscillatory_law: str | None = None
+) -> tuple[dict[str, list], dict[str, list]]:
     """design_map.csv and design_map_c_sweep.csv rows (rmm.design) for the configured STF law;
-    the law's uncertainty (workflow.uncertainty) bands the STF rows (design_bands)."""
+    the law's uncertainty (workflow.uncertainty) bands the STF rows (design_bands); with
+    ``oscillatory_law`` (a law file) also the rows of the STF film on it (film_law
+    ``oscillatory``)."""
+    from rmm.config import law_callable
     from rmm.design import design_map
 
     stf_i = next(i for i, d in enumerate(cfg["interfaces"]) if d["type"] == "stf")
@@ -235,7 +259,8 @@ def run_design_map(cfg: Mapping[str, Any]) -> tuple[dict[str, list], dict[str, l
     if enabled(unc):
         ens, _ = _ensemble(cfg, case_model(cfg, "stf_unit")["plate"])
         bands = partial(design_bands, ens, _scale_grid_s(cfg), unc["method"])
-    return design_map(cfg, cfg["workflow"]["design_map"], law, bands)
+    osc = None if oscillatory_law is None else law_callable(oscillatory_law, "oscillatory law")
+    return design_map(cfg, cfg["workflow"]["design_map"], law, bands, osc)
 
 
 #: design-map columns given a band (the blast's energy columns follow)
