@@ -202,3 +202,93 @@ def test_plate_file_reads_an_oscillatory_law_json_and_the_blast_refuses_it(tmp_p
     assert res.c_eq[0, 0] == pytest.approx(1.0 / H_FILM, rel=1e-12)
     with pytest.raises(ValueError, match="oscillatory law"):
         blast_response(model["plate"], BlastSpec(time_samples=16), NUMERICS)
+
+
+POWER_LAW = {"model": "power_law", "parameters": {"K": 0.5, "n": 1.6},
+             "shear_rate_range_1_per_s": [10.0, 1000.0]}  # fmt: skip
+ETA_LOW = 0.5 * 10.0**0.6  # the power law clamped at its lowest fitted rate
+
+
+def test_design_map_has_both_film_laws_and_the_viscous_limit_is_the_newtonian_film(tmp_path):
+    """With an oscillatory law the map gains film_law = oscillatory stf rows at the map
+    frequencies inside the law's range (1000 Hz of 1000 and 3000 Hz: the law spans 300-1000
+    Hz), with empty blast columns; every other row is film_law = steady and as without the
+    law. A viscous oscillatory law of eta' = the Newtonian film's viscosity gives that film's
+    C, loss factor and dissipated fraction (to 1e-9)."""
+    from workflow_helpers import plate_cfg
+
+    from stf.plate.cases import run_design_map
+
+    csv = tmp_path / "oscillatory.csv"
+    table(lambda f, a: 0.0, lambda f, a: ETA_LOW * 2 * np.pi * f, freqs=np.array([300.0, 1000.0])
+          ).to_csv(csv, index=False)  # fmt: skip
+    law_file = tmp_path / "oscillatory_law.json"
+    write_oscillatory_law(csv, law_file, 0.57, "frictional")
+    dm = {"materials": ["steel"], "film_thickness_m": [1e-4], "frequencies_hz": [1000.0, 3000.0],
+          "load_amplitude_n_per_m": 1e5, "c_sweep_count": 3, "blast_time_samples": 16,
+          "blast_window_s": 0.005, "blast_times_s": [0.001], "contour_nodes": 48,
+          "max_iterations": 6}  # fmt: skip
+    small = {"layer_count": 3, "observation_half_width_m": 0.2, "frequencies_hz": [1000.0],
+             "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
+             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4, "law": POWER_LAW}]}  # fmt: skip
+    cfg = plate_cfg(small, design_map=dm, uncertainty={"method": "none"})
+    rows, _ = run_design_map(cfg, str(law_file))
+    plain, _ = run_design_map(cfg)
+    film_law = np.array(rows["film_law"])
+    assert set(plain["film_law"]) == {"steady"} and len(plain["fluid"]) == 3 * 2
+    osc = film_law == "oscillatory"
+    assert osc.sum() == 1 and np.array(rows["fluid"])[osc] == ["stf"]
+    assert np.array(rows["frequency_hz"])[osc] == [1000.0]
+    steady = ~osc
+    for key, col in plain.items():
+        got = np.array(rows[key])[steady]
+        if got.dtype.kind == "f":
+            np.testing.assert_array_equal(got, np.array(col, dtype=float), err_msg=key)
+        else:
+            np.testing.assert_array_equal(got, np.array(col), err_msg=key)
+    assert np.isnan(np.array(rows["blast_dissipated_energy_j_per_m"], float)[osc]).all()
+    newt = (np.array(rows["fluid"]) == "newtonian") & (np.array(rows["frequency_hz"]) == 1000.0)
+    for key in ("c_eq_pa_s_per_m", "loss_factor", "dissipated_fraction_x0p2m"):
+        col = np.array(rows[key], float)
+        assert col[osc][0] == pytest.approx(col[newt][0], rel=1e-9), key
+
+
+def _config(**overlays) -> dict:
+    import yaml
+
+    from stf.config import check_config
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    config = yaml.safe_load((root / "config.yaml").read_text())
+    for key, value in overlays.items():
+        config[key] = {**config.get(key, {}), **value}
+    return check_config(config, root / "workflow" / "schemas" / "config.schema.yaml")
+
+
+@pytest.mark.parametrize(
+    ("overlays", "expected"),
+    [
+        ({"fit": {"film_law": "oscillatory"}},
+         "fit.film_law = 'oscillatory' is invalid: needs oscillatory.enabled = true"),
+        ({"fit": {"film_law": "oscillatory"}, "oscillatory": {"enabled": True}},
+         "rmm.frequencies_hz = 100 is invalid: with fit.film_law = 'oscillatory' each must "
+         "lie in [1000, 1000] Hz"),
+        ({"oscillatory": {"enabled": True, "states": ["frictionless"]}},
+         "oscillatory.states = ['frictionless'] is invalid: must include fit.state = "
+         "'frictional'"),
+    ],
+)  # fmt: skip
+def test_film_law_oscillatory_without_its_law_is_refused_before_any_job(overlays, expected):
+    """One line naming the key, before any job (stf.config_checks)."""
+    from stf.config import ConfigError
+
+    with pytest.raises(ConfigError) as info:
+        _config(**overlays)
+    assert len(info.value.lines) == 1 and info.value.lines[0].startswith(expected)
+
+
+def test_film_law_defaults_to_steady_and_oscillatory_is_accepted_inside_the_band():
+    assert _config()["fit"]["film_law"] == "steady"
+    ok = _config(fit={"film_law": "oscillatory"}, oscillatory={"enabled": True},
+                 rmm={"frequencies_hz": [1000.0]})  # fmt: skip
+    assert ok["fit"]["film_law"] == "oscillatory"
