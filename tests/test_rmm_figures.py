@@ -91,3 +91,37 @@ def test_design_map_figure_plots_against_added_mass_and_marks_the_best():
     assert set(loss["x_label"]) == {"added mass of the films (kg/m^2)"}
     curve = series(data, "steel: viscous film", "line")
     np.testing.assert_allclose(curve["y"], sweep["loss_factor"])
+
+
+def test_design_map_figure_draws_the_oscillatory_film_law_apart():
+    """Rows of film_law = oscillatory (stf only, no blast columns) are their own series in the
+    loss-factor panel and the C panel, not in the blast panels; the steady STF series keeps
+    only the steady rows."""
+    c = np.geomspace(1e4, 1e10, 3)
+    sweep = pd.DataFrame({"layer_material": "steel", "frequency_hz": 1000.0, "c_pa_s_per_m": c,
+                          "loss_factor": 1e-3, "c_impedance_estimate_pa_s_per_m": 1e7,
+                          "is_optimum": [False, True, False]})  # fmt: skip
+    energy = "blast_dissipated_energy_t5ms_j_per_m"
+    table = pd.DataFrame(
+        {
+            "layer_material": "steel",
+            "film_thickness_m": [1e-4, 1e-4, 1e-4, 1e-4],
+            "fluid": ["stf", "newtonian", "polymer", "stf"],
+            "film_law": ["steady", "steady", "steady", "oscillatory"],
+            "frequency_hz": 1000.0,
+            "added_mass_kg_m2": [0.3, 0.3, 0.2, 0.3],
+            "c_eq_pa_s_per_m": [1e5, 2e4, 3e6, 5e4],
+            "loss_factor": [0.02, 0.01, 0.1, 0.005],
+            energy: [20.0, 2.0, 40.0, np.nan],
+            "blast_peak_deflection_top_m": [5e-3, 6e-3, 3e-3, np.nan],
+        }
+    )
+    data = figure_data(plate_figures.design_map_figure(table, sweep))
+    osc = "steel: stf, oscillatory law"
+    line = data[(data["panel"] == 0) & (data["series"] == osc) & (data["kind"] == "line")]
+    np.testing.assert_allclose(line[["x", "y"]], [[0.3, 0.005]])
+    steady = data[(data["panel"] == 0) & (data["series"] == "steel: stf")]
+    np.testing.assert_allclose(steady[steady["kind"] == "line"][["x", "y"]], [[0.3, 0.02]])
+    assert osc not in set(data[data["panel"].isin([1, 2])]["series"])
+    marks = data[(data["panel"] == 3) & (data["series"] == osc + " films")]
+    np.testing.assert_allclose(marks[["x", "y"]], [[5e4, 0.005]])

@@ -117,9 +117,18 @@ def plate_response_figure(loads: Mapping[str, Mapping[str, pd.DataFrame]]) -> Fi
 
 DESIGN_COLUMNS = ("layer_material", "film_thickness_m", "fluid", "frequency_hz",
                   "added_mass_kg_m2", "loss_factor", "blast_peak_deflection_top_m")  # fmt: skip
-#: the map's fluids: marker, face filled, line style
-DESIGN_FLUIDS = {"stf": ("o", True, "-"), "newtonian": ("s", False, ":"),
-                 "polymer": ("D", True, "--")}  # fmt: skip
+#: the map's series: (fluid, film law) -> label, marker, face filled, line style (the STF on
+#: its oscillatory law: open circles, dash-dot)
+DESIGN_SERIES = {("stf", "steady"): ("stf", "o", True, "-"),
+                 ("stf", "oscillatory"): ("stf, oscillatory law", "o", False, "-."),
+                 ("newtonian", "steady"): ("newtonian", "s", False, ":"),
+                 ("polymer", "steady"): ("polymer", "D", True, "--")}  # fmt: skip
+
+
+def _series_rows(tab: pd.DataFrame, fluid: str, film_law: str) -> pd.DataFrame:
+    """Rows of one map series (a table without ``film_law`` is all steady)."""
+    law = tab["film_law"] if "film_law" in tab.columns else pd.Series("steady", index=tab.index)
+    return tab[(tab["fluid"] == fluid) & (law == film_law)]
 
 
 SWEEP_COLUMNS = ("layer_material", "frequency_hz", "c_pa_s_per_m", "loss_factor",
@@ -149,7 +158,8 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
     loss factor at the middle map frequency, (b) blast energy dissipated by the films at
     the latest reported time, (c) peak top-face deflection; one colour per layer material,
     one marker and line per fluid (STF filled circles, Newtonian open squares, polymer
-    diamonds), 5-95 % bars of the STF rows where the table has ``*_p05``/``*_p95``, and a
+    diamonds; the STF film on its oscillatory law, film_law = oscillatory, open circles and
+    dash-dot, absent from the blast panels), 5-95 % bars of the STF rows where the table has ``*_p05``/``*_p95``, and a
     star on the best row of each panel, named in its title; (d) loss factor vs film C: the
     viscous-C sweep as lines, the map's films as markers, the optimum (triangle) and the
     impedance estimate (dashed vertical)."""
@@ -160,7 +170,8 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
     freqs = sorted(set(table["frequency_hz"]))
     f_show = freqs[len(freqs) // 2]
     at_f = table[table["frequency_hz"] == f_show]
-    once = table.drop_duplicates(["layer_material", "film_thickness_m", "fluid"])
+    keys = ["layer_material", "film_thickness_m", "fluid"]
+    once = table.drop_duplicates(keys + (["film_law"] if "film_law" in table.columns else []))
     panels = (
         (at_f, "loss_factor", True, f"flexural loss factor at {f_show:g} Hz"),
         (once, energy, True, "blast energy dissipated\nby the films (J/m)"),
@@ -172,14 +183,14 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
         for ax, (tab, col, largest, ylabel) in zip(ax_list, panels, strict=True):
             for k, mat in enumerate(mats):
                 colour = f"C{k % 7}"
-                for fluid, (marker, filled, ls) in DESIGN_FLUIDS.items():
-                    tf = tab[(tab["layer_material"] == mat) & (tab["fluid"] == fluid)]
+                for (fluid, law), (name, marker, filled, ls) in DESIGN_SERIES.items():
+                    tf = _series_rows(tab[tab["layer_material"] == mat], fluid, law)
                     tf = tf.sort_values("added_mass_kg_m2")
-                    if tf.empty:
+                    if tf.empty or not np.isfinite(tf[col].to_numpy(float)).any():
                         continue
                     x = tf["added_mass_kg_m2"].to_numpy(float)
                     ax.plot(x, tf[col].to_numpy(float), ls=ls, marker=marker, color=colour,
-                            mfc=colour if filled else "none", label=f"{mat}: {fluid}")  # fmt: skip
+                            mfc=colour if filled else "none", label=f"{mat}: {name}")  # fmt: skip
                     if f"{col}_p05" in tf.columns:
                         lo = tf[f"{col}_p05"].to_numpy(float)
                         hi = tf[f"{col}_p95"].to_numpy(float)
@@ -208,11 +219,13 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
                          ls="--", lw=0.9)  # fmt: skip
             if "c_eq_pa_s_per_m" in at_f.columns:
                 tm = at_f[at_f["layer_material"] == mat]
-                for fluid, (marker, filled, _) in DESIGN_FLUIDS.items():
-                    tf = tm[tm["fluid"] == fluid]
+                for (fluid, law), (name, marker, filled, _) in DESIGN_SERIES.items():
+                    tf = _series_rows(tm, fluid, law)
+                    if tf.empty:
+                        continue
                     ax_c.plot(tf["c_eq_pa_s_per_m"], tf["loss_factor"], marker, ls="none",
                               mec=colour, mfc=colour if filled else "none",
-                              label=f"{mat}: {fluid} films")  # fmt: skip
+                              label=f"{mat}: {name} films")  # fmt: skip
         ax_c.set_xscale("log")
         ax_c.set_yscale("log")
         label_panel(ax_c, "film |C| = |traction / slip velocity| (Pa s/m)",
