@@ -162,8 +162,11 @@ def law_callable(spec: str | Mapping[str, Any], field: str, base_dir: str | Path
     """Callable eta(gd) from a path or an inline dict (rheology.law), or the oscillatory law
     eta*(w, gamma0) of a JSON whose model is ``oscillatory`` (rheology.oscillatory_law);
     names ``field`` on error."""
-    from rheology.law import law_from_dict, load_law  # lazy: STF interfaces only
-    from rheology.oscillatory_law import OscillatoryLaw, is_oscillatory, load_oscillatory_law
+    from rheology.law import ViscosityLaw, law_from_dict, read_law_json  # lazy: STF only
+    from rheology.oscillatory_law import OscillatoryLaw, is_oscillatory
+
+    def any_law(d: Any) -> Any:
+        return OscillatoryLaw(d) if is_oscillatory(d) else ViscosityLaw(d)
 
     if isinstance(spec, str):
         path = Path(spec)
@@ -172,9 +175,7 @@ def law_callable(spec: str | Mapping[str, Any], field: str, base_dir: str | Path
         if not path.is_file():
             raise ValueError(f"{field} = {spec!r}: law file does not exist ({path})")
         try:
-            if is_oscillatory(json.loads(path.read_text())):
-                return load_oscillatory_law(path)
-            return load_law(path)
+            return read_law_json(path, any_law)
         except (ValueError, KeyError, json.JSONDecodeError) as exc:
             raise ValueError(f"{field} = {spec!r}: {exc}") from exc
     try:

@@ -333,7 +333,8 @@ def _oscillatory_points(mat, h_layer, count, dm, s, law, plan) -> tuple[dict, np
         itf = Interface("stf", film_thickness_m=h, law=law, law_name="oscillatory",
                         film_density_kg_m3=s["density"])  # fmt: skip
         plate = material_plate(mat, h_layer, count, itf)
-        r = harmonic_point(plate, f[inside], s["load"], s["numerics"], s["stf"], plan.subset(inside))
+        sub = plan.subset(inside)
+        r = harmonic_point(plate, f[inside], s["load"], s["numerics"], s["stf"], sub)
         r["added_mass_kg_m2"] = np.full(inside.size, (count - 1) * s["density"] * h)
         valid = continuum_valid(h, s["diameter"], s["min_diameters"])
         r["film_continuum_valid"] = np.full(inside.size, bool(valid))

@@ -45,8 +45,8 @@ def couette_impedance(
 
     omega may be complex (the blast's shifted synthesis frequencies w + i eps: Z there is
     the causal film's transfer function); so may the viscosity (a linear viscoelastic film,
-    eta* = (G'' + i G') / w: the same momentum balance with eta* in place of eta). Series for |q h| < 1e-3 (Z = eta/h + eta q^2 h / 3),
-    eta q for Re(q h) > 20."""
+    eta* = (G'' + i G') / w: the same momentum balance with eta* in place of eta). Series
+    for |q h| < 1e-3 (Z = eta/h + eta q^2 h / 3), eta q for Re(q h) > 20."""
     om = np.asarray(omega)
     eta = np.asarray(viscosity)
     eta = eta.astype(complex) if np.iscomplexobj(eta) else eta.astype(float)

@@ -33,6 +33,7 @@ class OscillatoryViscosity(Protocol):
 
     def complex_viscosity(self, omega: Any, gamma0: Any) -> np.ndarray: ...
 
+
 INTERFACE_TYPES = ("bonded", "slip", "viscous", "stf", "viscoelastic")
 
 

@@ -418,8 +418,9 @@ class FrequencyResponse:
             if inertial:
                 cols[f"c_eq_imag_{i + 1}_pa_s_per_m"] = np.imag(self.c_eq[i])
             cols[f"eta_eq_{i + 1}_pa_s"] = eta[i]
-            if self.complex_viscosity is not None and np.any(np.isfinite(self.complex_viscosity[i])):
-                cols[f"eta_imag_{i + 1}_pa_s"] = np.imag(self.complex_viscosity[i])
+            star = self.complex_viscosity
+            if star is not None and np.any(np.isfinite(star[i])):
+                cols[f"eta_imag_{i + 1}_pa_s"] = np.imag(star[i])
             cols[f"strain_amp_eff_{i + 1}"] = self.strain_eff[i]
             cols[f"strain_amp_max_{i + 1}"] = self.max_strain[i]
         for i in range(self.c_eq.shape[0]):

@@ -230,7 +230,8 @@ def test_design_map_has_both_film_laws_and_the_viscous_limit_is_the_newtonian_fi
           "max_iterations": 6}  # fmt: skip
     small = {"layer_count": 3, "observation_half_width_m": 0.2, "frequencies_hz": [1000.0],
              "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
-             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4, "law": POWER_LAW}]}  # fmt: skip
+             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4,
+                             "law": POWER_LAW}]}  # fmt: skip
     cfg = plate_cfg(small, design_map=dm, uncertainty={"method": "none"})
     rows, _ = run_design_map(cfg, str(law_file))
     plain, _ = run_design_map(cfg)

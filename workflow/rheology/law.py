@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import json
 import logging
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -192,14 +192,19 @@ def law_from_dict(d: Mapping[str, Any], extrapolation: str | None = None) -> Vis
     return ViscosityLaw(d, extrapolation)
 
 
-def load_law(path: str | Path, extrapolation: str | None = None) -> ViscosityLaw:
-    """Callable eta(gd) from a law JSON file; ``extrapolation`` overrides the file's mode."""
+def read_law_json(path: str | Path, build: Callable[[Any], Any]) -> Any:
+    """``build(d)`` of the dictionary a law JSON file holds; ValueError naming the file."""
     path = Path(path)
     try:
         d = json.loads(path.read_text())
     except json.JSONDecodeError as exc:
         raise ValueError(f"{path}: not a JSON law file ({exc})") from exc
     try:
-        return ViscosityLaw(d, extrapolation)
+        return build(d)
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from exc
+
+
+def load_law(path: str | Path, extrapolation: str | None = None) -> ViscosityLaw:
+    """Callable eta(gd) from a law JSON file; ``extrapolation`` overrides the file's mode."""
+    return read_law_json(path, lambda d: ViscosityLaw(d, extrapolation))

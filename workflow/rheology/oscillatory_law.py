@@ -45,13 +45,14 @@ JSON keys: ``model`` = ``oscillatory``; ``selected`` {phi, state}: the law the p
 
 from __future__ import annotations
 
-import json
 import logging
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from rheology.law import read_law_json
 
 MODEL = "oscillatory"
 #: relative slack of the frequency range (a grid frequency given with 8 digits)
@@ -122,9 +123,7 @@ class OscillatoryLaw:
                 )
         g1, g2 = grids["storage_modulus_pa"], grids["loss_modulus_pa"]
         if np.any(g2 <= 0):
-            raise ValueError(
-                f"oscillatory law ({what}) has loss_modulus_pa <= 0 (an active film)"
-            )
+            raise ValueError(f"oscillatory law ({what}) has loss_modulus_pa <= 0 (an active film)")
         self.storage_modulus_pa, self.loss_modulus_pa = g1, g2
         self.storage_err_pa = grids["storage_modulus_err_pa"]
         self.loss_err_pa = grids["loss_modulus_err_pa"]
@@ -223,12 +222,4 @@ def is_oscillatory(d: Any) -> bool:
 
 def load_oscillatory_law(path: str | Path) -> OscillatoryLaw:
     """The selected law of an oscillatory law JSON; ValueError (one line, naming the file)."""
-    path = Path(path)
-    try:
-        d = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: not a JSON law file ({exc})") from exc
-    try:
-        return OscillatoryLaw(d)
-    except ValueError as exc:
-        raise ValueError(f"{path}: {exc}") from exc
+    return read_law_json(path, OscillatoryLaw)

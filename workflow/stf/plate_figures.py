@@ -159,10 +159,10 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
     the latest reported time, (c) peak top-face deflection; one colour per layer material,
     one marker and line per fluid (STF filled circles, Newtonian open squares, polymer
     diamonds; the STF film on its oscillatory law, film_law = oscillatory, open circles and
-    dash-dot, absent from the blast panels), 5-95 % bars of the STF rows where the table has ``*_p05``/``*_p95``, and a
-    star on the best row of each panel, named in its title; (d) loss factor vs film C: the
-    viscous-C sweep as lines, the map's films as markers, the optimum (triangle) and the
-    impedance estimate (dashed vertical)."""
+    dash-dot, absent from the blast panels), 5-95 % bars of the STF rows where the table has
+    ``*_p05``/``*_p95``, and a star on the best row of each panel, named in its title;
+    (d) loss factor vs film C: the viscous-C sweep as lines, the map's films as markers, the
+    optimum (triangle) and the impedance estimate (dashed vertical)."""
     require_columns(table, DESIGN_COLUMNS, "design map table")
     require_columns(sweep, SWEEP_COLUMNS, "design map sweep")
     energy = blast_energy_column(table)
