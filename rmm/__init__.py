@@ -3,7 +3,9 @@
 Plane strain, time factor exp(-i w t), spatial factor exp(i k x), z up, layers bottom to
 top (Pao, Su & Tian, J. Sound Vib. 230, 743 (2000)). Interfaces: bonded, frictionless
 slip, viscous (sigma_xz = C d(Delta u_x)/dt, Delta = above - below) and STF
-(C = eta(gd_eff) / h_f, equivalent-linear iteration). See docs/plate-model.md.
+(C = eta(gd_eff) / h_f, equivalent-linear iteration; or, on an oscillatory law eta*(w, gamma0)
+such as rheology.oscillatory_law.OscillatoryLaw, the complex C* = eta*(w, gamma0) / h_f at
+the film's wall strain amplitude). See docs/plate-model.md.
 
 Public API::
 

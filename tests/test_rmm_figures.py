@@ -111,7 +111,7 @@ def test_design_map_figure_draws_the_oscillatory_film_law_apart():
             "frequency_hz": 1000.0,
             "added_mass_kg_m2": [0.3, 0.3, 0.2, 0.3],
             "c_eq_pa_s_per_m": [1e5, 2e4, 3e6, 5e4],
-            "loss_factor": [0.02, 0.01, 0.1, 0.005],
+            "loss_factor": [0.02, 0.01, 0.001, 0.05],
             energy: [20.0, 2.0, 40.0, np.nan],
             "blast_peak_deflection_top_m": [5e-3, 6e-3, 3e-3, np.nan],
         }
@@ -119,9 +119,11 @@ def test_design_map_figure_draws_the_oscillatory_film_law_apart():
     data = figure_data(plate_figures.design_map_figure(table, sweep))
     osc = "steel: stf, oscillatory law"
     line = data[(data["panel"] == 0) & (data["series"] == osc) & (data["kind"] == "line")]
-    np.testing.assert_allclose(line[["x", "y"]], [[0.3, 0.005]])
+    np.testing.assert_allclose(line[["x", "y"]], [[0.3, 0.05]])
+    best = "best: steel stf, oscillatory law 100 um (0.3 kg/m^2)"  # named with its law
+    assert set(data[data["panel"] == 0]["title"]) == {best}
     steady = data[(data["panel"] == 0) & (data["series"] == "steel: stf")]
     np.testing.assert_allclose(steady[steady["kind"] == "line"][["x", "y"]], [[0.3, 0.02]])
     assert osc not in set(data[data["panel"].isin([1, 2])]["series"])
     marks = data[(data["panel"] == 3) & (data["series"] == osc + " films")]
-    np.testing.assert_allclose(marks[["x", "y"]], [[5e4, 0.005]])
+    np.testing.assert_allclose(marks[["x", "y"]], [[5e4, 0.05]])

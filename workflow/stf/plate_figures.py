@@ -199,8 +199,10 @@ def design_map_figure(table: pd.DataFrame, sweep: pd.DataFrame) -> Figure:
             best = _best(tab, col, largest)
             ax.plot([best["added_mass_kg_m2"]], [best[col]], "*", color="k", ms=14, mfc="none")
             h_um, mass = best["film_thickness_m"] * 1e6, best["added_mass_kg_m2"]
+            law = ", oscillatory law" if best.get("film_law") == "oscillatory" else ""
             title = (
-                f"best: {best['layer_material']} {best['fluid']} {h_um:.3g} um ({mass:.3g} kg/m^2)"
+                f"best: {best['layer_material']} {best['fluid']}{law} {h_um:.3g} um "
+                f"({mass:.3g} kg/m^2)"
             )
             ax.set_xscale("log")
             ax.set_yscale("log")
