@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst convergence clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence clean
 
 all: run
 
@@ -118,6 +118,13 @@ dst: bootstrap
 	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
 	  results/micro/periodic/controller_stability.csv \
 	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml
+
+# How the onset scales with the Debye length (profiles/debye/debye.yaml: lambda_D 2.5, 5 and 10 nm
+# at phi 0.57, ~40 min on 2 cores, resumable) into docs/results/debye/.
+debye: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/debye --tables periodic -- \
+	  $(BIN)/snakemake results/micro/periodic/onset_stress.csv \
+	  --cores $(CORES) --keep-going --configfile profiles/debye/debye.yaml
 
 # The convergence matrix (profiles/convergence/convergence.yaml: Stokes number, stiffness, size
 # and strain one at a time at phi 0.57 and 0.58; 100 runs, 10-21 CPU-h, i.e. 5-10 h on 2 cores,

@@ -49,6 +49,7 @@ set-resources:
   periodic_shear_stress: {runtime: 240, mem_mb: 8000}
   periodic_table: {runtime: 10, mem_mb: 2000}
   periodic_controller_stability: {runtime: 10, mem_mb: 2000}
+  periodic_onset_stress: {runtime: 10, mem_mb: 2000}
   periodic_oscillatory: {runtime: 240, mem_mb: 8000}  # 500 spheres: <= 35 min a point of 12 cycles (docs/oscillatory.md)
   oscillatory_table: {runtime: 10, mem_mb: 2000}
   convergence_table: {runtime: 10, mem_mb: 2000}
@@ -70,6 +71,7 @@ set-resources:
   fit_viscosity: {runtime: 20, mem_mb: 2000}
   figure_fit: {runtime: 10, mem_mb: 2000}
   fit_reference: {runtime: 20, mem_mb: 2000}
+  fit_oscillatory_law: {runtime: 10, mem_mb: 2000}
   rmm_response: {runtime: 120, mem_mb: 4000}
   rmm_blast: {runtime: 120, mem_mb: 4000}
   rmm_dispersion: {runtime: 60, mem_mb: 2000}
