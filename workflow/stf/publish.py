@@ -53,8 +53,16 @@ PERIODIC_TABLES = {
     "results/figures/onset.png": "onset.png",
     "results/figures/onset.csv": "onset.csv",
 }
+#: the convergence matrix of the periodic cell (profiles/convergence)
+CONVERGENCE_TABLES = {
+    "results/micro/periodic/convergence.csv": "convergence.csv",
+    "results/micro/periodic/extrapolated.csv": "extrapolated.csv",
+    "results/micro/periodic/viscosity_runs.csv": "runs.csv",
+    "results/figures/convergence.png": "convergence.png",
+    "results/figures/convergence.csv": "convergence_figure.csv",
+}
 #: --tables choice -> the tables it publishes
-TABLE_SETS = {"study": TABLES, "periodic": PERIODIC_TABLES}
+TABLE_SETS = {"study": TABLES, "periodic": PERIODIC_TABLES, "convergence": CONVERGENCE_TABLES}
 LOG_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ +\d+:\d\d:\d\d \d{4})\]$")
 
 
