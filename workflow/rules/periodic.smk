@@ -45,10 +45,25 @@ rule periodic_packing:
         "../scripts/packing_make.py"
 
 
+use rule periodic_packing as periodic_packing_sized with:
+    # Packings of a state with its own n_particles: the same job at that number.
+    output:
+        data=f"{periodic_plan.PACKINGS}/n{{n}}/phi{{phi}}_seed{{seed}}.data",
+        summary=f"{periodic_plan.PACKINGS}/n{{n}}/phi{{phi}}_seed{{seed}}.json",
+    log:
+        "logs/periodic/packing_n{n}_phi{phi}_seed{seed}.log",
+    benchmark:
+        "benchmarks/periodic/packing_n{n}_phi{phi}_seed{seed}.tsv"
+    wildcard_constraints:
+        n=r"\d+",
+    params:
+        n_particles=lambda wildcards: int(wildcards.n),
+
+
 rule periodic_shear:
     input:
         packing=lambda w: periodic_plan.packing_file(
-            config, w.phi, w.seed, rules.make_packing.output.data
+            config, w.phi, w.seed, rules.make_packing.output.data, w.state
         ),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",
@@ -70,9 +85,9 @@ rule periodic_shear:
         phi=r"[0-9.]+",
         seed=r"\d+",
         rate=r"[0-9.e+-]+",
-    threads: PER["mpi_tasks"]
+    threads: periodic_tasks
     resources:
-        tasks=PER["mpi_tasks"],
+        tasks=periodic_tasks,
     params:
         spec=lambda w: run_spec(
             config, w.state, float(w.rate), phi=float(w.phi), seed=int(w.seed)
@@ -87,7 +102,7 @@ rule periodic_shear_stress:
     # stress_control.initial_rate_from = lower_stress from its run at the next lower stress too.
     input:
         packing=lambda w: periodic_plan.packing_file(
-            config, w.phi, w.seed, rules.make_packing.output.data
+            config, w.phi, w.seed, rules.make_packing.output.data, w.state
         ),
         rate_runs=lambda w: [
             f"{run}/summary.json"
@@ -115,9 +130,9 @@ rule periodic_shear_stress:
         phi=r"[0-9.]+",
         seed=r"\d+",
         stress=r"[0-9.e+-]+",
-    threads: PER["mpi_tasks"]
+    threads: periodic_tasks
     resources:
-        tasks=PER["mpi_tasks"],
+        tasks=periodic_tasks,
     params:
         spec=lambda w: stress_run_spec(
             config, w.state, float(w.stress), phi=float(w.phi), seed=int(w.seed)
@@ -144,3 +159,44 @@ rule periodic_table:
 
 
 FINAL_TARGETS.extend(rules.periodic_table.output)
+
+
+rule periodic_controller_stability:
+    # Whether the stress loop can hold the flow curve between neighbouring rates: the slope s of
+    # the rate-controlled curve against the network's relaxation strain (stf.run.controller_stability).
+    input:
+        code=import_closure("workflow/scripts/controller_stability.py"),
+        table=rules.periodic_table.output.table,
+        summaries=[f"{run}/summary.json" for run in periodic_plan.rate_runs(config)],
+        series=[f"{run}/series.csv" for run in periodic_plan.rate_runs(config)],
+    output:
+        "results/micro/periodic/controller_stability.csv",
+    log:
+        "logs/periodic/controller_stability.log",
+    params:
+        controller_strain=PER["stress_control"]["relaxation_strain"],
+    script:
+        "../scripts/controller_stability.py"
+
+
+rule periodic_onset_stress:
+    # The midpoint onset of each state's stress-controlled curve (stf.onset_stress).
+    input:
+        code=import_closure("workflow/scripts/onset_stress.py"),
+        table=rules.periodic_table.output.stress_table,
+    output:
+        "results/micro/periodic/onset_stress.csv",
+    log:
+        "logs/periodic/onset_stress.log",
+    script:
+        "../scripts/onset_stress.py"
+
+
+_PER_STRESS_COUNTS = [
+    len(periodic_plan.state_list(config, state, "shear_stresses_pa"))
+    for state in PER["states"]
+]
+if max(_PER_STRESS_COUNTS, default=0) > 0:
+    FINAL_TARGETS.extend(rules.periodic_controller_stability.output)
+if min((n for n in _PER_STRESS_COUNTS if n > 0), default=0) >= 3:
+    FINAL_TARGETS.extend(rules.periodic_onset_stress.output)

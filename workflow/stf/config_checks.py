@@ -34,6 +34,8 @@ def constraint_errors(config: Config) -> list[str]:
         *_core_range(config),
         *_repulsion_bound(config),
         *_oscillation(config),
+        *_film_law(config),
+        *_convergence(config),
     ]
 
 
@@ -55,6 +57,9 @@ def _window(section: str, values: Config, strain_key: str, strain: float) -> Ite
 def _strain_windows(config: Config) -> Iterator[str]:
     per, cone, xc = config["periodic"], config["cone_plate"], config["crosscheck"]
     yield from _window("periodic", per, "strain", per["strain"])
+    for state, own in per["states"].items():
+        if "strain" in (own or {}):
+            yield from _window("periodic", per, f"states.{state}.strain", own["strain"])
     for i, strain in enumerate(cone["strains"]):
         yield from _window("cone_plate", cone, f"strains[{i}]", strain)
     if not cone["strains"] or cone["shear_stresses_pa"]:  # the stress runs always use strain
@@ -254,3 +259,93 @@ def _oscillation(config: Config) -> Iterator[str]:
     states = list(config["periodic"]["states"])
     for i, state in enumerate(osc["states"]):
         yield from _one_of(f"oscillatory.states[{i}]", state, states, "periodic.states")
+
+
+def _film_law(config: Config) -> Iterator[str]:
+    """The plate's oscillatory film law (results/fit/oscillatory_law.json) is the oscillatory
+    table's at fit.state and fit.solid_fraction: with oscillatory.enabled both must be run;
+    fit.film_law = oscillatory needs the stage, and rmm.frequencies_hz inside the oscillatory
+    frequencies (the law is not extrapolated in frequency)."""
+    osc, fit = config["oscillatory"], config["fit"]
+    if fit["film_law"] == "oscillatory" and not osc["enabled"]:
+        yield (
+            "fit.film_law = 'oscillatory' is invalid: needs oscillatory.enabled = true (the "
+            "film law results/fit/oscillatory_law.json comes from the oscillatory table)"
+        )
+    if not osc["enabled"]:
+        return
+    if fit["state"] not in osc["states"]:
+        yield (
+            f"oscillatory.states = {osc['states']!r} is invalid: must include fit.state = "
+            f"{fit['state']!r} (the plate's oscillatory film law is that state's)"
+        )
+    phis = config["periodic"]["solid_fractions"]
+    if not any(math.isclose(p, fit["solid_fraction"], abs_tol=1e-6) for p in phis):
+        yield (
+            f"fit.solid_fraction = {fit['solid_fraction']!r} is invalid: must be one of "
+            f"periodic.solid_fractions ({', '.join(_g(p) for p in phis)}) with "
+            "oscillatory.enabled (the plate's oscillatory film law is at that phi)"
+        )
+    lo, hi = min(osc["frequencies_hz"]), max(osc["frequencies_hz"])
+    outside = [
+        f for f in config["rmm"]["frequencies_hz"] if not lo * (1 - 1e-9) <= f <= hi * (1 + 1e-9)
+    ]
+    if fit["film_law"] == "oscillatory" and outside:
+        yield (
+            f"rmm.frequencies_hz = {outside[0]:g} is invalid: with fit.film_law = 'oscillatory' "
+            f"each must lie in [{_g(lo)}, {_g(hi)}] Hz, the range of oscillatory.frequencies_hz "
+            "(the oscillatory law is not extrapolated in frequency)"
+        )
+
+
+#: what each convergence factor varies: the state keys that set it (their section's default
+#: when the state does not set them)
+CONVERGENCE_FACTOR_KEYS = {
+    "stokes": (("numerics", "stokes_number"),),
+    "stiffness": (
+        ("numerics", "contact_force_per_rate"),
+        ("numerics", "contact_force_floor"),
+        ("numerics", "target_max_overlap"),
+        ("interactions", "contact_model"),
+    ),
+    "size": (("packing", "n_particles"),),
+    "strain": (("periodic", "strain"),),
+}
+
+
+def factor_setting(config: Config, state: str, factor: str) -> tuple[Any, ...]:
+    """The values of ``state`` that set convergence ``factor`` (CONVERGENCE_FACTOR_KEYS)."""
+    own = config["periodic"]["states"][state] or {}
+    return tuple(
+        own.get(key, config[section][key]) for section, key in CONVERGENCE_FACTOR_KEYS[factor]
+    )
+
+
+def _convergence(config: Config) -> Iterator[str]:
+    """Every convergence series names >= 2 periodic states that differ in its factor, and the
+    production state is one of periodic.states (a matrix that varies nothing is refused)."""
+    conv = config["convergence"]
+    factors = conv["factors"]
+    if not factors:
+        return
+    states = list(config["periodic"]["states"])
+    yield from _one_of(
+        "convergence.production_state", conv["production_state"], states, "periodic.states"
+    )
+    for factor, series in factors.items():
+        key = f"convergence.factors.{factor}"
+        missing = [s for s in series if s not in states]
+        if missing:
+            yield (
+                f"{key} = {series!r} is invalid: {', '.join(missing)} must be one of "
+                f"periodic.states ({', '.join(states)})"
+            )
+            continue
+        settings = {factor_setting(config, s, factor) for s in series}
+        if len(series) < 2 or len(settings) < 2:
+            keys = ", ".join(k for _, k in CONVERGENCE_FACTOR_KEYS[factor])
+            yield (
+                f"{key} = {series!r} is invalid: must name >= 2 states that differ in {keys} "
+                f"(these give {len(settings)} value{'s' if len(settings) != 1 else ''}: the "
+                "series varies nothing to extrapolate in)"
+            )
