@@ -57,9 +57,17 @@ def test_the_stationarity_test_detects_a_step() -> None:
 
 
 def test_t_quantile_and_coverage_factor() -> None:
-    assert coverage_factor(3) == pytest.approx(4.3027, abs=1e-4)
-    assert coverage_factor(1) == pytest.approx(1.95996, abs=1e-5)
+    """k seeds: t on k - 1; one run: t on its own degrees of freedom (unknown: the normal)."""
+    assert coverage_factor(3, 5.0) == pytest.approx(4.3027, abs=1e-4)
+    assert coverage_factor(1, 3.0) == pytest.approx(3.1824, abs=1e-4)
+    assert coverage_factor(1, math.nan) == pytest.approx(1.95996, abs=1e-5)
     assert analysis.t_quantile(0.95, math.inf) == pytest.approx(1.95996, abs=1e-5)
+
+
+def test_welch_satterthwaite_degrees_of_freedom() -> None:
+    """Equal errors of d dof each: 2d; one error dominating: its own d."""
+    assert analysis.combined_dof([1.0, 1.0], [4.0, 4.0]) == pytest.approx(8.0)
+    assert analysis.combined_dof([1.0, 1e-4], [3.0, 100.0]) == pytest.approx(3.0, rel=1e-6)
 
 
 def test_seed_consistency_chi2_and_p_value() -> None:
@@ -76,9 +84,10 @@ def test_seed_consistency_chi2_and_p_value() -> None:
     assert not far["seed_consistent"]
     within = math.sqrt(0.01 + 0.01 + 0.04) / 3
     assert far["relative_viscosity_err_inflation"] == pytest.approx((1 / math.sqrt(3)) / within)
-    assert far["coverage_factor_95"] == pytest.approx(coverage_factor(3))
-    one = seed_consistency(np.array([5.0]), np.array([0.2]))
+    assert far["coverage_factor_95"] == pytest.approx(coverage_factor(3, math.nan))
+    one = seed_consistency(np.array([5.0]), np.array([0.2]), run_dof=4.0)
     assert math.isnan(one["seed_chi2"]) and one["seed_consistent"]
+    assert one["coverage_factor_95"] == pytest.approx(2.7764, abs=1e-4)
 
 
 def test_the_follow_check_uses_each_rows_interval(tmp_path) -> None:
@@ -92,13 +101,13 @@ def test_the_follow_check_uses_each_rows_interval(tmp_path) -> None:
             "shear_rate_1_per_s": gd,
             "viscosity_pa_s": eta,
             "viscosity_err_pa_s": err,
-            "coverage_factor_95": [coverage_factor(3)] * 2,
+            "coverage_factor_95": [coverage_factor(3, math.nan)] * 2,
         }
     )
     path = tmp_path / "viscosity.csv"
     table.to_csv(path, index=False)
     rows = read_flow_rows(path, phi=0.5)
-    np.testing.assert_allclose(rows.coverage_factor, coverage_factor(3))
+    np.testing.assert_allclose(rows.coverage_factor, coverage_factor(3, math.nan))
     law = lambda g: np.ones_like(g)  # noqa: E731
     assert follow_check(law, rows, 0.5)["passed"]
     normal = FlowRows(**{**rows.__dict__, "coverage_factor": None})

@@ -4,8 +4,8 @@ the choice among the laws that pass it.
 The law handed to the plate is a single-valued eta(gd). It must reproduce every tabulated
 viscosity of the rows at the plate's phi (rate and stress rows, evaluated at the row's measured
 rate) within ``TOLERANCE`` (25 %) or the row's 95 % interval, whichever is larger: the row's
-``coverage_factor_95`` standard errors (Student's t of its k seeds, 4.30 for k = 3; the normal
-1.96 for a table without the column).
+``coverage_factor_95`` standard errors (Student's t of its k seeds, 4.30 for k = 3, or of its
+one run's error; the normal 1.96 for a table without the column).
 """
 
 from __future__ import annotations

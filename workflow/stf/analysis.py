@@ -144,6 +144,14 @@ def t_quantile(coverage: float, dof: float) -> float:
     return float(sps.t.ppf(0.5 + 0.5 * coverage, dof))
 
 
+def combined_dof(errors: Sequence[float], dofs: Sequence[float]) -> float:
+    """Degrees of freedom of sqrt(sum e_i^2), the quadrature sum of independent errors e_i with
+    d_i degrees of freedom each (Welch-Satterthwaite): (sum e_i^2)^2 / sum (e_i^4 / d_i)."""
+    e2 = np.square(np.asarray(errors, dtype=float))
+    denominator = float(np.sum(np.square(e2) / np.asarray(dofs, dtype=float)))
+    return float(np.sum(e2)) ** 2 / denominator if denominator > 0 else math.inf
+
+
 def mean_interval(
     values: Sequence[float] | np.ndarray, coverage: float = 0.95
 ) -> tuple[float, float]:

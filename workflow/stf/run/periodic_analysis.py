@@ -160,6 +160,7 @@ def analyse_run(
         row["stokes_number"] = nm.stokes_number * gd / nm.reduced_rate  # St ~ gd at fixed mass
         row["viscosity_err_pa_s"] = row["viscosity_pa_s"] * rel
         row["relative_viscosity_err"] = row["relative_viscosity"] * rel
+        row["relative_viscosity_err_dof"] = spec["viscosity_relative_err_dof"]
     tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
     w = SteadyWindow(series, sl.start)
     pair_mean = float(pair_sigma[sl].mean())

@@ -78,6 +78,7 @@ ROW_COLUMNS = CORE_COLUMNS + [
     "timestep",
     "n_steps",
     "tau_int_samples",
+    "relative_viscosity_err_dof",
     "shear_stress_xy_pa",
     "shear_stress_xy_err_pa",
     "shear_stress_yx_pa",
@@ -133,6 +134,8 @@ def flow_row(
         "viscosity_err_pa_s": eta_err,
         "relative_viscosity": u.relative_viscosity(eta),
         "relative_viscosity_err": u.relative_viscosity(eta_err),
+        # Student's t of the run's own 95 % interval (a stress-controlled row: both errors')
+        "relative_viscosity_err_dof": stats.stderr_dof,
         "reduced_stress": stats.mean,
         "reduced_stress_err": stats.stderr,
         "stokes_number": nm.stokes_number,

@@ -4,7 +4,8 @@ stress) over the seeds (``results/micro/periodic/viscosity.csv``, ``flow_curve_s
 Each error column is :func:`combined_error` (a standard error); the seeds' consistency with
 their within-run errors is tested per point (:func:`seed_consistency`), and a stated interval
 is ``coverage_factor_95`` standard errors wide on either side (Student's t on k - 1 degrees
-of freedom for k seeds: the seed scatter of few seeds is itself uncertain)."""
+of freedom for k seeds: the seed scatter of few seeds is itself uncertain; on the run's own
+degrees of freedom for one seed)."""
 
 from __future__ import annotations
 
@@ -33,9 +34,11 @@ CONSISTENCY_COLUMNS = [
 ]
 
 #: columns of the seed-averaged tables (seed -> seeds, n_seeds); flow_curve_stress.csv keeps
-#: imposed_shear_stress_pa, viscosity.csv (rate control) drops it
+#: imposed_shear_stress_pa, viscosity.csv (rate control) drops it; a run's degrees of freedom
+#: become coverage_factor_95
+PER_RUN_COLUMNS = ("seed", "imposed_shear_stress_pa", "relative_viscosity_err_dof")
 TABLE_COLUMNS = (
-    [c for c in ROW_COLUMNS if c not in ("seed", "imposed_shear_stress_pa")]
+    [c for c in ROW_COLUMNS if c not in PER_RUN_COLUMNS]
     + [
         "seeds",
         "n_seeds",
@@ -80,20 +83,26 @@ def within_error(errors: np.ndarray) -> float:
     return float(np.sqrt(np.sum(np.square(errors)))) / errors.size
 
 
-def coverage_factor(k: int, coverage: float = INTERVAL_COVERAGE) -> float:
+def coverage_factor(k: int, run_dof: float, coverage: float = INTERVAL_COVERAGE) -> float:
     """Half-width of the ``coverage`` interval of a k-seed mean in standard errors: Student's t
-    on k - 1 degrees of freedom (k = 3: 4.30 at 95 %); one run: the normal quantile (its
-    blocking error's own degrees of freedom are many)."""
-    return t_quantile(coverage, k - 1 if k > 1 else math.inf)
+    on k - 1 degrees of freedom (k = 3: 4.30 at 95 %); one run: on its own error's degrees of
+    freedom ``run_dof`` (:attr:`stf.analysis.SteadyStats.stderr_dof`; NaN: the normal
+    quantile)."""
+    if k > 1:
+        return t_quantile(coverage, k - 1)
+    return t_quantile(coverage, run_dof if math.isfinite(run_dof) and run_dof > 0 else math.inf)
 
 
-def seed_consistency(means: np.ndarray, errors: np.ndarray) -> dict[str, Any]:
+def seed_consistency(
+    means: np.ndarray, errors: np.ndarray, run_dof: float = math.nan
+) -> dict[str, Any]:
     """Are k seeds' means consistent with their within-run errors s_i? chi^2 =
     sum (x_i - x_w)^2 / s_i^2 about the weighted mean x_w (weights 1/s_i^2), its p-value on
     k - 1 degrees of freedom, consistent if p >= :data:`SEED_CONSISTENCY_P` (one run, or an
     error of 0: NaN and consistent). ``relative_viscosity_err_inflation`` is
     :func:`combined_error` / :func:`within_error`: how much the seeds' scatter widens the
-    error beyond the runs' own (1: not at all)."""
+    error beyond the runs' own (1: not at all); ``coverage_factor_95`` is :func:`coverage_factor`
+    (``run_dof``: the one run's degrees of freedom)."""
     k = means.size
     chi2, p = math.nan, math.nan
     if k > 1 and np.all(errors > 0):
@@ -109,7 +118,7 @@ def seed_consistency(means: np.ndarray, errors: np.ndarray) -> dict[str, Any]:
         "relative_viscosity_err_inflation": combined_error(means, errors) / within
         if within > 0
         else 1.0,
-        "coverage_factor_95": coverage_factor(k),
+        "coverage_factor_95": coverage_factor(k, run_dof),
     }
 
 
@@ -159,6 +168,7 @@ def seed_average(runs_table: pd.DataFrame, control: str) -> pd.DataFrame:
         row |= seed_consistency(
             group["relative_viscosity"].to_numpy(float),
             group["relative_viscosity_err"].to_numpy(float),
+            float(group["relative_viscosity_err_dof"].iloc[0]),
         )
         row["relative_viscosity_ci95"] = row["coverage_factor_95"] * row["relative_viscosity_err"]
         out.append(row)

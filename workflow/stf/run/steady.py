@@ -75,7 +75,8 @@ def periodic_stress_window(
     the window's stress statistics.
 
     eta = <sigma> / <gd> (time averages over the window); the row's viscosity error
-    combines the relative blocking errors of both in quadrature. If the window's mean stress
+    combines the relative errors of both in quadrature (its degrees of freedom by
+    :func:`stf.analysis.combined_dof`). If the window's mean stress
     is off the imposed one by more than ``stress_control.tolerance`` the spec's ``stress_held``
     is false and the window not stationary; with ``stress_control.off_stress`` = fail that
     raises a ValueError instead.
@@ -99,8 +100,10 @@ def periodic_stress_window(
     rate = u.physical_rate(rate_stats.mean)
     out["shear_rate_1_per_s"] = rate
     out["shear_rate_err_1_per_s"] = u.physical_rate(rate_stats.stderr)
-    out["viscosity_relative_err"] = math.hypot(
-        stress.stderr / stress.mean, rate_stats.stderr / rate_stats.mean
+    relative = (stress.stderr / stress.mean, rate_stats.stderr / rate_stats.mean)
+    out["viscosity_relative_err"] = math.hypot(*relative)
+    out["viscosity_relative_err_dof"] = analysis.combined_dof(
+        relative, (stress.stderr_dof, rate_stats.stderr_dof)
     )
     steady = rate_stats.stationary and stress.stationary and out["stress_held"]
     return out, dataclasses.replace(stress, stationary=steady)
