@@ -280,7 +280,7 @@ def test_a_states_strain_must_hold_the_steady_window(profile_config: dict) -> No
 def test_the_cost_estimate_scales_as_its_numerics_say() -> None:
     """Contact-limited time steps (every run of the profile): steps ~ sqrt(k) (x4 stiffness: x2)
     and ~ 1/sqrt(St) (St / 4: x2); atom-steps ~ N at a fixed strain; strain 12 / 2.5."""
-    costs = convergence_cost.run_costs(convergence_cost.load_config([PROFILE]))
+    costs = convergence_cost.run_costs(convergence_cost.load_config([PROFILE], ROOT))
     at = costs[(costs["control"] == "rate") & (costs["point"] == 1000.0)].set_index("state")
     base = at.loc["frictional", "steps_per_run"]
     assert at.loc["stiff4", "steps_per_run"] == pytest.approx(2.0 * base, rel=1e-4)

@@ -26,8 +26,8 @@ from stf.geometry import periodic_plan
 from stf.geometry.periodic import run_spec
 from stf.run.forcefield import numerics_for
 
-ROOT = Path(__file__).resolve().parents[2]
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+#: the schema, relative to the checkout (``--repo``)
+SCHEMA = Path("workflow") / "schemas" / "config.schema.yaml"
 #: atom-steps per second per core of the periodic cell: loaded and quiet cores
 #: (docs/performance.md: 0.6e6 measured at load 5-7, 1.3e6 on a nearly idle machine)
 ATOM_STEPS_PER_S = (0.6e6, 1.3e6)
@@ -69,19 +69,21 @@ def cpu_hours(atom_steps: float, rate: float) -> float:
     return atom_steps / rate / 3600.0
 
 
-def load_config(overlays: Sequence[Path]) -> dict[str, Any]:
-    """config.yaml with ``overlays`` merged over it, validated and resolved."""
-    config = yaml.safe_load((ROOT / "config.yaml").read_text()) or {}
+def load_config(overlays: Sequence[Path], repo: Path = Path(".")) -> dict[str, Any]:
+    """The checkout ``repo``'s config.yaml with ``overlays`` merged over it, validated and
+    resolved."""
+    config = yaml.safe_load((repo / "config.yaml").read_text()) or {}
     for path in overlays:
         update_config(config, copy.deepcopy(yaml.safe_load(Path(path).read_text()) or {}))
-    return check_config(config, SCHEMA)
+    return check_config(config, repo / SCHEMA)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--configfile", type=Path, action="append", default=[], required=True)
+    ap.add_argument("--repo", type=Path, default=Path("."), help="the checkout (default: .)")
     args = ap.parse_args(argv)
-    costs = run_costs(load_config(args.configfile))
+    costs = run_costs(load_config(args.configfile, args.repo))
     total = costs["atom_steps"].sum()
     per_state = costs.groupby("state", sort=False)["atom_steps"].sum()
     slow, fast = ATOM_STEPS_PER_S
