@@ -665,6 +665,116 @@ properties:
         exclusiveMinimum: 0
         maximum: 1.0
         default: 0.1
+  couette:
+    description: "the planar Couette cell (opt-in; stf.geometry.couette, docs/couette-cell.md): x (flow) and z (vorticity) periodic, walls normal to y, both rough amorphous walls cut from a frozen periodic packing of the suspension (the same spheres and phi; the spheres whose centres lie in the bottom and top slabs of thickness t_w), the bottom at rest and the top moving at U = gd H (rate control; H between the mean inner surfaces of the walls). One cell per (gap, seed), one LAMMPS job per (gap, seed, rate); the wall shear stress gives the apparent viscosity, the velocity profile the core rate and the slip length, the solid-fraction profile the depletion layer (results/micro/couette/gap_series.csv). Lengths in diameters 2a of the small species unless named _a"
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      enabled:
+        description: "add the gap series (results/micro/couette/gap_series.csv and the profile figure) to the default target"
+        type: boolean
+        default: false
+      state:
+        description: name of the periodic.states entry whose interactions/numerics the Couette runs use (the same force field as its periodic bulk reference)
+        type: string
+        pattern: "^[A-Za-z][A-Za-z0-9_-]*$"
+        default: frictional
+      solid_fraction:
+        description: solid fraction phi of the packing the cell is cut from (walls and sample); null = suspension.solid_fraction
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        exclusiveMaximum: 0.64
+        default: null
+      seeds:
+        description: "packing seeds (the periodic stage's packings of packing.n_particles spheres); [] = [packing.seed]"
+        type: array
+        items: {type: integer, minimum: 1, maximum: 900000000}
+        default: []
+      gaps_diameters:
+        description: "gaps H between the walls' mean inner surfaces, in small-sphere diameters 2a (the cut misses each by a fraction of a radius; the run's summary holds the measured H); at least two, each >= 3"
+        type: array
+        minItems: 2
+        items: {type: number, minimum: 3, maximum: 1000}
+        default: [5.0, 10.0]
+      wall_thickness_diameters:
+        description: "thickness t_w of the centre slab each wall is cut from, in diameters 2a; at least 2 and at least the interaction range (contact plus the larger of the lubrication and repulsion cut-offs of the largest pair)"
+        type: number
+        minimum: 2
+        maximum: 20
+        default: 2.5
+      lateral_replicas:
+        description: "periodic images of the packing side by side in x and in z (cell width = this x the packing's box edge; spheres x this^2)"
+        type: integer
+        minimum: 1
+        maximum: 8
+        default: 1
+      shear_rates_1_per_s:
+        description: nominal shear rates gd = U / H in 1/s, one rate-controlled LAMMPS job per gap, seed and rate
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+        default: [10.0, 1000.0]
+      strain:
+        description: total nominal strain gd t of each run
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 3.0
+      transient_strain:
+        description: strain always discarded as start-up transient before the stationarity test
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 1.0
+      min_steady_strain:
+        description: a run fails if less steady strain than this remains after the transient
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1000
+        default: 1.0
+      samples_per_strain:
+        description: time-series rows per strain unit (each an average over its interval)
+        type: integer
+        minimum: 10
+        maximum: 100000
+        default: 100
+      dump_interval_strain:
+        description: particle dumps (OVITO; column role 0 suspension, 1 bottom, 2 top wall) every this much strain; 0 = first and last frame only
+        type: number
+        minimum: 0
+        maximum: 1000
+        default: 0.0
+      profile_interval_strain:
+        description: nominal strain between the suspension frames whose steady-window average gives the profiles across the gap
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+        default: 0.02
+      profile_bin_a:
+        description: "target bin width across the gap in a (the bins tile the gap exactly: H / round(H / this))"
+        type: number
+        minimum: 0.05
+        maximum: 5
+        default: 0.5
+      core_fraction:
+        description: "central fraction of the gap over which the straight line v_x(y) = v0 + gd_core y is fitted (0.5 = the central half)"
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.5
+      depletion_fraction:
+        description: "the depletion layer at a wall is the distance from its inner surface over which the solid fraction (suspension and wall spheres) stays below this fraction of the core's"
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.9
+      mpi_tasks:
+        description: MPI ranks of each Couette job
+        type: integer
+        minimum: 1
+        maximum: 4096
+        default: 1
   crosscheck:
     description: "YADE cross-check of the LAMMPS periodic cell (docs/yade-crosscheck.md, docs/crosscheck.md): YADE (Debian's 2023.02a) and LAMMPS with YADE's laws (\"matched\": linear springs + Coulomb, roughness contact, no damping, no drag) shear the same small relaxed packing; the production LAMMPS states run on it too. Output: results/crosscheck/crosscheck.csv and the parity figure"
     type: object

@@ -121,9 +121,10 @@ def check_config(config: Mapping[str, Any], schema_path: str | Path) -> dict[str
 def resolve_config(checked: Mapping[str, Any]) -> dict[str, Any]:
     """Copy of a validated config with every fallback written out:
 
-    - ``periodic.solid_fractions: []``, ``cone_plate.solid_fraction``, ``fit.solid_fraction``
-      null and a cross-check state without ``solid_fraction``: ``suspension.solid_fraction``;
-    - ``periodic.seeds: []``: ``[packing.seed]``;
+    - ``periodic.solid_fractions: []``, ``cone_plate.solid_fraction``,
+      ``couette.solid_fraction``, ``fit.solid_fraction`` null and a cross-check state without
+      ``solid_fraction``: ``suspension.solid_fraction``;
+    - ``periodic.seeds: []``, ``couette.seeds: []``: ``[packing.seed]``;
     - ``figures.state`` null: ``fit.state``;
     - ``figures.particles_shear_rate_1_per_s`` null: the highest rate of that state (stays
       null if it has none: stf.config_checks reports it).
@@ -133,7 +134,8 @@ def resolve_config(checked: Mapping[str, Any]) -> dict[str, Any]:
     per = out["periodic"]
     per["solid_fractions"] = per["solid_fractions"] or [phi]
     per["seeds"] = per["seeds"] or [out["packing"]["seed"]]
-    for name in ("cone_plate", "fit"):
+    out["couette"]["seeds"] = out["couette"]["seeds"] or [out["packing"]["seed"]]
+    for name in ("cone_plate", "couette", "fit"):
         if out[name]["solid_fraction"] is None:
             out[name]["solid_fraction"] = phi
     states = out["crosscheck"]["states"]

@@ -14,6 +14,7 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from stf import units
+from stf.geometry.couette import interaction_range
 from stf.geometry.periodic_plan import state_list
 
 #: slack of the strain-window comparison (sums of decimal strains)
@@ -34,6 +35,7 @@ def constraint_errors(config: Config) -> list[str]:
         *_core_range(config),
         *_repulsion_bound(config),
         *_oscillation(config),
+        *_couette(config),
     ]
 
 
@@ -85,6 +87,7 @@ def _state_names(config: Config) -> Iterator[str]:
     for key, value in (
         ("fit.state", fit["state"]),
         ("cone_plate.state", config["cone_plate"]["state"]),
+        ("couette.state", config["couette"]["state"]),
         ("figures.state", config["figures"]["state"]),
     ):
         yield from _one_of(key, value, states, "periodic.states")
@@ -254,3 +257,28 @@ def _oscillation(config: Config) -> Iterator[str]:
     states = list(config["periodic"]["states"])
     for i, state in enumerate(osc["states"]):
         yield from _one_of(f"oscillatory.states[{i}]", state, states, "periodic.states")
+
+
+def _couette(config: Config) -> Iterator[str]:
+    """The Couette runs' steady window fits into their strain, and the walls are thicker than
+    the interaction range of the state they run (a suspension sphere must not feel the empty
+    space behind a wall)."""
+    cw = config["couette"]
+    yield from _window("couette", cw, "strain", cw["strain"])
+    state = cw["state"]
+    if state not in config["periodic"]["states"]:
+        return  # reported by _state_names
+    own = config["periodic"]["states"][state] or {}
+    inter = {**config["interactions"], **own}
+    u = units.ReducedUnits.from_config({**config, "interactions": inter})
+    reach = interaction_range(
+        config["suspension"]["radius_ratio"],
+        inter["lubrication_max_gap_a"] if inter["lubrication"] else 0.0,
+        inter["repulsion_cutoff_lengths"] * u.repulsion_length_a if inter["repulsion"] else 0.0,
+    )
+    thickness = cw["wall_thickness_diameters"]
+    if 2.0 * thickness < reach:
+        yield (
+            f"couette.wall_thickness_diameters = {thickness!r} is invalid: must be >= the "
+            f"interaction range {_g(reach / 2.0)} diameters (state {state!r})"
+        )
