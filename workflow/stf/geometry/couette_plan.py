@@ -60,12 +60,13 @@ def run_spec(
     return spec
 
 
-def runs(config: Mapping[str, Any]) -> list[str]:
-    """Folders of every Couette run: each seed, gap and rate."""
+def runs(config: Mapping[str, Any], *, first_seed: bool = False) -> list[str]:
+    """Folders of every Couette run: each seed (``first_seed``: the first only), gap and rate."""
     cw = config["couette"]
+    seeds = cw["seeds"][:1] if first_seed else cw["seeds"]
     return [
         RUN.format(phi=phi_label(config), seed=seed, gap=label(gap), rate=label(rate))
-        for seed in cw["seeds"]
+        for seed in seeds
         for gap in cw["gaps_diameters"]
         for rate in cw["shear_rates_1_per_s"]
     ]

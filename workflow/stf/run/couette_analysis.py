@@ -6,7 +6,7 @@ Wall shear stress (reduced; A = L_x L_z the wall area, F the force the suspensio
 wall's spheres, F_d,i the drag on suspension sphere i, xi_i its gap fraction): the drag's
 reaction on the solvent reaches the top wall in the fraction xi and the bottom wall in 1 - xi
 (the plane-averaged Stokes flow of a point force between two no-slip plates), so
-  sigma_top = (-F_top,x + sum xi_i F_d,x,i) / A,  sigma_bottom = (F_bottom,x + sum (1 - xi_i) F_d,x,i) / A
+  sigma_top = (-F_top,x + sum xi_i F_d,x,i) / A,  sigma_bottom = (F_bottom,x - sum (1 - xi_i) F_d,x,i) / A
 are the two walls' pair stresses (equal in steady state: the suspension's momentum balance,
 F_top + F_bottom = sum F_d). The row's shear stress is sigma_top plus the solvent and one-body
 terms eta_f (1 + 5/2 phi) gd at the nominal rate (stf.units.suspension_reduced_stress; phi the
@@ -72,7 +72,7 @@ def wall_series(raw: pd.DataFrame, area: float, gd: float, phi: float) -> pd.Dat
     """The run's time series (:data:`SERIES_COLUMNS` but the Pa column) from ``series.txt``."""
     drag, dragw = raw["dragx"].to_numpy(), raw["dragxw"].to_numpy()
     top = (-raw["ftopx"].to_numpy() + dragw) / area
-    bottom = (raw["fbotx"].to_numpy() + drag - dragw) / area
+    bottom = (raw["fbotx"].to_numpy() - (drag - dragw)) / area
     return pd.DataFrame(
         {
             "step": raw["step"].astype(int),

@@ -36,11 +36,23 @@ def build_cell(
     summary_out: str | os.PathLike[str],
 ) -> dict[str, Any]:
     """Cut the cell of ``spec`` (:func:`stf.geometry.couette_plan.cell_spec`) from the packing;
-    write its data file and summary (lengths in a) and return the summary."""
+    write its data file and summary (:func:`write_cell`) and return the summary."""
     packing = read_sphere_data(packing_data)
     cell = cw.cut_walls(
         packing, spec["gap_a"], spec["wall_thickness_a"], spec["lateral_replicas"]
     )
+    extra = {"packing_max_overlap": max_overlap(packing), "requested": dict(spec)}
+    return write_cell(cell, data_out, summary_out, extra)
+
+
+def write_cell(
+    cell: cw.CouetteCell,
+    data_out: str | os.PathLike[str],
+    summary_out: str | os.PathLike[str],
+    extra: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """The cell's data file (ids: suspension, bottom wall, top wall) and JSON summary (lengths
+    in a; ``extra`` added to it); returns the summary."""
     write_sphere_data(
         data_out,
         cell.positions,
@@ -62,9 +74,8 @@ def build_cell(
         "n_top": cell.count(cw.TOP),
         "radius_large": float(cell.radii.max()),
         "gap_solid_fraction": cell.gap_solid_fraction,
-        "packing_max_overlap": max_overlap(packing),
         "wall_fluid_max_overlap": cw.max_wall_fluid_overlap(cell),
-        "requested": dict(spec),
+        **(extra or {}),
     }
     write_json(summary_out, summary)
     return summary

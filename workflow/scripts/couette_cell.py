@@ -1,0 +1,14 @@
+"""Rule couette_cell: one Couette cell cut from a periodic packing (stf.run.couette_shear)."""
+
+from stf.run.couette_shear import build_cell
+from stf.run.lammps import fail_cleanly
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    build_cell(
+        snakemake.input.packing,
+        snakemake.params.spec,
+        snakemake.output.data,
+        snakemake.output.summary,
+    )

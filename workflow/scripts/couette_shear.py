@@ -1,0 +1,13 @@
+"""Rule couette_shear: one rate-controlled Couette run (files in the run folder)."""
+
+from rule_io import run_arguments
+
+from stf.run.couette_shear import run_couette
+from stf.run.lammps import fail_cleanly
+
+snakemake = globals()["snakemake"]
+
+with fail_cleanly(snakemake.log[0]):
+    run_couette(
+        snakemake.params.spec, snakemake.input.data, snakemake.input.cell, **run_arguments(snakemake)
+    )
