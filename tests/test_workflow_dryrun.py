@@ -64,6 +64,21 @@ def test_the_oscillatory_profile_adds_its_runs_to_the_default_target() -> None:
     assert counts["periodic_shear"] == 2 + 1  # the default run's jobs are unchanged
 
 
+def test_the_gap_series_profile_adds_the_couette_stage_and_the_default_run_has_none() -> None:
+    """couette.enabled is false by default: the default DAG holds no Couette job;
+    profiles/gap_series enables it: 2 seeds x 4 gaps cells, x 2 rates runs, one table, one
+    figure, and the second seed's packing."""
+    default = job_counts(dry_run())
+    assert not [rule for rule in default if "couette" in rule]
+    counts = job_counts(dry_run("--configfile", "profiles/gap_series/gap_series.yaml"))
+    assert counts["couette_cell"] == 2 * 4
+    assert counts["couette_shear"] == 2 * 4 * 2
+    assert counts["couette_table"] == 1
+    assert counts["figure_couette_profiles"] == 1
+    assert counts["periodic_packing"] == 1
+    assert counts["periodic_shear"] == 2 + 1  # the default run's jobs are unchanged
+
+
 # Cluster executors name a job's script with Job.format_wildcards: Snakemake's default
 # --jobname formatted by snakemake.utils.format(pattern, **variables), the variables being
 # every global of the Snakefile plus the job's own (name, jobid, ...).
