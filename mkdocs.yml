@@ -37,6 +37,7 @@ nav:
       - Drag, stress, gaps, overlaps: micro-drag-and-stress.md
       - Cone-plate cell: cone-plate-cell.md
       - What the cone-plate measures: micro-cone-plate.md
+      - Couette cell with rough walls: couette-cell.md
   - Cross-check:
       - YADE cross-check: yade-crosscheck.md
       - Method, mapping, results: crosscheck.md
