@@ -89,9 +89,14 @@ def test_slab_volumes_add_up_to_the_sphere() -> None:
     """Slices of a sphere of radius 1.4 sum to 4/3 pi r^3; the upper half is half of it."""
     r = np.array([1.4])
     edges = np.linspace(-3.0, 3.0, 13)
-    slices = [prof.slab_volume(np.zeros(1), r, lo, hi)[0] for lo, hi in zip(edges[:-1], edges[1:])]
+    slices = [
+        prof.slab_volume(np.zeros(1), r, lo, hi)[0]
+        for lo, hi in zip(edges[:-1], edges[1:], strict=True)
+    ]
     assert sum(slices) == pytest.approx(4.0 / 3.0 * math.pi * 1.4**3, rel=1e-12)
-    assert prof.slab_volume(np.zeros(1), r, 0.0, 5.0)[0] == pytest.approx(2.0 / 3.0 * math.pi * 1.4**3)
+    assert prof.slab_volume(np.zeros(1), r, 0.0, 5.0)[0] == pytest.approx(
+        2.0 / 3.0 * math.pi * 1.4**3
+    )
 
 
 @pytest.mark.parametrize(("b_bottom", "b_top"), [(0.7, 0.7), (0.4, 1.3), (-0.2, 0.5)])
@@ -148,7 +153,10 @@ def test_walls_thinner_than_the_interaction_range_are_refused() -> None:
     """Lubrication cut-off 2 a_m: the largest pair reaches 2.8 + 2.8 = 5.6 a = 2.8 diameters."""
     with pytest.raises(ConfigError) as err:
         check_config(
-            {"couette": {"wall_thickness_diameters": 2.5}, "interactions": {"lubrication_max_gap_a": 2.0}},
+            {
+                "couette": {"wall_thickness_diameters": 2.5},
+                "interactions": {"lubrication_max_gap_a": 2.0},
+            },
             SCHEMA,
         )
     lines = [line.strip() for line in str(err.value).splitlines()[1:] if line.strip()]

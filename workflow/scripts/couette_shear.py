@@ -9,5 +9,8 @@ snakemake = globals()["snakemake"]
 
 with fail_cleanly(snakemake.log[0]):
     run_couette(
-        snakemake.params.spec, snakemake.input.data, snakemake.input.cell, **run_arguments(snakemake)
+        snakemake.params.spec,
+        snakemake.input.data,
+        snakemake.input.cell,
+        **run_arguments(snakemake),
     )

@@ -176,7 +176,9 @@ def cut_walls(
             f"replicas {lateral_replicas} >= 1"
         )
     spacing = gap
-    tiles = stacked(packing, 2.0 * wall_thickness + gap + 4.0 * float(packing.radii.max()), lateral_replicas)
+    tiles = stacked(
+        packing, 2.0 * wall_thickness + gap + 4.0 * float(packing.radii.max()), lateral_replicas
+    )
     cell = _cut(tiles, wall_thickness, spacing)
     for _ in range(GAP_ITERATIONS):
         spacing += gap - cell.gap
@@ -196,7 +198,9 @@ def max_wall_fluid_overlap(cell: CouetteCell) -> float:
     walls = np.flatnonzero(~fluid)
     worst = 0.0
     fluid_idx = np.flatnonzero(fluid)
-    for i, near in zip(walls, tree.query_ball_point(wrapped[walls], 2.0 * cell.radii.max()), strict=True):
+    for i, near in zip(
+        walls, tree.query_ball_point(wrapped[walls], 2.0 * cell.radii.max()), strict=True
+    ):
         if not near:
             continue
         j = fluid_idx[near]
@@ -207,7 +211,9 @@ def max_wall_fluid_overlap(cell: CouetteCell) -> float:
     return worst
 
 
-def interaction_range(radius_ratio: float, lubrication_max_gap: float, repulsion_cutoff: float) -> float:
+def interaction_range(
+    radius_ratio: float, lubrication_max_gap: float, repulsion_cutoff: float
+) -> float:
     """Centre distance (a) beyond which two spheres do not interact: the largest pair's contact
     distance 2 r_large plus the larger of its lubrication cut-off (``lubrication_max_gap`` x the
     pair's mean radius) and the repulsion's cut-off gap (both in a)."""

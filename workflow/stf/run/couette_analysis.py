@@ -6,7 +6,8 @@ Wall shear stress (reduced; A = L_x L_z the wall area, F the force the suspensio
 wall's spheres, F_d,i the drag on suspension sphere i, xi_i its gap fraction): the drag's
 reaction on the solvent reaches the top wall in the fraction xi and the bottom wall in 1 - xi
 (the plane-averaged Stokes flow of a point force between two no-slip plates), so
-  sigma_top = (-F_top,x + sum xi_i F_d,x,i) / A,  sigma_bottom = (F_bottom,x - sum (1 - xi_i) F_d,x,i) / A
+  sigma_top = (-F_top,x + sum xi_i F_d,x,i) / A,
+  sigma_bottom = (F_bottom,x - sum (1 - xi_i) F_d,x,i) / A
 are the two walls' pair stresses (equal in steady state: the suspension's momentum balance,
 F_top + F_bottom = sum F_d). The row's shear stress is sigma_top plus the solvent and one-body
 terms eta_f (1 + 5/2 phi) gd at the nominal rate (stf.units.suspension_reduced_stress; phi the
@@ -120,10 +121,14 @@ def gap_profiles(
     phi_fluid /= len(frames)
     with np.errstate(invalid="ignore", divide="ignore"):
         velocity = np.where(counts > 0, sums / np.maximum(counts, 1), np.nan)
-    samples = np.array([prof.velocity_profile(f["y"].to_numpy(), f["vx"].to_numpy(), edges)[0] for f in frames])
+    samples = np.array(
+        [prof.velocity_profile(f["y"].to_numpy(), f["vx"].to_numpy(), edges)[0] for f in frames]
+    )
     velocity_err = np.array(
         [
-            analysis.block_standard_error(col[np.isfinite(col)])[0] if np.isfinite(col).sum() > 1 else np.nan
+            analysis.block_standard_error(col[np.isfinite(col)])[0]
+            if np.isfinite(col).sum() > 1
+            else np.nan
             for col in samples.T
         ]
     )
@@ -237,12 +242,16 @@ def analyse_run(
         "core_shear_rate_err_1_per_s": core_rate_err,
         "core_rate_ratio": gap["core_rate"] / gd,
         "core_relative_viscosity": core_eta,
-        "core_relative_viscosity_err": analysis.ratio_error(core_eta, core_eta * tau_err / tau, 1.0, core_rate_err / core_rate),
+        "core_relative_viscosity_err": analysis.ratio_error(
+            core_eta, core_eta * tau_err / tau, 1.0, core_rate_err / core_rate
+        ),
         "slip_length_diameters": gap["slip_length"] / diameter,
         "slip_length_err_diameters": gap["slip_length_err"] / diameter,
         "slip_bottom_diameters": gap["slip_bottom"] / diameter,
         "slip_top_diameters": gap["slip_top"] / diameter,
-        "depletion_thickness_diameters": 0.5 * (gap["depletion_bottom"] + gap["depletion_top"]) / diameter,
+        "depletion_thickness_diameters": 0.5
+        * (gap["depletion_bottom"] + gap["depletion_top"])
+        / diameter,
         "depletion_bottom_diameters": gap["depletion_bottom"] / diameter,
         "depletion_top_diameters": gap["depletion_top"] / diameter,
         "phi_core": gap["phi_core"],

@@ -56,7 +56,9 @@ def solid_fraction_profile(
     )
 
 
-def velocity_profile(centres: np.ndarray, vx: np.ndarray, edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def velocity_profile(
+    centres: np.ndarray, vx: np.ndarray, edges: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Mean v_x of the sphere centres in each bin (NaN in an empty bin) and the counts."""
     index = np.digitize(centres, edges) - 1
     inside = (index >= 0) & (index < edges.size - 1)
@@ -111,7 +113,9 @@ def core_line(
     )
 
 
-def core_mean(values: np.ndarray, y: np.ndarray, y_bottom: float, y_top: float, core_fraction: float) -> float:
+def core_mean(
+    values: np.ndarray, y: np.ndarray, y_bottom: float, y_top: float, core_fraction: float
+) -> float:
     """Mean of a profile over the bins whose centres lie in the central ``core_fraction``."""
     half = 0.5 * core_fraction * (y_top - y_bottom)
     sel = np.abs(y - 0.5 * (y_bottom + y_top)) <= half + 1e-12
@@ -119,7 +123,12 @@ def core_mean(values: np.ndarray, y: np.ndarray, y_bottom: float, y_top: float, 
 
 
 def depletion_thickness(
-    edges: np.ndarray, phi: np.ndarray, y_wall: float, phi_core: float, fraction: float, bottom: bool
+    edges: np.ndarray,
+    phi: np.ndarray,
+    y_wall: float,
+    phi_core: float,
+    fraction: float,
+    bottom: bool,
 ) -> float:
     """Distance from the wall surface ``y_wall`` (a bin edge) to the nearest edge of the first
     bin, counted from the wall into the gap, whose solid fraction reaches ``fraction`` x

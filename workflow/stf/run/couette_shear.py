@@ -38,9 +38,7 @@ def build_cell(
     """Cut the cell of ``spec`` (:func:`stf.geometry.couette_plan.cell_spec`) from the packing;
     write its data file and summary (:func:`write_cell`) and return the summary."""
     packing = read_sphere_data(packing_data)
-    cell = cw.cut_walls(
-        packing, spec["gap_a"], spec["wall_thickness_a"], spec["lateral_replicas"]
-    )
+    cell = cw.cut_walls(packing, spec["gap_a"], spec["wall_thickness_a"], spec["lateral_replicas"])
     extra = {"packing_max_overlap": max_overlap(packing), "requested": dict(spec)}
     return write_cell(cell, data_out, summary_out, extra)
 

@@ -99,7 +99,6 @@ def gap_series(runs: pd.DataFrame) -> pd.DataFrame:
     keys = ["gap_nominal_diameters", "shear_rate_1_per_s"]
     value_columns = [c for c in RUN_COLUMNS if c != "seed"]
     rows = [
-        average_group(group, value_columns, ERROR_OF)
-        for _, group in runs.groupby(keys, sort=True)
+        average_group(group, value_columns, ERROR_OF) for _, group in runs.groupby(keys, sort=True)
     ]
     return pd.DataFrame(rows)[GAP_SERIES_COLUMNS]
