@@ -234,8 +234,7 @@ def test_the_two_walls_forces_balance_in_steady_shear(
     build_cell(packing, cell_spec, tmp_path / "cell.data", tmp_path / "cell.json")
     row = run_couette(
         spec,
-        tmp_path / "cell.data",
-        tmp_path / "cell.json",
+        (tmp_path / "cell.data", tmp_path / "cell.json"),
         tmp_path / "run",
         Launch(plugin_so),
         template=TEMPLATE,

@@ -5,10 +5,7 @@ from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 
+inputs, outputs = snakemake.input, snakemake.output
+
 with fail_cleanly(snakemake.log[0]):
-    build_cell(
-        snakemake.input.packing,
-        snakemake.params.spec,
-        snakemake.output.data,
-        snakemake.output.summary,
-    )
+    build_cell(inputs.packing, snakemake.params.spec, outputs.data, outputs.summary)

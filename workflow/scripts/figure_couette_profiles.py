@@ -13,11 +13,6 @@ with fail_cleanly(snakemake.log[0]):
     for path, summary in zip(snakemake.input.profiles, snakemake.input.summaries, strict=True):
         row = read_row(summary)
         runs.append((row["gap_nominal_diameters"], row["shear_rate_1_per_s"], pd.read_csv(path)))
+    out = snakemake.output
     fig = couette_figures.profiles_figure(runs)
-    plotting.save_figure(
-        fig,
-        snakemake.output.png,
-        snakemake.output.svg,
-        dpi=snakemake.params.dpi,
-        data=snakemake.output.csv,
-    )
+    plotting.save_figure(fig, out.png, out.svg, dpi=snakemake.params.dpi, data=out.csv)

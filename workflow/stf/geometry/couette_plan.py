@@ -19,16 +19,9 @@ CELL = "results/micro/couette/cells/phi{phi}_seed{seed}/H{gap}"
 RUN = "results/micro/couette/runs/phi{phi}_seed{seed}/H{gap}_gd{rate}"
 #: the run keys of section couette that a run spec carries
 RUN_KEYS = (
-    "strain",
-    "transient_strain",
-    "min_steady_strain",
-    "samples_per_strain",
-    "dump_interval_strain",
-    "profile_interval_strain",
-    "profile_bin_a",
-    "core_fraction",
-    "depletion_fraction",
-)
+    "strain transient_strain min_steady_strain samples_per_strain dump_interval_strain "
+    "profile_interval_strain profile_bin_a core_fraction depletion_fraction"
+).split()
 
 
 def phi_label(config: Mapping[str, Any]) -> str:

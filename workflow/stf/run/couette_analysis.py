@@ -175,17 +175,15 @@ def _frames_error(values: np.ndarray) -> float:
 
 
 def analyse_run(
-    spec: Mapping[str, Any],
     folder: Path,
+    spec: Mapping[str, Any],
     cell: Mapping[str, Any],
     walls: pd.DataFrame,
     nm: units.RunNumerics,
-    n_steps: int,
-    wall_time_s: float,
-    max_overlap: float,
 ) -> tuple[pd.DataFrame, dict[str, Any], pd.DataFrame]:
-    """Series, row and profiles of a finished run in ``folder`` (``cell``: the cell's JSON
-    summary; ``walls``: its wall spheres' y and radius)."""
+    """Series, row (without the run's cost and per-step overlap, which the driver adds) and
+    profiles of a finished run in ``folder`` (``cell``: the cell's JSON summary; ``walls``: its
+    wall spheres' y and radius)."""
     run = spec["run"]
     u = units.ReducedUnits.from_config(spec)
     raw = read_ave_time(folder / "series.txt", AVE_TIME_COLUMNS)
@@ -219,15 +217,14 @@ def analyse_run(
     core_rate_err = u.physical_rate(gap["core_rate_err"])
     core_eta = u.relative_viscosity(u.viscosity_pa_s(tau, core_rate))
     diameter = 2.0  # the small sphere's diameter in a
-    n_atoms = n_fluid + int(cell["n_bottom"]) + int(cell["n_top"])
+    n_walls = int(cell["n_bottom"]) + int(cell["n_top"])
     top_mean, top_err = w.mean_err("top_pair_stress_reduced")
     bottom_mean, bottom_err = w.mean_err("bottom_pair_stress_reduced")
     row |= {
         "gap_nominal_diameters": float(spec["gap_diameters"]),
         "gap_diameters": float(cell["gap_a"]) / diameter,
         "wall_thickness_diameters": float(cell["wall_thickness_a"]) / diameter,
-        "n_wall_particles": n_atoms - n_fluid,
-        "max_overlap": max_overlap,
+        "n_wall_particles": n_walls,
         "stationary": bool(stats.stationary),
         "contact_number": w.mean("contact_number"),
         "contact_number_err": w.err("contact_number"),
@@ -257,10 +254,7 @@ def analyse_run(
         "phi_core": gap["phi_core"],
         "profile_frames": gap["n_frames"],
         "timestep": nm.timestep,
-        "n_steps": int(n_steps),
         "tau_int_samples": stats.tau_int,
-        "wall_time_s": wall_time_s,
-        "atom_steps_per_s": n_atoms * n_steps / wall_time_s if wall_time_s > 0 else float("nan"),
     }
     for key in ("relative_viscosity", "core_relative_viscosity", "slip_length_diameters"):
         finite(key, row[key])

@@ -28,6 +28,8 @@ from stf.run.forcefield import forcefield_variables, numerics_for
 from stf.run.lammps import Launch
 from stf.run.sampling import output_variables
 
+PathLike = str | os.PathLike[str]
+
 
 def build_cell(
     packing_data: str | os.PathLike[str],
@@ -122,17 +124,17 @@ def wall_spheres(cell_data: str | os.PathLike[str], n_fluid: int) -> pd.DataFram
 
 def run_couette(
     params: Mapping[str, Any],
-    cell_data: str | os.PathLike[str],
-    cell_json: str | os.PathLike[str],
-    out_dir: str | os.PathLike[str],
+    cell: tuple[PathLike, PathLike],
+    out_dir: PathLike,
     launch: Launch,
     *,
-    template: str | os.PathLike[str],
-    forcefield: str | os.PathLike[str],
-    log_file: str | os.PathLike[str] | None = None,
+    template: PathLike,
+    forcefield: PathLike,
+    log_file: PathLike | None = None,
 ) -> dict[str, Any]:
-    """Shear the cell at the spec's nominal rate (LAMMPS started as ``launch`` says); write the
-    run's files into ``out_dir``.
+    """Shear the cell (``cell``: its data file and JSON summary, :func:`build_cell`) at the
+    spec's nominal rate (LAMMPS started as ``launch`` says); write the run's files into
+    ``out_dir``.
 
     Files: ``series.csv`` (wall stresses, :data:`stf.run.couette_analysis.SERIES_COLUMNS`),
     ``summary.json`` (the row + spec), ``profiles.csv`` (phi(y), v_x(y) / U over the steady
@@ -145,17 +147,23 @@ def run_couette(
     spec = copy.deepcopy(dict(params))
     if launch.plugin is None:
         raise ValueError("the Couette run needs the plugin .so (overlap bound, lubrication, drag)")
-    cell = read_row(cell_json)
+    cell_data, cell_json = cell
+    summary = read_row(cell_json)
     out_dir = Path(out_dir)
     log_path = Path(log_file) if log_file is not None else out_dir.with_name(out_dir.name + ".log")
     with folders.scratch_output(out_dir) as scratch:
-        variables, nm, n_steps = template_variables(spec, cell_data, cell, scratch, forcefield)
+        variables, nm, n_steps = template_variables(spec, cell_data, summary, scratch, forcefield)
         bound = float(spec["numerics"]["max_overlap_bound"])
         log, wall = run_bounded(template, log_path, variables, launch, bound)
-        walls = wall_spheres(cell_data, int(cell["n_fluid"]))
-        series, row, profiles = analyse_run(
-            spec, scratch, cell, walls, nm, n_steps, wall, logged_max_overlap(log)
-        )
+        walls = wall_spheres(cell_data, int(summary["n_fluid"]))
+        series, row, profiles = analyse_run(scratch, spec, summary, walls, nm)
+        n_atoms = int(summary["n_fluid"]) + int(summary["n_bottom"]) + int(summary["n_top"])
+        row |= {
+            "max_overlap": logged_max_overlap(log),
+            "n_steps": n_steps,
+            "wall_time_s": wall,
+            "atom_steps_per_s": n_atoms * n_steps / wall if wall > 0 else float("nan"),
+        }
         folders.write_run_files(scratch, series, {**row, "spec": spec})
         profiles.to_csv(scratch / "profiles.csv", index=False, float_format="%.10g")
         folders.remove_files(scratch, ("series.txt", "pairs.txt", "profile.dump"))

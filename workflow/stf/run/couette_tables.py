@@ -11,6 +11,23 @@ import pandas as pd
 from stf.io.json_files import read_row
 from stf.run.seed_average import average_group
 
+#: the gap series' values (seed means), after its keys gap_diameters and shear_rate_1_per_s
+SERIES_VALUES = [
+    "relative_viscosity",
+    "relative_viscosity_err",
+    "core_shear_rate_1_per_s",
+    "core_shear_rate_err_1_per_s",
+    "core_relative_viscosity",
+    "core_relative_viscosity_err",
+    "slip_length_diameters",
+    "slip_length_err_diameters",
+    "depletion_thickness_diameters",
+    "phi_core",
+    "shear_stress_pa",
+    "shear_stress_err_pa",
+    "wall_normal_stress_pa",
+    "wall_normal_stress_err_pa",
+]
 #: columns of one run's row kept in runs.csv
 RUN_COLUMNS = [
     "state",
@@ -22,24 +39,11 @@ RUN_COLUMNS = [
     "n_particles",
     "n_wall_particles",
     "shear_rate_1_per_s",
-    "shear_stress_pa",
-    "shear_stress_err_pa",
-    "relative_viscosity",
-    "relative_viscosity_err",
+    *SERIES_VALUES,
     "top_pair_stress_pa",
     "top_pair_stress_err_pa",
     "bottom_pair_stress_pa",
     "bottom_pair_stress_err_pa",
-    "wall_normal_stress_pa",
-    "wall_normal_stress_err_pa",
-    "core_shear_rate_1_per_s",
-    "core_shear_rate_err_1_per_s",
-    "core_relative_viscosity",
-    "core_relative_viscosity_err",
-    "slip_length_diameters",
-    "slip_length_err_diameters",
-    "depletion_thickness_diameters",
-    "phi_core",
     "contact_number",
     "contact_number_err",
     "max_overlap",
@@ -57,32 +61,9 @@ ERROR_OF = {
     "wall_normal_stress_pa": "wall_normal_stress_err_pa",
     "contact_number": "contact_number_err",
 }
-GAP_SERIES_COLUMNS = [
-    "gap_diameters",
-    "shear_rate_1_per_s",
-    "relative_viscosity",
-    "relative_viscosity_err",
-    "core_shear_rate_1_per_s",
-    "core_shear_rate_err_1_per_s",
-    "core_relative_viscosity",
-    "core_relative_viscosity_err",
-    "slip_length_diameters",
-    "slip_length_err_diameters",
-    "depletion_thickness_diameters",
-    "phi_core",
-    "shear_stress_pa",
-    "shear_stress_err_pa",
-    "wall_normal_stress_pa",
-    "wall_normal_stress_err_pa",
-    "gap_nominal_diameters",
-    "wall_thickness_diameters",
-    "state",
-    "phi",
-    "stationary",
-    "max_overlap",
-    "n_seeds",
-    "seeds",
-]
+GAP_SERIES_COLUMNS = ["gap_diameters", "shear_rate_1_per_s", *SERIES_VALUES]
+GAP_SERIES_COLUMNS += ["gap_nominal_diameters", "wall_thickness_diameters", "state", "phi"]
+GAP_SERIES_COLUMNS += ["stationary", "max_overlap", "n_seeds", "seeds"]
 
 
 def run_rows(summaries: list[str | os.PathLike[str]]) -> pd.DataFrame:
