@@ -10,6 +10,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 from packing_helpers import small_packing
 
@@ -22,6 +23,7 @@ from stf.run import couette_profile as prof
 from stf.run.bounded import run_bounded
 from stf.run.couette_analysis import AVE_TIME_COLUMNS, wall_series
 from stf.run.couette_shear import build_cell, run_couette, template_variables, write_cell
+from stf.run.couette_tables import GAP_SERIES_COLUMNS, RUN_COLUMNS, gap_series
 from stf.run.lammps import Launch
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -249,3 +251,24 @@ def test_the_two_walls_forces_balance_in_steady_shear(
     assert row["relative_viscosity"] > 5.0
     for name in ("summary.json", "series.csv", "profiles.csv", "particles.dump"):
         assert (tmp_path / "run" / name).is_file()
+
+
+def test_the_gap_series_averages_the_seeds_of_each_gap_and_rate() -> None:
+    """Two seeds of one (gap, rate) and one of another: the seed mean, the combined error (the
+    larger of the seed scatter and the propagated run errors) and n_seeds."""
+    base = {c: 1.0 for c in RUN_COLUMNS} | {"state": "frictional", "stationary": True}
+    rows = [
+        base | {"seed": 1, "gap_nominal_diameters": 10.0, "relative_viscosity": 40.0,
+                "relative_viscosity_err": 1.0},
+        base | {"seed": 2, "gap_nominal_diameters": 10.0, "relative_viscosity": 44.0,
+                "relative_viscosity_err": 1.0},
+        base | {"seed": 1, "gap_nominal_diameters": 5.0, "relative_viscosity": 30.0,
+                "relative_viscosity_err": 2.0},
+    ]  # fmt: skip
+    table = gap_series(pd.DataFrame(rows, columns=RUN_COLUMNS))
+    assert list(table.columns) == GAP_SERIES_COLUMNS
+    assert list(table["gap_nominal_diameters"]) == [5.0, 10.0]
+    assert list(table["n_seeds"]) == [1, 2]
+    assert table["relative_viscosity"].tolist() == [30.0, 42.0]
+    # seed scatter std(40, 44) / sqrt(2) = 2 > propagated sqrt(2) / 2
+    assert table["relative_viscosity_err"].tolist() == pytest.approx([2.0, 2.0])

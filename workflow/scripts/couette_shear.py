@@ -8,9 +8,5 @@ from stf.run.lammps import fail_cleanly
 snakemake = globals()["snakemake"]
 
 with fail_cleanly(snakemake.log[0]):
-    run_couette(
-        snakemake.params.spec,
-        snakemake.input.data,
-        snakemake.input.cell,
-        **run_arguments(snakemake),
-    )
+    cell = (snakemake.input.data, snakemake.input.cell)
+    run_couette(snakemake.params.spec, cell, **run_arguments(snakemake))

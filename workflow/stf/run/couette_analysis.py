@@ -209,8 +209,16 @@ def analyse_run(
     profiles, gap = gap_profiles(frames, walls, cell, wall_speed, run)
 
     n_fluid = int(cell["n_fluid"])
+    packing_phi = float(spec["suspension"]["solid_fraction"])
     row: dict[str, Any] = flow_row(
-        spec, stats, u, nm, engine="lammps", geometry="couette", phi=phi, n_particles=n_fluid
+        spec,
+        stats,
+        u,
+        nm,
+        engine="lammps",
+        geometry="couette",
+        phi=packing_phi,
+        n_particles=n_fluid,
     )
     tau, tau_err = row["shear_stress_pa"], row["shear_stress_err_pa"]
     core_rate = u.physical_rate(gap["core_rate"])
@@ -225,6 +233,7 @@ def analyse_run(
         "gap_diameters": float(cell["gap_a"]) / diameter,
         "wall_thickness_diameters": float(cell["wall_thickness_a"]) / diameter,
         "n_wall_particles": n_walls,
+        "gap_solid_fraction": phi,
         "stationary": bool(stats.stationary),
         "contact_number": w.mean("contact_number"),
         "contact_number_err": w.err("contact_number"),

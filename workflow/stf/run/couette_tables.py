@@ -23,6 +23,7 @@ SERIES_VALUES = [
     "slip_length_err_diameters",
     "depletion_thickness_diameters",
     "phi_core",
+    "gap_solid_fraction",
     "shear_stress_pa",
     "shear_stress_err_pa",
     "wall_normal_stress_pa",
