@@ -144,3 +144,44 @@ rule periodic_table:
 
 
 FINAL_TARGETS.extend(rules.periodic_table.output)
+
+
+rule periodic_controller_stability:
+    # Whether the stress loop can hold the flow curve between neighbouring rates: the slope s of
+    # the rate-controlled curve against the network's relaxation strain (stf.run.controller_stability).
+    input:
+        code=import_closure("workflow/scripts/controller_stability.py"),
+        table=rules.periodic_table.output.table,
+        summaries=[f"{run}/summary.json" for run in periodic_plan.rate_runs(config)],
+        series=[f"{run}/series.csv" for run in periodic_plan.rate_runs(config)],
+    output:
+        "results/micro/periodic/controller_stability.csv",
+    log:
+        "logs/periodic/controller_stability.log",
+    params:
+        controller_strain=PER["stress_control"]["relaxation_strain"],
+    script:
+        "../scripts/controller_stability.py"
+
+
+rule periodic_onset_stress:
+    # The midpoint onset of each state's stress-controlled curve (stf.onset_stress).
+    input:
+        code=import_closure("workflow/scripts/onset_stress.py"),
+        table=rules.periodic_table.output.stress_table,
+    output:
+        "results/micro/periodic/onset_stress.csv",
+    log:
+        "logs/periodic/onset_stress.log",
+    script:
+        "../scripts/onset_stress.py"
+
+
+_PER_STRESS_COUNTS = [
+    len(periodic_plan.state_list(config, state, "shear_stresses_pa"))
+    for state in PER["states"]
+]
+if max(_PER_STRESS_COUNTS, default=0) > 0:
+    FINAL_TARGETS.extend(rules.periodic_controller_stability.output)
+if min((n for n in _PER_STRESS_COUNTS if n > 0), default=0) >= 3:
+    FINAL_TARGETS.extend(rules.periodic_onset_stress.output)
