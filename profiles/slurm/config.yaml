@@ -56,6 +56,9 @@ set-resources:
   cone_plate_stress: {runtime: 480, mem_mb: 8000}
   cone_plate_table: {runtime: 10, mem_mb: 2000}
   cone_plate_consistency: {runtime: 10, mem_mb: 2000}
+  couette_cell: {runtime: 10, mem_mb: 2000}
+  couette_shear: {runtime: 240, mem_mb: 4000}        # gap series: <= 2600 spheres, 3 strain units, ~10 min at 1 rank
+  couette_table: {runtime: 10, mem_mb: 2000}
   crosscheck_packing: {runtime: 30, mem_mb: 2000}
   crosscheck_lammps_matched: {runtime: 240, mem_mb: 4000}
   crosscheck_lammps_production: {runtime: 240, mem_mb: 4000}
@@ -78,6 +81,7 @@ set-resources:
   figure_particles: {runtime: 10, mem_mb: 4000}
   figure_timeseries: {runtime: 10, mem_mb: 2000}
   figure_onset: {runtime: 10, mem_mb: 2000}
+  figure_couette_profiles: {runtime: 10, mem_mb: 2000}
   figure_plate_response: {runtime: 10, mem_mb: 2000}
   figure_blast: {runtime: 10, mem_mb: 2000}
   figure_dispersion: {runtime: 10, mem_mb: 2000}
