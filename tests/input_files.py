@@ -19,3 +19,5 @@ PERIODIC_INPUTS = {
 #: the template inputs of stf.run.cone_plate_shear.run_cone_plate (keyword arguments)
 CONE_PLATE_INPUTS = {"template": LMP_INPUTS / "cone_plate.in", "forcefield": FORCEFIELD}
 CONE_PLATE_FILL = LMP_INPUTS / "cone_plate_fill.in"
+#: the template inputs of stf.run.couette_shear.run_couette (keyword arguments)
+COUETTE_INPUTS = {"template": LMP_INPUTS / "couette.in", "forcefield": FORCEFIELD}

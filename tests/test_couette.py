@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from input_files import CONFIG_SCHEMA, COUETTE_INPUTS
 from packing_helpers import small_packing
 
 from stf import units
@@ -26,10 +27,9 @@ from stf.run.couette_shear import build_cell, run_couette, template_variables, w
 from stf.run.couette_tables import GAP_SERIES_COLUMNS, RUN_COLUMNS, gap_series
 from stf.run.lammps import Launch
 
-ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
-TEMPLATE = ROOT / "lammps_inputs" / "couette.in"
-FORCEFIELD = ROOT / "lammps_inputs" / "forcefield.in"
+SCHEMA = CONFIG_SCHEMA
+TEMPLATE = COUETTE_INPUTS["template"]
+FORCEFIELD = COUETTE_INPUTS["forcefield"]
 RATIO = 1.4
 
 
