@@ -13,12 +13,14 @@
 #   2.5 diameters thick, the 500-sphere packing's width (17.5 a) in x and z;
 # - the two branches the plate's films reach, 10 and 1000 1/s (nominal rate U / H);
 # - two independent packings (seeds).
-# Cost, from a measured tiny run (gap 5 d: 295 suspension + 283 wall spheres, 1 rank:
-# 2.0e6 atom-steps/s, ~65 000 steps per strain unit at either rate, docs/couette-cell.md): the
-# four cells hold ~580, 860, 1430 and 2570 spheres, so 3 strain units per run cost ~8.5 min of
-# CPU per (rate, seed) set of four gaps, 16 runs ~35 CPU-min (~20 min on 2 cores) if the
-# throughput holds at 2570 spheres. At 1000 1/s the 5-diameter gap jammed in the tiny run (the
-# wall stress grew without bound until an overlap reached numerics.max_overlap_bound at strain
+# Cost, measured with the default numerics (~65 000 steps per strain unit at either rate, 1 rank,
+# on a machine at load 8-10 on 2 cores, docs/couette-cell.md): 2.0e6 atom-steps/s for the 5 d
+# cell (295 + 283 spheres), 1.1e6 for 10 d (865 spheres), 0.7e6 for 20 d (1425 spheres). The
+# four cells hold ~580, 870, 1430 and 2570 spheres, so 3 strain units per run cost ~1, 2.5, 6
+# and ~14 CPU-min (40 d extrapolated at 0.6e6): ~24 CPU-min per (rate, seed) set, 16 runs
+# ~95 CPU-min (~50 min on 2 cores; ~35 CPU-min on an idle machine at 2e6 atom-steps/s). At
+# 1000 1/s the 5-diameter gap jammed in a 0.3-strain trial (the wall stress grew without bound
+# until an overlap reached numerics.max_overlap_bound at strain
 # 0.29): such a run fails with that one line and --keep-going runs the rest.
 couette:
   enabled: true

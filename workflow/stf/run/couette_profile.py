@@ -141,5 +141,5 @@ def depletion_thickness(
     for k in order:
         if phi[k] >= fraction * phi_core:
             near = edges[k] if bottom else edges[k + 1]
-            return float(abs(near - y_wall))
+            return round(float(abs(near - y_wall)), 9)  # whole bins: no rounding residue
     raise ValueError(f"no bin reaches {fraction:g} x the core solid fraction {phi_core:.4g}")
