@@ -15,7 +15,7 @@ import pandas as pd
 import pytest
 from workflow_helpers import comparison_law, figure_data, series
 
-from stf import micro_figures, onset_figures, plate_figures, plotting
+from stf import micro_figures, onset_figures, oscillatory_figures, plate_figures, plotting
 
 ETA_F = 0.05
 STUDY = comparison_law()  # the default run's rmm.workflow.comparison_law
@@ -420,3 +420,39 @@ def test_series_stresses_spread_over_the_sweep() -> None:
     sweep = [30.0, 42.0, 60.0, 85.0, 120.0, 170.0, 240.0, 340.0, 480.0]
     assert onset_figures.series_stresses(sweep) == [30.0, 120.0, 480.0]
     assert onset_figures.series_stresses([500.0, 50.0]) == [50.0, 500.0]
+
+
+def test_lissajous_of_a_linear_viscoelastic_response_is_its_ellipse() -> None:
+    # sigma = G' gamma + eta' gd: against the strain an ellipse whose half-height at gamma = 0
+    # is sin(delta), tan(delta) = G'' / G'; the transient steps are not drawn
+    omega, gamma0, g1, g2 = 2.0 * np.pi, 0.01, 300.0, 400.0
+    t = np.linspace(0.0, 3.0, 3 * 64, endpoint=False)
+    frame = pd.DataFrame(
+        {
+            "step": np.arange(t.size) * 10,
+            "strain": gamma0 * np.sin(omega * t),
+            "reduced_shear_rate": gamma0 * omega * np.cos(omega * t),
+            "shear_stress_pa": 50.0 + gamma0 * (g1 * np.sin(omega * t) + g2 * np.cos(omega * t)),
+        }
+    )
+    fig = oscillatory_figures.lissajous_figure([(gamma0, frame, 640)], state="s", frequency_hz=1.0)
+    elastic = figure_data(fig)
+    label = f"gamma0 {gamma0:g} ({gamma0 * np.hypot(g1, g2):.3g} Pa)"
+    rows = elastic[(elastic["series"] == label) & (elastic["panel"] == 0)]
+    assert len(rows) == 2 * 64  # the first cycle (steps < 640) is the transient
+    x, y = rows["x"].to_numpy(), rows["y"].to_numpy()
+    # on the ellipse (x, y) = (sin, sin(wt + delta)): y^2 - 2 x y cos(delta) + x^2 = sin^2(delta)
+    # (to 5e-3: the stress peak falls between samples, so its largest sample is 0.1 % low)
+    delta = np.arctan2(g2, g1)
+    ellipse = y**2 - 2 * x * y * np.cos(delta) + x**2
+    np.testing.assert_allclose(ellipse, np.sin(delta) ** 2, atol=5e-3)
+    assert np.abs(ellipse - 1.0).max() > 0.3  # not the circle of a purely viscous response
+
+
+def test_lissajous_amplitudes_take_the_ends_and_the_middle() -> None:
+    assert oscillatory_figures.lissajous_amplitudes([1.0, 1e-3, 0.1, 1e-2, 1e-4]) == [
+        1e-4,
+        1e-2,
+        1.0,
+    ]
+    assert oscillatory_figures.lissajous_amplitudes([0.01, 1.0]) == [0.01, 1.0]

@@ -88,15 +88,21 @@ def test_the_convergence_tables_refuse_a_config_without_a_matrix() -> None:
 
 def test_the_oscillatory_profile_adds_its_runs_to_the_default_target() -> None:
     """profiles/oscillatory enables the opt-in stage: 2 states x 1 frequency x 2 amplitudes,
-    the table and the oscillatory film law (fit_oscillatory_law), which the design map reads;
-    the default run's jobs are as they were."""
+    the table, the oscillatory film law (fit_oscillatory_law), which the design map reads, and
+    the Lissajous figure; the default run's jobs are as they were."""
     profile = ("--configfile", "profiles/oscillatory/oscillatory.yaml")
     counts = job_counts(dry_run(*profile))
     default = job_counts(dry_run())
     assert counts["periodic_oscillatory"] == 4
     assert counts["oscillatory_table"] == 1
     assert counts["fit_oscillatory_law"] == 1
-    added = {"periodic_oscillatory": 4, "oscillatory_table": 1, "fit_oscillatory_law": 1}
+    assert counts["figure_lissajous"] == 1
+    added = {
+        "periodic_oscillatory": 4,
+        "oscillatory_table": 1,
+        "fit_oscillatory_law": 1,
+        "figure_lissajous": 1,
+    }
     assert {k: v for k, v in counts.items() if k not in added and k != "total"} == {
         k: v for k, v in default.items() if k != "total"
     }

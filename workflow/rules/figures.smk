@@ -180,6 +180,52 @@ if rule_defined("periodic_shear_stress", "periodic_table") and _FIG_STRESSES:
     FINAL_TARGETS.extend([f"{_FIG_DIR}/onset.png", f"{_FIG_DIR}/onset.svg"])
 
 
+# ---- oscillatory stage (in the target with oscillatory.enabled): Lissajous curves ---------------
+_FIG_OSC = config["oscillatory"]
+if _FIG_STATE in _FIG_OSC["states"]:
+    from stf.oscillatory_figures import (
+        lissajous_amplitudes as _fig_lissajous_amplitudes,
+    )
+
+    _FIG_OSC_FREQUENCY = _FIG_OSC["frequencies_hz"][0]
+    _FIG_OSC_AMPLITUDES = _fig_lissajous_amplitudes(_FIG_OSC["strain_amplitudes"])
+    _FIG_OSC_RUNS = [
+        periodic_plan.OSCILLATORY_RUN.format(
+            state=_FIG_STATE,
+            phi=_FIG_PHI,
+            seed=_FIG_SEED,
+            frequency=periodic_plan.label(_FIG_OSC_FREQUENCY),
+            amplitude=periodic_plan.label(g),
+        )
+        for g in _FIG_OSC_AMPLITUDES
+    ]
+
+    rule figure_lissajous:
+        input:
+            series=[f"{run}/series.csv" for run in _FIG_OSC_RUNS],
+            summaries=[f"{run}/summary.json" for run in _FIG_OSC_RUNS],
+            code=import_closure("workflow/scripts/figure_lissajous.py"),
+        output:
+            **figure_outputs("lissajous", "Micro-rheology"),
+        log:
+            "logs/figures/lissajous.log",
+        threads: 1
+        resources:
+            tasks=1,
+        params:
+            state=_FIG_STATE,
+            frequency=_FIG_OSC_FREQUENCY,
+            amplitudes=_FIG_OSC_AMPLITUDES,
+            dpi=_FIG["dpi"],
+        script:
+            "../scripts/figure_lissajous.py"
+
+    if _FIG_OSC["enabled"]:
+        FINAL_TARGETS.extend(
+            [f"{_FIG_DIR}/lissajous.png", f"{_FIG_DIR}/lissajous.svg"]
+        )
+
+
 # ---- plate model: response per input power, blast, dispersion (rmm stage) ----------------------
 _FIG_RESPONSE = {  # panel -> case -> label (cases of stf.plate.cases.RESPONSE_CASES)
     "unit": {
