@@ -274,7 +274,8 @@ def _config(**overlays) -> dict:
         ({"fit": {"film_law": "oscillatory"}, "oscillatory": {"enabled": True}},
          "rmm.frequencies_hz = 100 is invalid: with fit.film_law = 'oscillatory' each must "
          "lie in [1000, 1000] Hz"),
-        ({"oscillatory": {"enabled": True, "states": ["frictionless"]}},
+        ({"fit": {"film_law": "oscillatory"}, "rmm": {"frequencies_hz": [1000.0]},
+          "oscillatory": {"enabled": True, "states": ["frictionless"]}},
          "oscillatory.states = ['frictionless'] is invalid: must include fit.state = "
          "'frictional'"),
     ],
@@ -289,7 +290,13 @@ def test_film_law_oscillatory_without_its_law_is_refused_before_any_job(overlays
 
 
 def test_film_law_defaults_to_steady_and_oscillatory_is_accepted_inside_the_band():
+    from stf.geometry.periodic_plan import oscillatory_law_available
+
     assert _config()["fit"]["film_law"] == "steady"
+    # a stage of another state only: accepted, and it makes no oscillatory film law
+    other = _config(oscillatory={"enabled": True, "states": ["frictionless"]})
+    assert not oscillatory_law_available(other)
+    assert oscillatory_law_available(_config(oscillatory={"enabled": True}))
     ok = _config(fit={"film_law": "oscillatory"}, oscillatory={"enabled": True},
                  rmm={"frequencies_hz": [1000.0]})  # fmt: skip
     assert ok["fit"]["film_law"] == "oscillatory"

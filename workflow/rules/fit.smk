@@ -6,7 +6,8 @@
 #   fit_reference: the user's reference_data CSV (optional) -> reference_models.csv
 #   fit_oscillatory_law: results/micro/periodic/oscillatory.csv -> oscillatory_law.json, the
 #                   complex viscosity eta*(omega, gamma0) of the plate's oscillatory films
-#                   (rheology.oscillatory_law; in the target only with oscillatory.enabled)
+#                   (rheology.oscillatory_law; in the target when the stage runs fit.state
+#                   at fit.solid_fraction)
 _FIT = config["fit"]
 _FIT_DIR = "results/fit"
 _FIT_PHI = _FIT["solid_fraction"]
@@ -112,5 +113,5 @@ rule fit_oscillatory_law:
         "../scripts/fit_oscillatory_law.py"
 
 
-if config["oscillatory"]["enabled"]:
+if periodic_plan.oscillatory_law_available(config):
     FINAL_TARGETS.extend(rules.fit_oscillatory_law.output)

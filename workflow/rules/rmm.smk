@@ -25,7 +25,9 @@ _RMM_MODELS = [
 ]
 _RMM_DIR = "results/rmm"
 _RMM_OSC_LAW = (
-    [rules.fit_oscillatory_law.output.law] if config["oscillatory"]["enabled"] else []
+    [rules.fit_oscillatory_law.output.law]
+    if periodic_plan.oscillatory_law_available(config)
+    else []
 )
 # the STF response cases' films on the oscillatory law (fit.film_law: oscillatory)
 _RMM_FILM_LAW = _RMM_OSC_LAW if config["fit"]["film_law"] == "oscillatory" else []

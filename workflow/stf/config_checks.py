@@ -266,16 +266,17 @@ def _oscillation(config: Config) -> Iterator[str]:
 
 def _film_law(config: Config) -> Iterator[str]:
     """The plate's oscillatory film law (results/fit/oscillatory_law.json) is the oscillatory
-    table's at fit.state and fit.solid_fraction: with oscillatory.enabled both must be run;
-    fit.film_law = oscillatory needs the stage, and rmm.frequencies_hz inside the oscillatory
-    frequencies (the law is not extrapolated in frequency)."""
+    table's at fit.state and fit.solid_fraction: fit.film_law = oscillatory needs the stage to
+    run both, and rmm.frequencies_hz inside the oscillatory frequencies (the law is not
+    extrapolated in frequency). Without it, a stage of other states simply makes no law."""
     osc, fit = config["oscillatory"], config["fit"]
-    if fit["film_law"] == "oscillatory" and not osc["enabled"]:
+    if fit["film_law"] != "oscillatory":
+        return
+    if not osc["enabled"]:
         yield (
             "fit.film_law = 'oscillatory' is invalid: needs oscillatory.enabled = true (the "
             "film law results/fit/oscillatory_law.json comes from the oscillatory table)"
         )
-    if not osc["enabled"]:
         return
     if fit["state"] not in osc["states"]:
         yield (
@@ -293,7 +294,7 @@ def _film_law(config: Config) -> Iterator[str]:
     outside = [
         f for f in config["rmm"]["frequencies_hz"] if not lo * (1 - 1e-9) <= f <= hi * (1 + 1e-9)
     ]
-    if fit["film_law"] == "oscillatory" and outside:
+    if outside:
         yield (
             f"rmm.frequencies_hz = {outside[0]:g} is invalid: with fit.film_law = 'oscillatory' "
             f"each must lie in [{_g(lo)}, {_g(hi)}] Hz, the range of oscillatory.frequencies_hz "

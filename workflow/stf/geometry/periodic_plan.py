@@ -9,6 +9,7 @@ solid fraction, seed, shear stress) under stress control; a state may set its ow
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -93,6 +94,18 @@ def convergence_states(config: Mapping[str, Any]) -> list[str]:
         return []
     names = [conv["production_state"], *(s for ss in conv["factors"].values() for s in ss)]
     return list(dict.fromkeys(names))
+
+
+def oscillatory_law_available(config: Mapping[str, Any]) -> bool:
+    """The oscillatory stage runs the fit's state at the fit's solid fraction (the plate's
+    oscillatory film law, results/fit/oscillatory_law.json, is that state's at that phi)."""
+    osc, fit = config["oscillatory"], config["fit"]
+    phis = config["periodic"]["solid_fractions"]
+    return bool(
+        osc["enabled"]
+        and fit["state"] in osc["states"]
+        and any(math.isclose(p, fit["solid_fraction"], abs_tol=1e-6) for p in phis)
+    )
 
 
 def oscillatory_runs(config: Mapping[str, Any]) -> list[str]:
