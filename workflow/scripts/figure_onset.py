@@ -3,17 +3,17 @@
 import pandas as pd
 
 from stf import onset_figures, plotting
-from stf.io.json_files import read_row
+from stf.io.run_files import rows_and_series
 from stf.run.lammps import fail_cleanly
 
 snakemake = globals()["snakemake"]
 p = snakemake.params
 
 with fail_cleanly(snakemake.log[0]):
-    series = []
-    for path, summary in zip(snakemake.input.series, snakemake.input.summaries, strict=True):
-        row = read_row(summary)
-        series.append((row["imposed_shear_stress_pa"], pd.read_csv(path), row["strain_start"]))
+    series = [
+        (row["imposed_shear_stress_pa"], frame, row["strain_start"])
+        for row, frame in rows_and_series(snakemake.input.series, snakemake.input.summaries)
+    ]
     fig = onset_figures.onset_figure(
         pd.read_csv(snakemake.input.table),
         series,
