@@ -279,12 +279,19 @@ def test_one_steady_window_for_both_engines():
     assert out["pair_eta_r_yade_steady"] == pytest.approx(10.0)
     assert out["steady_pair_ratio"] == pytest.approx(1.0) and out["steady_agree"]
     assert (out["steady_strain_start"], out["steady_strain_end"]) == (2.0, 4.9)
-    # the same series on LAMMPS's own (earlier) window would include its transient
+    # the same series on LAMMPS's own (earlier) window would include its transient: the means
+    # differ by far more than the tolerance, and the window is not stationary (its error, from
+    # batch means of a window holding a step, is large enough that "agree within 2 errors"
+    # would hide it: the common window is what compares)
+    from stf import analysis
+
     own = xc_table.steady_comparison(lam, yade, 0.8, 4.9, 0.15)
     assert own["pair_eta_r_lammps_steady"] == pytest.approx(
         (30.0 * 1.2 + 10.0 * 2.91) / 4.11, rel=1e-2
     )
-    assert not own["steady_agree"]
+    assert own["steady_relative_difference"] > 0.4
+    early = lam[(lam["strain"] >= 0.8) & (lam["strain"] <= 4.9)]["pair_eta_r"].to_numpy()
+    assert not analysis.two_halves_consistent(early)
 
 
 def test_study_overlay_adds_its_state_on_its_own_packing(config):
