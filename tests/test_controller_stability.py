@@ -26,11 +26,12 @@ def _rates(stresses: list[float], rates: list[float], rel_err: float = 0.01) -> 
 
 
 def _relaxation(rates: list[float], gamma_r: float) -> pd.DataFrame:
+    # a run's row holds the packing's phi in full (0.5700000000000002), the table 8 digits
     return seed_relaxation(
         [
             {
                 "state": "frictional",
-                "phi": 0.57,
+                "phi": 0.5700000000000002,
                 "shear_rate_1_per_s": g,
                 "relaxation_strain": gamma_r,
             }

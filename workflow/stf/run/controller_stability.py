@@ -60,13 +60,13 @@ def relaxation_strain(strain: np.ndarray, stress: np.ndarray, start_strain: floa
 
 
 def seed_relaxation(runs: Sequence[Mapping[str, float]]) -> pd.DataFrame:
-    """Seed mean and standard error of gamma_r per (state, phi, rate) from rows with
-    ``state``, ``phi``, ``shear_rate_1_per_s`` and ``relaxation_strain``."""
+    """Seed mean and standard error (NaN for one seed) of gamma_r per (state, phi, rate) from
+    rows with ``state``, ``phi``, ``shear_rate_1_per_s`` and ``relaxation_strain``."""
     table = pd.DataFrame(list(runs))
     keys = ["state", "phi", "shear_rate_1_per_s"]
     grouped = table.groupby(keys)["relaxation_strain"]
     out = grouped.agg(["mean", "std", "count"]).reset_index()
-    err = out["std"].fillna(0.0) / np.sqrt(out["count"])
+    err = out["std"] / np.sqrt(out["count"])  # NaN for one seed: no error from one run
     return out[keys].assign(relaxation_strain=out["mean"], relaxation_strain_err=err)
 
 
@@ -77,13 +77,26 @@ def stability_table(
     rate-controlled table ``rates``: the slopes, gamma_r (the mean of the two ends) and whether
     the loop holds a steady point there. ``stress_falls``: the stress decreases with the rate
     by more than twice its error (the S-shaped part, s > 1 beyond error)."""
-    merged = rates.merge(relaxation, on=["state", "phi", "shear_rate_1_per_s"], how="left")
+    keys = ["state", "phi", "shear_rate_1_per_s"]
+    # the tables hold 8 significant digits, the runs' rows full floats (phi 0.5700000000000002)
+    merged = _with_key(rates).merge(
+        _with_key(relaxation).drop(columns=keys[1:]), on=["state", "_phi", "_rate"], how="left"
+    )
     rows: list[dict[str, object]] = []
     for (state, phi), group in merged.groupby(["state", "phi"], sort=True):
         group = group.sort_values("shear_rate_1_per_s")
         for lo, hi in zip(group.itertuples(), group.iloc[1:].itertuples(), strict=False):
             rows.append(_interval(state, phi, lo, hi, controller_strain))
     return pd.DataFrame(rows, columns=STABILITY_COLUMNS)
+
+
+def _with_key(table: pd.DataFrame) -> pd.DataFrame:
+    """``table`` with phi and the rate rounded to 8 significant digits as join keys."""
+
+    def sig8(x: float) -> float:
+        return float(f"{x:.8g}")
+
+    return table.assign(_phi=table["phi"].map(sig8), _rate=table["shear_rate_1_per_s"].map(sig8))
 
 
 def _interval(state: str, phi: float, lo, hi, controller_strain: float) -> dict[str, object]:
