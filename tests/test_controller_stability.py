@@ -94,3 +94,14 @@ def test_the_seed_error_of_gamma_r_is_the_standard_error_of_the_seeds() -> None:
 def test_a_window_of_too_few_samples_is_refused() -> None:
     with pytest.raises(ValueError, match="holds 2 samples"):
         relaxation_strain(np.array([0.0, 1.0, 2.0]), np.ones(3), start_strain=1.0)
+
+
+def test_seeds_whose_packings_differ_in_the_last_bits_of_phi_are_one_point() -> None:
+    runs = [
+        {"state": "s", "phi": phi, "shear_rate_1_per_s": g, "relaxation_strain": 0.1}
+        for phi in (0.57, 0.5700000000000002)
+        for g in (10.0, 20.0)
+    ]
+    table = _rates([100.0, 150.0], [10.0, 20.0]).assign(state="s")
+    out = stability_table(table, seed_relaxation(runs), 0.1)
+    assert len(out) == 1 and out.iloc[0]["relaxation_strain"] == pytest.approx(0.1)

@@ -267,6 +267,16 @@ def test_a_series_that_varies_nothing_is_refused_naming_the_key(
     assert len(lines) == 1 and lines[0].startswith(f"{key} = "), lines
 
 
+def test_a_series_must_start_at_the_production_setting(profile_config: dict) -> None:
+    """The shift to the limit is measured from a series' first state: listed out of order, a
+    series would extrapolate from the wrong point, so it is refused."""
+    config = copy.deepcopy(profile_config)
+    config["convergence"]["factors"]["stokes"] = ["st010", "frictional", "st005"]
+    lines = _lines(config)
+    assert len(lines) == 1 and lines[0].startswith("convergence.factors.stokes = "), lines
+    assert "first state must have the production state's" in lines[0]
+
+
 def test_a_states_strain_must_hold_the_steady_window(profile_config: dict) -> None:
     config = copy.deepcopy(profile_config)
     config["periodic"]["states"]["strain5"]["strain"] = 2.0

@@ -56,3 +56,8 @@ def test_onsets_set_by_the_force_scale_coincide_in_reduced_units() -> None:
 def test_a_curve_of_two_stresses_is_refused() -> None:
     with pytest.raises(ValueError, match="has 2 stress rows"):
         midpoint_onsets(_curve("s", 2000.0, 100.0).iloc[:2])
+
+
+def test_a_curve_with_a_missing_viscosity_has_no_onset() -> None:
+    stress = np.array([10.0, 50.0, 200.0, 1000.0])
+    assert math.isnan(midpoint_crossing(stress, np.array([1.0, np.nan, 20.0, 100.0])))

@@ -326,8 +326,9 @@ def factor_setting(config: Config, state: str, factor: str) -> tuple[Any, ...]:
 
 
 def _convergence(config: Config) -> Iterator[str]:
-    """Every convergence series names >= 2 periodic states that differ in its factor, and the
-    production state is one of periodic.states (a matrix that varies nothing is refused)."""
+    """Every convergence series names >= 2 periodic states that differ in its factor, the first
+    at the production state's setting of it, and the production state is one of periodic.states
+    (a matrix that varies nothing is refused)."""
     conv = config["convergence"]
     factors = conv["factors"]
     if not factors:
@@ -346,12 +347,22 @@ def _convergence(config: Config) -> Iterator[str]:
             )
             continue
         settings = {factor_setting(config, s, factor) for s in series}
+        keys = ", ".join(k for _, k in CONVERGENCE_FACTOR_KEYS[factor])
         if len(series) < 2 or len(settings) < 2:
-            keys = ", ".join(k for _, k in CONVERGENCE_FACTOR_KEYS[factor])
             yield (
                 f"{key} = {series!r} is invalid: must name >= 2 states that differ in {keys} "
                 f"(these give {len(settings)} value{'s' if len(settings) != 1 else ''}: the "
                 "series varies nothing to extrapolate in)"
+            )
+            continue
+        production = conv["production_state"]
+        if production in states and factor_setting(config, series[0], factor) != factor_setting(
+            config, production, factor
+        ):
+            yield (
+                f"{key} = {series!r} is invalid: its first state must have the production "
+                f"state's {keys} (that of {production!r}: the extrapolation's shift is measured "
+                "from the series' first state)"
             )
 
 

@@ -32,7 +32,10 @@ ONSET_COLUMNS = [
 
 def midpoint_crossing(stress: np.ndarray, eta: np.ndarray) -> float:
     """The stress at which ln ``eta`` first reaches the mean of its first and last values
-    (``stress`` increasing); NaN if the curve does not thicken (last <= first)."""
+    (``stress`` increasing); NaN if the curve does not thicken (last <= first) or holds a
+    non-finite value."""
+    if not (np.all(np.isfinite(eta)) and np.all(eta > 0.0)):
+        return math.nan
     ln_s, ln_e = np.log(stress), np.log(eta)
     target = 0.5 * (ln_e[0] + ln_e[-1])
     if ln_e[-1] <= ln_e[0]:

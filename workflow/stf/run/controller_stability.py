@@ -62,7 +62,7 @@ def relaxation_strain(strain: np.ndarray, stress: np.ndarray, start_strain: floa
 def seed_relaxation(runs: Sequence[Mapping[str, float]]) -> pd.DataFrame:
     """Seed mean and standard error (NaN for one seed) of gamma_r per (state, phi, rate) from
     rows with ``state``, ``phi``, ``shear_rate_1_per_s`` and ``relaxation_strain``."""
-    table = pd.DataFrame(list(runs))
+    table = _rounded(pd.DataFrame(list(runs)))
     keys = ["state", "phi", "shear_rate_1_per_s"]
     grouped = table.groupby(keys)["relaxation_strain"]
     out = grouped.agg(["mean", "std", "count"]).reset_index()
@@ -78,10 +78,7 @@ def stability_table(
     the loop holds a steady point there. ``stress_falls``: the stress decreases with the rate
     by more than twice its error (the S-shaped part, s > 1 beyond error)."""
     keys = ["state", "phi", "shear_rate_1_per_s"]
-    # the tables hold 8 significant digits, the runs' rows full floats (phi 0.5700000000000002)
-    merged = _with_key(rates).merge(
-        _with_key(relaxation).drop(columns=keys[1:]), on=["state", "_phi", "_rate"], how="left"
-    )
+    merged = _rounded(rates).merge(_rounded(relaxation), on=keys, how="left")
     rows: list[dict[str, object]] = []
     for (state, phi), group in merged.groupby(["state", "phi"], sort=True):
         group = group.sort_values("shear_rate_1_per_s")
@@ -90,13 +87,17 @@ def stability_table(
     return pd.DataFrame(rows, columns=STABILITY_COLUMNS)
 
 
-def _with_key(table: pd.DataFrame) -> pd.DataFrame:
-    """``table`` with phi and the rate rounded to 8 significant digits as join keys."""
+def _rounded(table: pd.DataFrame) -> pd.DataFrame:
+    """``table`` with phi and the rate to 8 significant digits, the join keys (the tables hold
+    8 digits, a run's row the packing's phi in full, 0.5700000000000002, and two seeds' packings
+    may differ in the last bits)."""
 
     def sig8(x: float) -> float:
         return float(f"{x:.8g}")
 
-    return table.assign(_phi=table["phi"].map(sig8), _rate=table["shear_rate_1_per_s"].map(sig8))
+    return table.assign(
+        phi=table["phi"].map(sig8), shear_rate_1_per_s=table["shear_rate_1_per_s"].map(sig8)
+    )
 
 
 def _interval(state: str, phi: float, lo, hi, controller_strain: float) -> dict[str, object]:
