@@ -7,7 +7,8 @@
 2. Resume; once more jobs have finished, SIGKILL the whole process group (a crash: no clean-up).
    Every result file that differs from the reference must be an output Snakemake marked
    incomplete (a killed job's own scratch folder, results/.../.tmp_*, is not an output: listed,
-   ignored).
+   ignored; nor are the files a killed job's run folder holds beside its outputs, such as a
+   LAMMPS dump that no rule declares: they appear with the outputs and go with them).
 3. `--unlock`, then resume with `--rerun-incomplete` to the end: no job that had finished is run
    again (their outputs keep their mtimes), and the final results equal the reference run's
    (byte for byte; tables that carry wall-time columns apart from those columns).
@@ -106,6 +107,37 @@ def incomplete_outputs(workdir: Path) -> set[str]:
     return out
 
 
+def recorded_outputs(workdir: Path) -> set[str]:
+    """Outputs of finished jobs (Snakemake's .snakemake/metadata/<base64 of the path>)."""
+    records = workdir / ".snakemake" / "metadata"
+    out = set()
+    for record in records.glob("*") if records.exists() else []:
+        try:
+            out.add(base64.b64decode(record.name).decode())
+        except ValueError:
+            continue
+    return out
+
+
+def by_products(workdir: Path, marked: set[str]) -> set[str]:
+    """Undeclared files (no metadata record) in the folder of an output marked incomplete.
+
+    A run writes its folder in scratch and renames it into place, so a run killed after the
+    rename but before Snakemake recorded the job leaves, beside its marked outputs, files that
+    belong to that job (e.g. its final LAMMPS dump): the rerun replaces them with the folder.
+    Paths relative to ``workdir``.
+    """
+    folders = {(workdir / f).parent for f in marked}
+    recorded = recorded_outputs(workdir)
+    return {
+        p.relative_to(workdir).as_posix()
+        for folder in folders
+        if folder.is_dir()
+        for p in folder.iterdir()
+        if p.is_file() and p.relative_to(workdir).as_posix() not in recorded | marked
+    }
+
+
 def changed_files(results: Path, reference: Path) -> set[str]:
     """Files that differ from the reference's, or that the reference does not have."""
     return {
@@ -143,7 +175,8 @@ def test_killed_run_resumes_without_redoing_jobs(reference: Path, tmp_path: Path
     assert not {f for f in changed if f"results/{f}" not in killed}, (
         f"files neither complete nor marked incomplete after Ctrl-C: {changed}"
     )
-    after_int = {n: m for n, m in mtimes(results).items() if f"results/{n}" not in killed}
+    killed_job = killed | by_products(work, killed)
+    after_int = {n: m for n, m in mtimes(results).items() if f"results/{n}" not in killed_job}
 
     # 2. resume, then crash (SIGKILL of the whole process group)
     log2 = tmp_path / "run2.log"
@@ -160,7 +193,8 @@ def test_killed_run_resumes_without_redoing_jobs(reference: Path, tmp_path: Path
     for name, mtime in after_int.items():  # the second run redid nothing of the first
         assert mtimes(results).get(name) == mtime, f"{name} was rewritten by the resumed run"
     crash_scratch = scratch_files(results)  # a killed job's scratch folder (not an output)
-    after_kill = {n: m for n, m in mtimes(results).items() if f"results/{n}" not in marked}
+    crashed_job = marked | by_products(work, marked)
+    after_kill = {n: m for n, m in mtimes(results).items() if f"results/{n}" not in crashed_job}
 
     # 3. unlock, resume to the end
     snakemake(work, "--unlock", *tiny_args(2))
@@ -186,5 +220,6 @@ def test_killed_run_resumes_without_redoing_jobs(reference: Path, tmp_path: Path
         f"{len(killed)} outputs of jobs killed by Ctrl-C ({len(left)} left behind, flagged), "
         f"{len(marked)} marked incomplete by the crash; "
         f"tables equal apart from timing columns: {timings}; "
-        f"scratch files left by the crash: {crash_scratch}"
+        f"scratch files left by the crash: {crash_scratch}; "
+        f"undeclared files beside the crashed jobs' outputs: {sorted(crashed_job - marked)}"
     )
