@@ -18,6 +18,16 @@ periodic:
                                  # softer control), so one rate (above the onset), rate control only
       {friction_coefficient: 0.0, shear_rates_1_per_s: [1000.0], shear_stresses_pa: []}
 
+# ---- Oscillatory shear of the periodic cell (docs/oscillatory.md) -----------------------------
+oscillatory:                     # a small set, so that the plate's films can also be run on the law of the strain
+  enabled: true                  # they see (design_map.csv film_law = oscillatory): 2 runs of ~120 CPU-s at the
+                                 # default 1 kHz (a cycle costs ~2e5 steps at any frequency)
+  strain_amplitudes: [0.01, 0.1] # the linear regime and 10x it
+  n_particles: 100               # not the 500 of the steady runs: 100 spheres cost 2.3x less per cycle
+  cycles: 5                      # 4 analysed after 1 transient (2 per half: the stationarity test needs them):
+                                 # a demonstration, not a converged modulus
+  transient_cycles: 1            # (the profiles/oscillatory runs: 500 spheres, 10 analysed cycles)
+
 # ---- Scaled cone-plate cell (the simulated rheometer; docs/micro-cone-plate.md) -------------
 cone_plate:
   shear_stresses_pa: [40.0, 2000.0]  # a free cone driven by the torque of each stress, below and above the onset

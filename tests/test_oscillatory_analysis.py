@@ -155,18 +155,32 @@ def test_bad_oscillatory_input_is_refused_naming_key_and_range(
     assert expected in str(info.value)
 
 
-def test_the_stage_is_off_by_default_and_the_profile_enables_a_small_grid(
+def test_the_default_run_has_a_small_set_and_the_profile_a_converged_cycle_count(
     default_config: dict,
 ) -> None:
-    assert default_config["oscillatory"]["enabled"] is False
+    """config.yaml: 1 frequency x 2 amplitudes of the frictional state on 100 spheres, 3
+    analysed cycles; the profile: the steady runs' packing, >= 10 analysed cycles."""
+    osc = default_config["oscillatory"]
+    assert osc["enabled"] is True and osc["states"] == ["frictional"]
+    assert len(osc["frequencies_hz"]) == 1 and len(osc["strain_amplitudes"]) == 2
+    assert periodic_plan.oscillatory_particles(default_config, "frictional") == 100
+    assert periodic_plan.oscillatory_law_available(default_config)
+    runs = periodic_plan.oscillatory_runs(default_config)
+    assert runs == [
+        "results/micro/periodic/oscillatory_runs/frictional/phi0.5700_seed20261212/f1000_g0.01",
+        "results/micro/periodic/oscillatory_runs/frictional/phi0.5700_seed20261212/f1000_g0.1",
+    ]
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
-    config["oscillatory"] = yaml.safe_load(
-        (ROOT / "profiles" / "oscillatory" / "oscillatory.yaml").read_text()
-    )["oscillatory"]
+    config["oscillatory"].update(  # merged key by key over config.yaml's, as Snakemake does
+        yaml.safe_load((ROOT / "profiles" / "oscillatory" / "oscillatory.yaml").read_text())[
+            "oscillatory"
+        ]
+    )
     checked = check_config(config, SCHEMA)
     runs = periodic_plan.oscillatory_runs(checked)
     assert checked["oscillatory"]["enabled"] is True
     assert checked["oscillatory"]["cycles"] - checked["oscillatory"]["transient_cycles"] >= 10
+    assert periodic_plan.oscillatory_particles(checked, "frictional") == 500
     assert len(runs) == 4
     assert runs[0].endswith("frictional/phi0.5700_seed20261212/f1000_g0.01")
 

@@ -46,7 +46,9 @@ def test_full_dag_dry_runs(configfile: str | None, rate_jobs: int, stress_jobs: 
     """Every stage is in the DAG once per configured job: one plugin build and packing, one
     periodic job per (state, rate) and per (state, stress) of that state's lists, one fit.
     Default: frictional 2 rates + 5 stresses, frictionless its own 1 rate; tiny (merged over
-    config.yaml): 2 rates per state, one stress (frictional)."""
+    config.yaml): 2 rates per state, one stress (frictional). Both: config.yaml's small
+    oscillatory set (frictional, 1 frequency x 2 amplitudes on a 100-sphere packing of its own),
+    its table and the oscillatory film law the design map reads."""
     args = [] if configfile is None else ["--configfile", configfile]
     counts = job_counts(dry_run(*args))
     assert counts["build_plugin"] == 1
@@ -54,10 +56,10 @@ def test_full_dag_dry_runs(configfile: str | None, rate_jobs: int, stress_jobs: 
     assert counts["all"] == 1
     assert counts["periodic_shear"] == rate_jobs
     assert counts["periodic_shear_stress"] == stress_jobs
-    assert "periodic_oscillatory" not in counts and "oscillatory_table" not in counts
+    assert counts["periodic_oscillatory"] == 2 and counts["oscillatory_table"] == 1
+    assert counts["fit_oscillatory_law"] == 1 and counts["figure_lissajous"] == 1
+    assert counts["periodic_packing_sized"] == 1  # the oscillatory set's 100 spheres
     assert not {"convergence_table", "convergence_extrapolated", "figure_convergence"} & set(counts)
-    assert "periodic_packing_sized" not in counts
-    assert "fit_oscillatory_law" not in counts
 
 
 def test_the_convergence_profile_runs_its_matrix() -> None:
@@ -86,30 +88,25 @@ def test_the_convergence_tables_refuse_a_config_without_a_matrix() -> None:
     assert "convergence.factors = {} is invalid here" in proc.stdout + proc.stderr
 
 
-def test_the_oscillatory_profile_adds_its_runs_to_the_default_target() -> None:
-    """profiles/oscillatory enables the opt-in stage: 2 states x 1 frequency x 2 amplitudes,
-    the table, the oscillatory film law (fit_oscillatory_law), which the design map reads, and
-    the Lissajous figure; the default run's jobs are as they were."""
+def test_the_oscillatory_profile_replaces_the_small_set_by_its_runs() -> None:
+    """profiles/oscillatory: 2 states x 1 frequency x 2 amplitudes on the steady runs' packing
+    (config.yaml's small set: the frictional state on 100 spheres of their own), the table, the
+    oscillatory film law (fit_oscillatory_law), which the design map reads, and the Lissajous
+    figure; the default run's other jobs are as they were."""
     profile = ("--configfile", "profiles/oscillatory/oscillatory.yaml")
     counts = job_counts(dry_run(*profile))
     default = job_counts(dry_run())
-    assert counts["periodic_oscillatory"] == 4
-    assert counts["oscillatory_table"] == 1
-    assert counts["fit_oscillatory_law"] == 1
-    assert counts["figure_lissajous"] == 1
-    added = {
-        "periodic_oscillatory": 4,
-        "oscillatory_table": 1,
-        "fit_oscillatory_law": 1,
-        "figure_lissajous": 1,
+    assert counts["periodic_oscillatory"] == 4 and default["periodic_oscillatory"] == 2
+    assert "periodic_packing_sized" not in counts and default["periodic_packing_sized"] == 1
+    changed = {"periodic_oscillatory", "periodic_packing_sized", "total"}
+    assert {k: v for k, v in counts.items() if k not in changed} == {
+        k: v for k, v in default.items() if k not in changed
     }
-    assert {k: v for k, v in counts.items() if k not in added and k != "total"} == {
-        k: v for k, v in default.items() if k != "total"
-    }
-    assert counts["total"] == default["total"] + sum(added.values())
+    assert counts["total"] == default["total"] + 2 - 1
     design = job_counts(dry_run(*profile, target="results/rmm/design_map.csv"))
     assert design["fit_oscillatory_law"] == 1 and design["periodic_oscillatory"] == 4
-    assert "fit_oscillatory_law" not in job_counts(dry_run(target="results/rmm/design_map.csv"))
+    design = job_counts(dry_run(target="results/rmm/design_map.csv"))
+    assert design["fit_oscillatory_law"] == 1 and design["periodic_oscillatory"] == 2
     # fit.film_law: steady (the profile's): the responses keep the steady law only
     assert "fit_oscillatory_law" not in job_counts(
         dry_run(*profile, target="results/rmm/response_stf_unit.csv")

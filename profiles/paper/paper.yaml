@@ -69,3 +69,7 @@ crosscheck:
   yade_threads: 4
   yade_timeout_s: 36000
   mpi_tasks: 4
+
+oscillatory:
+  enabled: false                 # config.yaml's small oscillatory set (100 spheres, 4 analysed cycles) is a demonstration;
+                                 # the oscillatory grid is profiles/oscillatory's, run on its own

@@ -43,3 +43,7 @@ rmm:
       film_thickness_m: [5.0e-6, 7.5e-6, 1.0e-5, 1.5e-5, 2.0e-5, 3.0e-5, 5.0e-5, 7.5e-5, 1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3]
       frequencies_hz: [300.0, 1000.0, 3000.0, 10000.0]
       c_sweep_count: 25
+
+oscillatory:
+  enabled: false                 # the study's tables are the steady ones; the oscillatory runs are the campaign
+                                 # of profiles/oscillatory (config.yaml's small set is a demonstration)

@@ -10,7 +10,11 @@ PER_OSC_RUN = periodic_plan.OSCILLATORY_RUN
 rule periodic_oscillatory:
     input:
         packing=lambda w: periodic_plan.packing_file(
-            config, w.phi, w.seed, rules.make_packing.output.data, w.state
+            config,
+            w.phi,
+            w.seed,
+            rules.make_packing.output.data,
+            n_particles=periodic_plan.oscillatory_particles(config, w.state),
         ),
         plugin=PLUGIN_SO,
         template=LMP_INPUTS / "periodic_shear.in",

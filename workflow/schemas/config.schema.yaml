@@ -475,6 +475,12 @@ properties:
         minimum: 1
         maximum: 100000
         default: 8
+      n_particles:
+        description: "spheres in the oscillated cell (null = the state's, i.e. its periodic.states n_particles or packing.n_particles); another number gets packings of its own (results/micro/periodic/packings/n{N}/)"
+        type: [integer, "null"]
+        minimum: 20
+        maximum: 10000000
+        default: null
   convergence:
     description: "the convergence matrix of the periodic cell (profiles/convergence, docs/convergence.md): which periodic.states vary which numerical factor, one factor at a time around the production state; results/micro/periodic/convergence.csv (one row per run of these states) and extrapolated.csv (per solid fraction and rate or stress: the St -> 0, rigid, large-N and long-strain limits and the production point's systematic error per factor)"
     type: object

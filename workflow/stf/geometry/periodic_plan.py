@@ -108,6 +108,13 @@ def oscillatory_law_available(config: Mapping[str, Any]) -> bool:
     )
 
 
+def oscillatory_particles(config: Mapping[str, Any], state: str) -> int:
+    """Spheres of the oscillatory runs of ``state``: ``oscillatory.n_particles``, else the
+    state's own number (:func:`state_value`)."""
+    own = config["oscillatory"]["n_particles"]
+    return int(own) if own is not None else int(state_value(config, state, "n_particles"))
+
+
 def oscillatory_runs(config: Mapping[str, Any]) -> list[str]:
     """Folders of the oscillatory runs: every oscillatory state, solid fraction, seed, frequency
     and strain amplitude."""
@@ -136,16 +143,23 @@ def _runs(config, key, pattern, name, state, phi, seed) -> list[str]:
 
 
 def packing_file(
-    config: Mapping[str, Any], phi: str, seed: str, lead: str, state: str | None = None
+    config: Mapping[str, Any],
+    phi: str,
+    seed: str,
+    lead: str,
+    state: str | None = None,
+    n_particles: int | None = None,
 ) -> str:
-    """The packing of (phi, seed) and the particle number of ``state`` (None: packing.n_particles):
-    the lead packing ``lead`` for the default phi, seed and number, the periodic stage's own
-    for another phi or seed, and one per number under ``packings/n{N}/`` for another number."""
-    n = (
-        config["packing"]["n_particles"]
-        if state is None
-        else state_value(config, state, "n_particles")
-    )
+    """The packing of (phi, seed) and ``n_particles`` spheres (None: the particle number of
+    ``state``; no state: packing.n_particles): the lead packing ``lead`` for the default phi,
+    seed and number, the periodic stage's own for another phi or seed, and one per number under
+    ``packings/n{N}/`` for another number."""
+    if n_particles is not None:
+        n = n_particles
+    elif state is None:
+        n = config["packing"]["n_particles"]
+    else:
+        n = state_value(config, state, "n_particles")
     if n != config["packing"]["n_particles"]:
         return f"{PACKINGS}/n{n}/phi{phi}_seed{seed}.data"
     same_phi = abs(float(phi) - config["suspension"]["solid_fraction"]) < 5e-5
