@@ -52,6 +52,7 @@ set-resources:
   periodic_onset_stress: {runtime: 10, mem_mb: 2000}
   periodic_oscillatory: {runtime: 240, mem_mb: 8000}  # 500 spheres: <= 35 min a point of 12 cycles (docs/oscillatory.md)
   oscillatory_table: {runtime: 10, mem_mb: 2000}
+  oscillatory_cox_merz: {runtime: 10, mem_mb: 2000}
   convergence_table: {runtime: 10, mem_mb: 2000}
   convergence_extrapolated: {runtime: 10, mem_mb: 2000}
   cone_plate_build: {runtime: 120, mem_mb: 4000}

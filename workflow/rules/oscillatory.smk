@@ -67,5 +67,21 @@ rule oscillatory_table:
         "../scripts/oscillatory_table.py"
 
 
+rule oscillatory_cox_merz:
+    # |eta*| and eta' against the steady viscosity at the peak rate (stf.run.cox_merz).
+    input:
+        code=import_closure("workflow/scripts/oscillatory_cox_merz.py"),
+        oscillatory=rules.oscillatory_table.output.table,
+        rate_table=rules.periodic_table.output.table,
+        stress_table=rules.periodic_table.output.stress_table,
+    output:
+        "results/micro/periodic/oscillatory_cox_merz.csv",
+    log:
+        "logs/periodic/oscillatory_cox_merz.log",
+    script:
+        "../scripts/oscillatory_cox_merz.py"
+
+
 if config["oscillatory"]["enabled"]:
     FINAL_TARGETS.extend(rules.oscillatory_table.output)
+    FINAL_TARGETS.extend(rules.oscillatory_cox_merz.output)
