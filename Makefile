@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid clean
 
 all: run
 
@@ -125,6 +125,16 @@ debye: bootstrap
 	$(BIN)/python -m stf.publish --out docs/results/debye --tables periodic -- \
 	  $(BIN)/snakemake results/micro/periodic/onset_stress.csv \
 	  --cores $(CORES) --keep-going --configfile profiles/debye/debye.yaml
+
+# The oscillatory grid (profiles/oscillatory_grid/oscillatory_grid.yaml: frictional and
+# frictionless, 100 Hz-10 kHz x gamma0 1e-4-1 on 100 spheres, ~1.7 h on 2 cores, resumable), its
+# Cox-Merz table, figures and the design map under both film laws into docs/results/oscillatory/.
+oscillatory-grid: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/oscillatory --tables oscillatory -- \
+	  $(BIN)/snakemake results/micro/periodic/oscillatory_cox_merz.csv \
+	  results/figures/oscillatory_moduli.png results/figures/lissajous.png \
+	  results/rmm/design_map.csv --cores $(CORES) --keep-going \
+	  --configfile profiles/oscillatory_grid/oscillatory_grid.yaml
 
 # The convergence matrix (profiles/convergence/convergence.yaml: Stokes number, stiffness, size
 # and strain one at a time at phi 0.57 and 0.58; 100 runs, 10-21 CPU-h, i.e. 5-10 h on 2 cores,

@@ -33,6 +33,7 @@ USES = {
     "profiles/dst/dst.yaml": ("config.yaml",),
     "profiles/debye/debye.yaml": ("config.yaml",),
     "profiles/oscillatory/oscillatory.yaml": ("config.yaml",),
+    "profiles/oscillatory_grid/oscillatory_grid.yaml": ("config.yaml",),
     "profiles/convergence/convergence.yaml": ("config.yaml",),
     "tests/config/tiny.yaml": (None, "config.yaml"),
 }

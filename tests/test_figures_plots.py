@@ -456,3 +456,41 @@ def test_lissajous_amplitudes_take_the_ends_and_the_middle() -> None:
         1.0,
     ]
     assert oscillatory_figures.lissajous_amplitudes([0.01, 1.0]) == [0.01, 1.0]
+
+
+def test_moduli_figure_draws_each_sweep_and_rings_the_transients() -> None:
+    """One G', G'', eta' and I3/I1 series per (state, frequency) at the figure's phi, in order of
+    amplitude (rows of another phi left out), and a grey ring on each panel's point of a run
+    that is not stationary."""
+    rows = []
+    for state in ("frictional", "frictionless"):
+        for f in (100.0, 1000.0):
+            for g in (1.0, 0.01, 0.1):  # unsorted: the figure sorts by amplitude
+                moving = state == "frictional" and f == 100.0 and g == 1.0
+                rows.append({"state": state, "phi": 0.5700000000000002, "frequency_hz": f,
+                             "strain_amplitude": g, "storage_modulus_pa": 100.0 * g + f / 2,
+                             "storage_modulus_err_pa": 1.0, "loss_modulus_pa": 2 * f,
+                             "loss_modulus_err_pa": 1.0, "dynamic_viscosity_pa_s": 3.0,
+                             "dynamic_viscosity_err_pa_s": 0.1, "i3_over_i1": g / 10,
+                             "stationary": not moving})  # fmt: skip
+    table = pd.DataFrame(rows)
+    other = table.assign(phi=0.58, storage_modulus_pa=-1.0)
+    data = figure_data(oscillatory_figures.moduli_figure(pd.concat([table, other]), phi=0.57))
+    for state in ("frictional", "frictionless"):
+        for f in (100.0, 1000.0):
+            g_prime = series(data, f"G' {state}, {f:g} Hz", "errorbar")
+            assert g_prime["x"].tolist() == [0.01, 0.1, 1.0]
+            assert g_prime["y"].tolist() == pytest.approx([100 * g + f / 2 for g in (0.01, 0.1, 1)])
+            assert series(data, f"G'' {state}, {f:g} Hz", "errorbar")["y"].tolist() == [2 * f] * 3
+            assert series(data, f"{state}, {f:g} Hz", "line")["y"].tolist() == pytest.approx(
+                [0.001, 0.01, 0.1]
+            )
+    unlabelled = data[data["series"].str.startswith("unlabelled")]
+    sizes = unlabelled.groupby(["panel", "series"])["point"].transform("size")
+    rings = unlabelled[sizes == 1]  # a sweep's lines have 3 points, a ring 1
+    assert sorted(zip(rings["panel"], rings["x"], rings["y"], strict=True)) == [
+        (0, 1.0, 150.0),  # G' of the frictional 100 Hz run at gamma0 = 1
+        (0, 1.0, 200.0),  # its G''
+        (1, 1.0, 3.0),
+        (2, 1.0, 0.1),
+    ]

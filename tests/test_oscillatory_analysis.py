@@ -203,3 +203,21 @@ def test_seed_average_of_the_oscillatory_rows() -> None:
     )
     assert (row["n_seeds"], row["seeds"], bool(row["stationary"])) == (2, "1;2", False)
     assert row["max_overlap"] == 0.02 and row["n_cycles"] == 10
+
+
+def test_the_grid_profile_spans_the_plate_band_and_the_linear_regime() -> None:
+    """profiles/oscillatory_grid: >= 3 frequencies over two decades of the plate's band, >= 6
+    amplitudes log-spaced from 1e-4 to 1, >= 10 analysed cycles, both states: 36 runs."""
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    grid = yaml.safe_load(
+        (ROOT / "profiles" / "oscillatory_grid" / "oscillatory_grid.yaml").read_text()
+    )
+    config["oscillatory"].update(grid["oscillatory"])
+    osc = check_config(config, SCHEMA)["oscillatory"]
+    f, g = np.array(osc["frequencies_hz"]), np.array(osc["strain_amplitudes"])
+    assert f.size >= 3 and f.min() <= 100.0 and f.max() >= 1e4
+    assert g.size >= 6 and g.min() <= 1e-4 and g.max() >= 1.0
+    np.testing.assert_allclose(np.diff(np.log10(g)), 0.8, atol=0.005)  # log-spaced
+    assert osc["cycles"] - osc["transient_cycles"] >= 10
+    assert osc["states"] == ["frictional", "frictionless"]
+    assert len(periodic_plan.oscillatory_runs(check_config(config, SCHEMA))) == 36

@@ -58,6 +58,7 @@ def test_full_dag_dry_runs(configfile: str | None, rate_jobs: int, stress_jobs: 
     assert counts["periodic_shear_stress"] == stress_jobs
     assert counts["periodic_oscillatory"] == 2 and counts["oscillatory_table"] == 1
     assert counts["fit_oscillatory_law"] == 1 and counts["figure_lissajous"] == 1
+    assert counts["figure_oscillatory_moduli"] == 1
     assert counts["oscillatory_cox_merz"] == 1
     assert counts["periodic_packing_sized"] == 1  # the oscillatory set's 100 spheres
     assert not {"convergence_table", "convergence_extrapolated", "figure_convergence"} & set(counts)

@@ -86,6 +86,7 @@ set-resources:
   figure_timeseries: {runtime: 10, mem_mb: 2000}
   figure_onset: {runtime: 10, mem_mb: 2000}
   figure_lissajous: {runtime: 10, mem_mb: 2000}
+  figure_oscillatory_moduli: {runtime: 10, mem_mb: 2000}
   figure_convergence: {runtime: 10, mem_mb: 2000}
   figure_couette_profiles: {runtime: 10, mem_mb: 2000}
   figure_plate_response: {runtime: 10, mem_mb: 2000}

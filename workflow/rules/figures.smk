@@ -226,6 +226,30 @@ if _FIG_STATE in _FIG_OSC["states"]:
         )
 
 
+rule figure_oscillatory_moduli:
+    input:
+        table=rules.oscillatory_table.output.table,
+        code=import_closure("workflow/scripts/figure_oscillatory_moduli.py"),
+    output:
+        **figure_outputs("oscillatory_moduli", "Micro-rheology"),
+    log:
+        "logs/figures/oscillatory_moduli.log",
+    threads: 1
+    resources:
+        tasks=1,
+    params:
+        phi=float(_FIG_PHI),
+        dpi=_FIG["dpi"],
+    script:
+        "../scripts/figure_oscillatory_moduli.py"
+
+
+if _FIG_OSC["enabled"]:
+    FINAL_TARGETS.extend(
+        [f"{_FIG_DIR}/oscillatory_moduli.png", f"{_FIG_DIR}/oscillatory_moduli.svg"]
+    )
+
+
 # ---- plate model: response per input power, blast, dispersion (rmm stage) ----------------------
 _FIG_RESPONSE = {  # panel -> case -> label (cases of stf.plate.cases.RESPONSE_CASES)
     "unit": {

@@ -62,3 +62,66 @@ def lissajous_amplitudes(amplitudes: Sequence[float], count: int = 3) -> list[fl
     if len(ordered) <= count:
         return ordered
     return [ordered[0], ordered[len(ordered) // 2], ordered[-1]]
+
+
+#: the oscillatory table's columns the moduli figure reads
+MODULI_COLUMNS = (
+    "state",
+    "phi",
+    "frequency_hz",
+    "strain_amplitude",
+    "storage_modulus_pa",
+    "storage_modulus_err_pa",
+    "loss_modulus_pa",
+    "loss_modulus_err_pa",
+    "dynamic_viscosity_pa_s",
+    "dynamic_viscosity_err_pa_s",
+    "i3_over_i1",
+    "stationary",
+)
+
+
+def moduli_figure(table: pd.DataFrame, *, phi: float) -> Figure:
+    """The amplitude sweeps of the table at ``phi``: G' (filled) and G'' (open) against gamma0,
+    eta' = G''/omega and I3/I1, one colour per frequency, one line style per state (solid: the
+    first state of the table, dashed: the next); a run that is not stationary gets a grey ring
+    (its moduli are those of a transient)."""
+    require_columns(table, MODULI_COLUMNS, "oscillatory table")
+    rows = table[np.isclose(table["phi"], phi, atol=5e-5)]
+    states = list(dict.fromkeys(rows["state"]))
+    frequencies = sorted(set(rows["frequency_hz"]))
+    with style():
+        fig, (moduli, viscosity, nonlinear) = plt.subplots(1, 3, figsize=(11.0, 3.4))
+        for (state, f), sweep in rows.groupby(["state", "frequency_hz"], sort=False):
+            sweep = sweep.sort_values("strain_amplitude")
+            colour = f"C{frequencies.index(f) % 10}"
+            ls = ("-", "--", ":", "-.")[states.index(state) % 4]
+            g0 = sweep["strain_amplitude"].to_numpy(float)
+            moving = ~sweep["stationary"].to_numpy(bool)
+            tag = f"{state}, {f:g} Hz"
+            for ax, col, filled, name in (
+                (moduli, "storage_modulus_pa", True, "G'"),
+                (moduli, "loss_modulus_pa", False, "G''"),
+                (viscosity, "dynamic_viscosity_pa_s", True, "eta'"),
+            ):
+                y = sweep[col].to_numpy(float)
+                err = sweep[col.replace("_pa", "_err_pa")].to_numpy(float)
+                ax.errorbar(g0, y, yerr=err, color=colour, ls=ls, lw=0.8, marker="o", ms=4,
+                            mfc=colour if filled else "none", label=f"{name} {tag}")  # fmt: skip
+                if moving.any():  # a grey ring: the run's moduli are those of a transient
+                    ax.plot(g0[moving], y[moving], "o", ms=8, mfc="none", mec="0.5", label="_")
+            i3 = sweep["i3_over_i1"].to_numpy(float)
+            nonlinear.plot(g0, i3, marker="o", ls=ls, color=colour, mfc="none", lw=0.8, label=tag)
+            if moving.any():
+                nonlinear.plot(g0[moving], i3[moving], "o", ms=8, mfc="none", mec="0.5", label="_")
+        for ax in (moduli, viscosity, nonlinear):
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+        label_panel(moduli, "strain amplitude gamma0", "modulus (Pa)",
+                    f"G' (filled), G'' (open), phi {phi:.3f}", fontsize="x-small")  # fmt: skip
+        label_panel(viscosity, "strain amplitude gamma0", "eta' = G'' / omega (Pa s)",
+                    "dynamic viscosity", fontsize="x-small")  # fmt: skip
+        label_panel(nonlinear, "strain amplitude gamma0", "I3 / I1",
+                    "third harmonic (grey ring: not stationary)", fontsize="x-small")  # fmt: skip
+        fig.tight_layout()
+    return fig

@@ -65,8 +65,26 @@ CONVERGENCE_TABLES = {
     "results/figures/convergence.png": "convergence.png",
     "results/figures/convergence.csv": "convergence_figure.csv",
 }
+#: the oscillatory grid (profiles/oscillatory_grid), its steady references and the plate's
+#: design map under both film laws
+OSCILLATORY_TABLES = {
+    "results/micro/periodic/oscillatory.csv": "oscillatory.csv",
+    "results/micro/periodic/oscillatory_cox_merz.csv": "oscillatory_cox_merz.csv",
+    "results/micro/periodic/viscosity.csv": "steady_viscosity.csv",
+    "results/micro/periodic/flow_curve_stress.csv": "steady_flow_curve_stress.csv",
+    "results/fit/oscillatory_law.json": "oscillatory_law.json",
+    "results/fit/law.json": "law.json",
+    "results/rmm/design_map.csv": "design_map.csv",
+    "results/figures/oscillatory_moduli.png": "oscillatory_moduli.png",
+    "results/figures/lissajous.png": "lissajous.png",
+}
 #: --tables choice -> the tables it publishes
-TABLE_SETS = {"study": TABLES, "periodic": PERIODIC_TABLES, "convergence": CONVERGENCE_TABLES}
+TABLE_SETS = {
+    "study": TABLES,
+    "periodic": PERIODIC_TABLES,
+    "convergence": CONVERGENCE_TABLES,
+    "oscillatory": OSCILLATORY_TABLES,
+}
 LOG_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ +\d+:\d\d:\d\d \d{4})\]$")
 
 
