@@ -22,6 +22,8 @@ def steady(rates, state="frictional", phi=0.57, rel_err=0.05) -> pd.DataFrame:
             "shear_rate_1_per_s": rates,
             "viscosity_pa_s": eta,
             "viscosity_err_pa_s": rel_err * eta,
+            "stationary": True,
+            "n_particles": 500,
         }
     )
 
@@ -33,6 +35,7 @@ def oscillation(frequency_hz: float, gamma0: float, eta_abs: float, phase: float
     return {
         "state": "frictional",
         "phi": 0.5700000000000002,  # a packing's phi: the join rounds it
+        "n_particles": 100,
         "frequency_hz": frequency_hz,
         "strain_amplitude": gamma0,
         "peak_rate_1_per_s": gamma0 * omega,
@@ -59,6 +62,7 @@ def test_a_fluid_that_obeys_the_rule_gives_one_and_the_bracket_is_reported() -> 
     assert abs(r.complex_over_steady - 1.0) < 1e-12
     assert abs(r.dynamic_over_steady - math.cos(0.3)) < 1e-12
     assert (r.steady_rate_low_1_per_s, r.steady_rate_high_1_per_s) == (10.0, 100.0)
+    assert (r.n_particles, r.steady_n_particles) == (100, 500)  # both cells' sizes
     assert abs(r.steady_viscosity_err_pa_s / r.steady_viscosity_pa_s - 0.05) < 1e-12
     assert abs(r.dynamic_over_steady_err / r.dynamic_over_steady - math.hypot(0.02, 0.05)) < 1e-9
 
@@ -75,8 +79,9 @@ def test_no_steady_value_outside_the_steady_range_or_for_another_state() -> None
 
 def test_stress_rows_count_only_when_held_and_stationary() -> None:
     """A stress row at 30 1/s narrows the bracket if it held its stress and is stationary; one
-    that did not is ignored (its viscosity here is 10x off the curve)."""
-    rates = steady([10.0, 100.0])
+    that did not is ignored (its viscosity here is 10x off the curve), as is a rate row that is
+    not stationary."""
+    rates = steady([10.0, 35.0, 100.0]).assign(stationary=[True, False, True])
     peak = 2 * math.pi * 10.0 * 0.5  # 31.4 1/s
     stress = steady([30.0, 40.0]).assign(stress_held=[True, False], stationary=[True, True])
     stress.loc[1, "viscosity_pa_s"] *= 10.0
@@ -92,3 +97,27 @@ def test_interpolation_is_linear_in_log_log_and_exact_at_the_points() -> None:
     assert abs(interpolate_log(rates, values, 0.1 * values, 10.0)[0] - 4.0) < 1e-12  # half way
     np.testing.assert_allclose(interpolate_log(rates, values, 0.1 * values, 100.0)[:2], (8, 0.8))
     assert all(math.isnan(v) for v in interpolate_log(rates, values, values, 0.5))
+
+
+def test_points_at_one_rate_are_averaged_and_a_zero_eta_prime_is_a_zero_ratio() -> None:
+    """Two steady rows at 10 1/s (viscosities 1 and 3) act as one point of 2; eta' = 0 gives
+    eta'/eta = 0 with the error err / eta; an unknown steady error stays unknown."""
+    rates = pd.DataFrame(
+        {
+            "state": "frictional",
+            "phi": 0.57,
+            "shear_rate_1_per_s": [10.0, 10.0, 100.0],
+            "viscosity_pa_s": [1.0, 3.0, 2.0],
+            "viscosity_err_pa_s": [0.1, 0.1, np.nan],
+            "stationary": True,
+            "n_particles": 500,
+        }  # fmt: skip
+    )
+    row = oscillation(10.0 / (2 * math.pi), 1.0, 1.0, math.pi / 2)  # peak rate 10 1/s
+    row.update(dynamic_viscosity_pa_s=0.0, dynamic_viscosity_err_pa_s=0.5)
+    r = cox_merz_table(pd.DataFrame([row]), rates).iloc[0]
+    assert r.steady_viscosity_pa_s == 2.0 and abs(r.steady_viscosity_err_pa_s - 0.1) < 1e-12
+    assert r.dynamic_over_steady == 0.0 and abs(r.dynamic_over_steady_err - 0.25) < 1e-12
+    row.update(strain_amplitude=5.0, peak_rate_1_per_s=50.0)
+    r = cox_merz_table(pd.DataFrame([row]), rates).iloc[0]
+    assert math.isnan(r.steady_viscosity_err_pa_s) and r.steady_viscosity_pa_s > 0

@@ -494,3 +494,18 @@ def test_moduli_figure_draws_each_sweep_and_rings_the_transients() -> None:
         (1, 1.0, 3.0),
         (2, 1.0, 0.1),
     ]
+
+
+def test_moduli_figure_draws_a_negative_storage_modulus_as_its_magnitude() -> None:
+    """A negative G' (noise at a tiny amplitude) cannot sit on a log axis: it is drawn as |G'|
+    on its own (an x), not dropped; a phi with no rows is an error, not an empty figure."""
+    row = {c: 1.0 for c in oscillatory_figures.MODULI_COLUMNS}
+    row |= {"state": "frictional", "phi": 0.57, "frequency_hz": 100.0, "stationary": True}
+    table = pd.DataFrame([row | {"strain_amplitude": 1e-4, "storage_modulus_pa": -5.0},
+                          row | {"strain_amplitude": 1e-3, "storage_modulus_pa": 7.0}])  # fmt: skip
+    data = figure_data(oscillatory_figures.moduli_figure(table, phi=0.57))
+    assert series(data, "G' frictional, 100 Hz", "errorbar")["y"].tolist() == [7.0]
+    single = data[data["series"].str.startswith("unlabelled") & (data["panel"] == 0)]
+    assert (single["x"].tolist(), single["y"].tolist()) == ([1e-4], [5.0])
+    with pytest.raises(ValueError, match="no row at phi = 0.58"):
+        oscillatory_figures.moduli_figure(table, phi=0.58)

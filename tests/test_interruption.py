@@ -95,28 +95,30 @@ def wait_for_jobs(proc: subprocess.Popen, log: Path, finished: int, timeout: flo
     pytest.fail(f"no {finished} finished jobs after {timeout} s")
 
 
-def incomplete_outputs(workdir: Path) -> set[str]:
-    """Outputs Snakemake marked incomplete (.snakemake/incomplete/<base64 of the path>)."""
-    marks = workdir / ".snakemake" / "incomplete"
+def snakemake_records(folder: Path) -> set[str]:
+    """The paths Snakemake keeps a record of in ``folder`` (.snakemake/incomplete or metadata):
+    each file name is the urlsafe base64 of the path, split into ``@``-prefixed folders when it
+    is longer than a file name may be (snakemake.persistence)."""
     out = set()
-    for mark in marks.glob("*") if marks.exists() else []:
+    for record in folder.rglob("*") if folder.exists() else []:
+        if not record.is_file():
+            continue
+        parts = record.relative_to(folder).parts
         try:
-            out.add(base64.b64decode(mark.name).decode())
+            out.add(base64.urlsafe_b64decode("".join(p.lstrip("@") for p in parts)).decode())
         except ValueError:
             continue
     return out
+
+
+def incomplete_outputs(workdir: Path) -> set[str]:
+    """Outputs Snakemake marked incomplete (.snakemake/incomplete)."""
+    return snakemake_records(workdir / ".snakemake" / "incomplete")
 
 
 def recorded_outputs(workdir: Path) -> set[str]:
-    """Outputs of finished jobs (Snakemake's .snakemake/metadata/<base64 of the path>)."""
-    records = workdir / ".snakemake" / "metadata"
-    out = set()
-    for record in records.glob("*") if records.exists() else []:
-        try:
-            out.add(base64.b64decode(record.name).decode())
-        except ValueError:
-            continue
-    return out
+    """Outputs of finished jobs (.snakemake/metadata)."""
+    return snakemake_records(workdir / ".snakemake" / "metadata")
 
 
 def by_products(workdir: Path, marked: set[str]) -> set[str]:

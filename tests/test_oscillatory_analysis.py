@@ -158,7 +158,7 @@ def test_bad_oscillatory_input_is_refused_naming_key_and_range(
 def test_the_default_run_has_a_small_set_and_the_profile_a_converged_cycle_count(
     default_config: dict,
 ) -> None:
-    """config.yaml: 1 frequency x 2 amplitudes of the frictional state on 100 spheres, 3
+    """config.yaml: 1 frequency x 2 amplitudes of the frictional state on 100 spheres, 4
     analysed cycles; the profile: the steady runs' packing, >= 10 analysed cycles."""
     osc = default_config["oscillatory"]
     assert osc["enabled"] is True and osc["states"] == ["frictional"]

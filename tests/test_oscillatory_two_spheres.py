@@ -18,7 +18,8 @@ cos and keeps sin), and the out-of-phase ("loss") part is
 
 with int_0^2pi cos^2(t) / (a + b sin t) dt = 2 pi (a - sqrt(a^2 - b^2)) / b^2 (a > |b|), which
 tends to omega C0 (a dashpot) as A / h0 -> 0. The third harmonic of the closed form (spectral
-quadrature) is the nonlinearity I3/I1 that a wrong phase or sampling would change.
+quadrature) is the nonlinearity I3/I1, which a wrong resistance law C(h) would change; a wrong
+phase shows in the storage part (I3/I1, a ratio of magnitudes, does not see it).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from stf.run.oscillatory_analysis import cycle_moduli
 
 ETA = 1.0 / (6.0 * math.pi)  # the project's reduced fluid viscosity
 A1, A2 = 1.0, 1.4  # unequal radii: the resistance scales with a*^2, not a_m^2
-HMIN, HMAX = 0.01, 0.3  # fractions of a_m; every gap of the cycle lies between them
+HMIN, HMAX = 0.005, 0.3  # fractions of a_m; every gap of the cycle (>= 0.01 a_m) lies between
 PERIOD, STEPS_PER_CYCLE, SAMPLES = 1.0, 2000, 50  # the motion and the sampling
 CYCLES = 3  # the first is dropped: samples then start at theta = 0
 

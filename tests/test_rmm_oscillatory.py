@@ -269,7 +269,7 @@ def _config(**overlays) -> dict:
 @pytest.mark.parametrize(
     ("overlays", "expected"),
     [
-        ({"fit": {"film_law": "oscillatory"}},
+        ({"fit": {"film_law": "oscillatory"}, "oscillatory": {"enabled": False}},
          "fit.film_law = 'oscillatory' is invalid: needs oscillatory.enabled = true"),
         ({"fit": {"film_law": "oscillatory"}, "oscillatory": {"enabled": True}},
          "rmm.frequencies_hz = 100 is invalid: with fit.film_law = 'oscillatory' each must "

@@ -72,4 +72,4 @@ crosscheck:
 
 oscillatory:
   enabled: false                 # config.yaml's small oscillatory set (100 spheres, 4 analysed cycles) is a demonstration;
-                                 # the oscillatory grid is profiles/oscillatory's, run on its own
+                                 # the oscillatory grid is profiles/oscillatory_grid's, run on its own

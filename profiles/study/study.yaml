@@ -46,4 +46,4 @@ rmm:
 
 oscillatory:
   enabled: false                 # the study's tables are the steady ones; the oscillatory runs are the campaign
-                                 # of profiles/oscillatory (config.yaml's small set is a demonstration)
+                                 # of profiles/oscillatory_grid (config.yaml's small set is a demonstration)

@@ -51,6 +51,8 @@ def law_entry(group: pd.DataFrame) -> dict[str, Any]:
         "frequency_range_hz": [float(f[0]), float(f[-1])],
         "strain_amplitude_range": [float(a[0]), float(a[-1])],
     }
+    if "n_particles" in group:  # the cell the moduli come from
+        entry["n_particles"] = sorted({int(n) for n in group["n_particles"]})
     for key in (*GRID_KEYS, "i3_over_i1"):
         entry[key] = _grid(group, key, f, a)
     stationary = group["stationary"].astype(str).str.lower() == "true"

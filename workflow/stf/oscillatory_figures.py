@@ -85,9 +85,12 @@ def moduli_figure(table: pd.DataFrame, *, phi: float) -> Figure:
     """The amplitude sweeps of the table at ``phi``: G' (filled) and G'' (open) against gamma0,
     eta' = G''/omega and I3/I1, one colour per frequency, one line style per state (solid: the
     first state of the table, dashed: the next); a run that is not stationary gets a grey ring
-    (its moduli are those of a transient)."""
+    (its moduli are those of a transient), a negative G' (possible at tiny amplitudes, where
+    noise dominates) is drawn as |G'| with an x."""
     require_columns(table, MODULI_COLUMNS, "oscillatory table")
     rows = table[np.isclose(table["phi"], phi, atol=5e-5)]
+    if rows.empty:
+        raise ValueError(f"the oscillatory table has no row at phi = {phi:g}")
     states = list(dict.fromkeys(rows["state"]))
     frequencies = sorted(set(rows["frequency_hz"]))
     with style():
@@ -106,10 +109,15 @@ def moduli_figure(table: pd.DataFrame, *, phi: float) -> Figure:
             ):
                 y = sweep[col].to_numpy(float)
                 err = sweep[col.replace("_pa", "_err_pa")].to_numpy(float)
-                ax.errorbar(g0, y, yerr=err, color=colour, ls=ls, lw=0.8, marker="o", ms=4,
-                            mfc=colour if filled else "none", label=f"{name} {tag}")  # fmt: skip
-                if moving.any():  # a grey ring: the run's moduli are those of a transient
-                    ax.plot(g0[moving], y[moving], "o", ms=8, mfc="none", mec="0.5", label="_")
+                pos = y > 0  # a log axis: a negative modulus is drawn as |value| with an x
+                ax.errorbar(g0[pos], y[pos], yerr=err[pos], color=colour, ls=ls, lw=0.8,
+                            marker="o", ms=4, mfc=colour if filled else "none",
+                            label=f"{name} {tag}")  # fmt: skip
+                if (~pos).any():
+                    ax.plot(g0[~pos], -y[~pos], "x", color=colour, ms=6, label="_")
+                ring = moving & pos
+                if ring.any():  # a grey ring: the run's moduli are those of a transient
+                    ax.plot(g0[ring], y[ring], "o", ms=8, mfc="none", mec="0.5", label="_")
             i3 = sweep["i3_over_i1"].to_numpy(float)
             nonlinear.plot(g0, i3, marker="o", ls=ls, color=colour, mfc="none", lw=0.8, label=tag)
             if moving.any():

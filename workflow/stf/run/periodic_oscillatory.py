@@ -32,6 +32,7 @@ OSCILLATORY_COLUMNS = [
     "state",
     "phi",
     "seed",
+    "n_particles",
     "frequency_hz",
     "strain_amplitude",
     "storage_modulus_pa",
@@ -197,6 +198,7 @@ def analyse_oscillation(
     contacts = analysed_contacts(spec, folder, pack, first, n_steps)
     row = oscillation_row(spec, u, osc, moduli, phi)
     row |= contacts | {
+        "n_particles": int(pack["n_particles"]),
         "n_steps": int(n_steps),
         "wall_time_s": wall_time_s,
         "wall_time_per_cycle_s": wall_time_s / float(run["cycles"]),
