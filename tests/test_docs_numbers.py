@@ -71,6 +71,54 @@ def test_periodic_runs_quote_one_packing_per_control(tmp_path: Path) -> None:
         docs_numbers.periodic_runs(tmp_path, phi="0.5", seed="7")
 
 
+def test_campaign_tables_quote_one_phi_and_state_in_order(tmp_path: Path) -> None:
+    """A published campaign's stress rows (with the rate's fluctuations), rate rows and the
+    loop's stability rows: one phi and state, sorted, the control's rows left out."""
+    folder = tmp_path / "dst"
+    folder.mkdir()
+    base = dict(phi=0.5700000000000002, n_seeds=2, stress_held=True, stationary=True,
+                contact_number=1.84, frictional_fraction=0.251)  # fmt: skip
+    stress = [
+        base | dict(state="frictional", imposed_shear_stress_pa=223.0, shear_stress_pa=224.7,
+                    shear_stress_err_pa=0.4, shear_rate_1_per_s=25.1, shear_rate_err_1_per_s=1.3,
+                    relative_viscosity=180.0, relative_viscosity_err=12.0,
+                    shear_rate_rel_std=0.372, rate_fraction_below_mean=0.55,
+                    rate_fraction_above_mean=0.45),
+        base | dict(state="frictional", imposed_shear_stress_pa=100.0, shear_stress_pa=100.7,
+                    shear_stress_err_pa=0.7, shear_rate_1_per_s=28.1, shear_rate_err_1_per_s=1.1,
+                    relative_viscosity=71.9, relative_viscosity_err=3.3,
+                    shear_rate_rel_std=0.155, rate_fraction_below_mean=0.5,
+                    rate_fraction_above_mean=0.5, stationary=False),
+        base | dict(state="frictionless", imposed_shear_stress_pa=100.0, shear_stress_pa=1.0,
+                    shear_stress_err_pa=0.1, shear_rate_1_per_s=1.0, shear_rate_err_1_per_s=0.1,
+                    relative_viscosity=1.0, relative_viscosity_err=0.1, shear_rate_rel_std=0.1,
+                    rate_fraction_below_mean=0.5, rate_fraction_above_mean=0.5),
+    ]  # fmt: skip
+    pd.DataFrame(stress).to_csv(folder / "flow_curve_stress.csv", index=False)
+    rows = docs_numbers.onset_stress(tmp_path, folder="dst", phi="0.57", state="frictional")
+    assert len(rows) == 4 and rows[2].startswith("| 100 | 100.70 +- 0.70 | 28.1 +- 1.1 |")
+    assert rows[3] == ("| 223 | 224.70 +- 0.40 | 25.1 +- 1.3 | 180 +- 12 | 1.84 | 0.25 | 0.372 | "
+                       "0.55 / 0.45 | 2 | yes | yes |")  # fmt: skip
+    rate = [base | dict(state="frictional", shear_rate_1_per_s=g, shear_stress_pa=t,
+                        shear_stress_err_pa=e, relative_viscosity=t / g / 0.05,
+                        relative_viscosity_err=e / g / 0.05)
+            for g, t, e in ((30.0, 599.0, 130.0), (24.0, 45.8, 0.9))]  # fmt: skip
+    pd.DataFrame(rate).to_csv(folder / "flow_curve_rate.csv", index=False)
+    rows = docs_numbers.campaign_rates(tmp_path, folder="dst", phi="0.57", state="frictional")
+    assert [r.split(" | ")[0] for r in rows[2:]] == ["| 24", "| 30"]
+    assert rows[3] == "| 30 | 599 +- 130 | 399 +- 87 | 1.84 | 0.25 | 2 | yes |"
+    stability = [dict(state="frictional", phi=0.57, shear_rate_low_1_per_s=24.0,
+                      shear_rate_high_1_per_s=30.0, viscosity_slope_s=0.91,
+                      viscosity_slope_s_err=0.03, stress_falls=False, relaxation_strain=0.12,
+                      relaxation_strain_err=0.02, critical_relaxation_strain=0.0,
+                      loop_holds=True)]  # fmt: skip
+    pd.DataFrame(stability).to_csv(folder / "controller_stability.csv", index=False)
+    rows = docs_numbers.controller_stability(tmp_path, folder="dst", phi="0.57", state="frictional")
+    assert rows[2] == "| 24-30 | 0.910 +- 0.030 | no | 0.120 +- 0.020 | 0 | yes |"
+    with pytest.raises(ValueError, match="no rows of state frictional at phi = 0.58 in dst/"):
+        docs_numbers.campaign_rates(tmp_path, folder="dst", phi="0.58", state="frictional")
+
+
 def test_cone_plate_stress_row_against_the_rate_cell_at_its_stress(tmp_path: Path) -> None:
     """The rate cell's rate at the measured stress is the log-log interpolation of its rows;
     its eta_r there is the stress row's eta_r times gd(stress row) / gd(rate cell)."""

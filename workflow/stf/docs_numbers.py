@@ -99,6 +99,80 @@ def periodic_runs(results: Path, phi: str, seed: str, control: str = "rate") -> 
     return _table(head, body)
 
 
+def _campaign_rows(results: Path, folder: str, table: str, phi: str, state: str) -> pd.DataFrame:
+    """Rows of one phi and state of a published campaign's table (``folder``/``table``)."""
+    frame = pd.read_csv(results / folder / table)
+    rows = frame[np.isclose(frame["phi"], float(phi)) & (frame["state"] == state)]
+    if rows.empty:
+        raise ValueError(f"no rows of state {state} at phi = {phi} in {folder}/{table}")
+    return rows
+
+
+def onset_stress(results: Path, folder: str, phi: str, state: str) -> list[str]:
+    """Seed-averaged stress-controlled rows of a published sweep (``folder``/flow_curve_stress.csv)
+    at one phi and state: the rate, eta_r, contacts, and the rate's fluctuations."""
+    rows = _campaign_rows(results, folder, "flow_curve_stress.csv", phi, state)
+    head = ["imposed tau (Pa)", "measured tau (Pa)", "gd (1/s)", "eta_r", "Z", "f", "std/mean gd",
+            "time below / above mean", "seeds", "stress held", "stationary"]  # fmt: skip
+    body = [
+        [
+            _g(r.imposed_shear_stress_pa),
+            pm(r.shear_stress_pa, r.shear_stress_err_pa),
+            pm(r.shear_rate_1_per_s, r.shear_rate_err_1_per_s),
+            pm(r.relative_viscosity, r.relative_viscosity_err),
+            f"{r.contact_number:.2f}",
+            f"{r.frictional_fraction:.2f}",
+            f"{r.shear_rate_rel_std:.3f}",
+            f"{r.rate_fraction_below_mean:.2f} / {r.rate_fraction_above_mean:.2f}",
+            int(r.n_seeds),
+            _yes(r.stress_held),
+            _yes(r.stationary),
+        ]
+        for r in rows.sort_values("imposed_shear_stress_pa").itertuples()
+    ]
+    return _table(head, body)
+
+
+def campaign_rates(results: Path, folder: str, phi: str, state: str) -> list[str]:
+    """Seed-averaged rate-controlled rows of a published campaign (``folder``/flow_curve_rate.csv)
+    at one phi and state: the measured stress, eta_r and contacts."""
+    rows = _campaign_rows(results, folder, "flow_curve_rate.csv", phi, state)
+    head = ["gd (1/s)", "tau (Pa)", "eta_r", "Z", "f", "seeds", "stationary"]
+    body = [
+        [
+            _g(r.shear_rate_1_per_s),
+            pm(r.shear_stress_pa, r.shear_stress_err_pa),
+            pm(r.relative_viscosity, r.relative_viscosity_err),
+            f"{r.contact_number:.2f}",
+            f"{r.frictional_fraction:.2f}",
+            int(r.n_seeds),
+            _yes(r.stationary),
+        ]
+        for r in rows.sort_values("shear_rate_1_per_s").itertuples()
+    ]
+    return _table(head, body)
+
+
+def controller_stability(results: Path, folder: str, phi: str, state: str) -> list[str]:
+    """The loop's stability criterion per interval of a published campaign's rate-controlled
+    curve (``folder``/controller_stability.csv)."""
+    rows = _campaign_rows(results, folder, "controller_stability.csv", phi, state)
+    head = ["gd interval (1/s)", "s = d ln eta / d ln tau", "stress falls", "gamma_r",
+            "gamma_c (s - 1)", "loop holds"]  # fmt: skip
+    body = [
+        [
+            f"{_g(r.shear_rate_low_1_per_s)}-{_g(r.shear_rate_high_1_per_s)}",
+            pm(r.viscosity_slope_s, r.viscosity_slope_s_err),
+            _yes(r.stress_falls),
+            pm(r.relaxation_strain, r.relaxation_strain_err),
+            f"{r.critical_relaxation_strain:.3g}",
+            _yes(r.loop_holds),
+        ]
+        for r in rows.sort_values("shear_rate_low_1_per_s").itertuples()
+    ]
+    return _table(head, body)
+
+
 def periodic_spin(results: Path, phi: str, seed: str, state: str) -> list[str]:
     """The spin ratio and the two shear-stress components of one state's rate runs."""
     rows = _runs(results, phi, seed, "rate")
@@ -363,6 +437,9 @@ def fit_joint_law(results: Path) -> list[str]:
 GENERATORS: dict[str, Callable[..., list[str]]] = {
     "periodic-runs": periodic_runs,
     "periodic-spin": periodic_spin,
+    "onset-stress": onset_stress,
+    "campaign-rates": campaign_rates,
+    "controller-stability": controller_stability,
     "cone-plate-rates": cone_plate_rates,
     "cone-plate-stress": cone_plate_stress,
     "crosscheck-engines": crosscheck_engines,
