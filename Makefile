@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid dst-058 clean
 
 all: run
 
@@ -118,6 +118,14 @@ dst: bootstrap
 	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
 	  results/micro/periodic/controller_stability.csv \
 	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml
+
+# The same case at phi 0.58 (profiles/dst/phi058.yaml over profiles/dst/dst.yaml, ~1.2 h on 2
+# cores, resumable) into docs/results/dst_058/.
+dst-058: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/dst_058 --tables periodic -- \
+	  $(BIN)/snakemake results/micro/periodic/flow_curve_stress.csv results/figures/onset.png \
+	  results/micro/periodic/controller_stability.csv \
+	  --cores $(CORES) --keep-going --configfile profiles/dst/dst.yaml profiles/dst/phi058.yaml
 
 # How the onset scales with the Debye length (profiles/debye/debye.yaml: lambda_D 2.5, 5 and 10 nm
 # at phi 0.57, ~40 min on 2 cores, resumable) into docs/results/debye/.

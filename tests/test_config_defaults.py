@@ -31,6 +31,7 @@ USES = {
     "profiles/paper/paper.yaml": ("config.yaml",),
     "profiles/onset/onset.yaml": ("config.yaml",),
     "profiles/dst/dst.yaml": ("config.yaml",),
+    "profiles/dst/phi058.yaml": ("config.yaml",),
     "profiles/debye/debye.yaml": ("config.yaml",),
     "profiles/oscillatory/oscillatory.yaml": ("config.yaml",),
     "profiles/oscillatory_grid/oscillatory_grid.yaml": ("config.yaml",),
