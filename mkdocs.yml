@@ -52,6 +52,7 @@ nav:
   - Published results:
       - The study: results/study/README.md
       - Cross-check with a frictional network: results/crosscheck_network/README.md
+      - The stress controller on an S-curve: results/dst/README.md
   - Running:
       - Configuration: configuration.md
       - Performance: performance.md
