@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid dst-058 clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid oscillatory-stiffness dst-058 clean
 
 all: run
 
@@ -143,6 +143,15 @@ oscillatory-grid: bootstrap
 	  results/figures/oscillatory_moduli.png results/figures/lissajous.png \
 	  results/rmm/design_map.csv --cores $(CORES) --keep-going \
 	  --configfile profiles/oscillatory_grid/oscillatory_grid.yaml
+
+# The oscillatory cell's G' against the contact stiffness (profiles/oscillatory_stiffness/: the
+# production contacts x1, x2, x4 at 1 kHz and gamma0 0.158 and 1, ~40 min on 2 cores, resumable)
+# into docs/results/oscillatory_stiffness/.
+oscillatory-stiffness: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/oscillatory_stiffness \
+	  --tables oscillatory_stiffness -- \
+	  $(BIN)/snakemake results/micro/periodic/oscillatory.csv --cores $(CORES) --keep-going \
+	  --configfile profiles/oscillatory_stiffness/oscillatory_stiffness.yaml
 
 # The convergence matrix (profiles/convergence/convergence.yaml: Stokes number, stiffness, size
 # and strain one at a time at phi 0.57 and 0.58; 100 runs, 10-21 CPU-h, i.e. 5-10 h on 2 cores,

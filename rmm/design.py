@@ -19,7 +19,10 @@ thickness h_f and fluid, each of the N - 1 interfaces carries the film:
 law eta*(w, gamma0) (rheology.oscillatory_law), ``oscillatory`` rows of the stf fluid at
 the map frequencies inside the law's frequency range (the wall-strain iteration of
 rmm.response; no blast: a transient has no strain amplitude at a frequency, so their blast
-columns are empty). The Newtonian and polymer films do not depend on the STF law: listed
+columns are empty). With bands on, an oscillatory row's ``{c_eq_pa_s_per_m, loss_factor}_p05,
+_p50, _p95, _sd`` propagate the law's standard errors of G' and G'' (independent of each
+other, fully correlated over the grid's nodes: rheology.oscillatory_law) by the delta method
+(``linearised_band``). The Newtonian and polymer films do not depend on the STF law: listed
 once, with film_law ``steady``.
 
 Columns: ``added_mass_kg_m2`` = (N - 1) rho_film h_f (all films of the stack per plate
@@ -296,7 +299,9 @@ def design_map(
                 # continuum: kept, flagged (the polymer is a continuum at any thickness)
                 valid = fluid == "polymer" or continuum_valid(h, s["diameter"], s["min_diameters"])
                 res[h, fluid]["film_continuum_valid"] = np.full(f.size, bool(valid))
-        osc, f_osc = _oscillatory_points(mat, h_layer, count, dm, s, oscillatory_law, plans[0])
+        osc, f_osc = _oscillatory_points(
+            mat, h_layer, count, dm, s, oscillatory_law, plans[0], banded=bands is not None
+        )
         c_imp = impedance_optimum(bare)
         cs = c_imp * np.geomspace(1e-3, 1e3, dm["c_sweep_count"])
         swept = [{"c": np.full((count - 1, f.size), c)} for c in cs]
@@ -308,7 +313,7 @@ def design_map(
         band_points = [p for pts, _ in pending.values() for p in pts]
         add_flexural(bare, f, [*res.values(), *swept, *band_points])
         if osc:
-            add_flexural(bare, f_osc, list(osc.values()))
+            add_flexural(bare, f_osc, [p for pts in osc.values() for p in pts])
         _sweep_rows(sweep, mat, f, cs, c_imp, swept)
         for (h, fluid), r in res.items():
             r.pop("eta_harmonic")
@@ -316,30 +321,57 @@ def design_map(
             if fluid == "stf" and bands is not None:
                 r.update(pending[h][1]())
             records += _records(mat, h, fluid, f, r, numerics, "steady")
-        for h, r in osc.items():
+        for h, (r, *shifted) in osc.items():
+            if shifted:
+                r.update(linearised_band(r, shifted, OSCILLATORY_BAND_KEYS))
             records += _records(mat, h, "stf", f_osc, r, numerics, "oscillatory")
     return _columns(records), sweep
 
 
-def _oscillatory_points(mat, h_layer, count, dm, s, law, plan) -> tuple[dict, np.ndarray]:
+def _oscillatory_points(
+    mat, h_layer, count, dm, s, law, plan, banded: bool
+) -> tuple[dict, np.ndarray]:
     """The stf film on an oscillatory ``law`` at each map film thickness, at the map
-    frequencies inside the law's range ({} without a law or without such a frequency)."""
+    frequencies inside the law's range ({} without a law or without such a frequency):
+    h -> [nominal point, *points of the law's shifted_laws() if ``banded``]."""
     from rmm.config import continuum_valid
 
     f = s["frequencies"]
     inside = np.flatnonzero(law.covers(f)) if law is not None else np.array([], dtype=int)
     out = {}
     for h in dm["film_thickness_m"] if inside.size else []:
-        itf = Interface("stf", film_thickness_m=h, law=law, law_name="oscillatory",
-                        film_density_kg_m3=s["density"])  # fmt: skip
-        plate = material_plate(mat, h_layer, count, itf)
-        sub = plan.subset(inside)
-        r = harmonic_point(plate, f[inside], s["load"], s["numerics"], s["stf"], sub)
+        pts = []
+        for lw in [law, *(law.shifted_laws() if banded else [])]:
+            itf = Interface("stf", film_thickness_m=h, law=lw, law_name="oscillatory",
+                            film_density_kg_m3=s["density"])  # fmt: skip
+            plate = material_plate(mat, h_layer, count, itf)
+            sub = plan.subset(inside)
+            pts.append(harmonic_point(plate, f[inside], s["load"], s["numerics"], s["stf"], sub))
+        r = pts[0]
         r["added_mass_kg_m2"] = np.full(inside.size, (count - 1) * s["density"] * h)
         valid = continuum_valid(h, s["diameter"], s["min_diameters"])
         r["film_continuum_valid"] = np.full(inside.size, bool(valid))
-        out[h] = r
+        out[h] = pts
     return out, f[inside]
+
+
+#: band columns of the oscillatory rows (no blast: their blast columns are empty)
+OSCILLATORY_BAND_KEYS = ("c_eq_pa_s_per_m", "loss_factor")
+#: standard normal quantile of 0.95: y -/+ Z95 sd is the linearised 5-95 % interval
+Z95 = 1.6448536269514722
+
+
+def linearised_band(nominal: Mapping, shifted: list[Mapping], keys) -> dict[str, np.ndarray]:
+    """``{key}_p05``, ``_p50``, ``_p95``, ``_sd`` of a point whose inputs have independent
+    errors, each input moved by one error in one of the ``shifted`` points (delta method:
+    var y = sum_k (y_k - y)^2; y -/+ Z95 sd, a Gaussian output)."""
+    out = {}
+    for key in keys:
+        y0 = np.asarray(nominal[key], dtype=float)
+        sd = np.sqrt(sum((np.asarray(p[key], dtype=float) - y0) ** 2 for p in shifted))
+        out[f"{key}_p05"], out[f"{key}_p50"] = y0 - Z95 * sd, y0.copy()
+        out[f"{key}_p95"], out[f"{key}_sd"] = y0 + Z95 * sd, sd
+    return out
 
 
 def _records(mat, h, fluid, f, res, numerics, film_law: str) -> list[dict]:

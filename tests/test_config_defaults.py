@@ -35,6 +35,7 @@ USES = {
     "profiles/debye/debye.yaml": ("config.yaml",),
     "profiles/oscillatory/oscillatory.yaml": ("config.yaml",),
     "profiles/oscillatory_grid/oscillatory_grid.yaml": ("config.yaml",),
+    "profiles/oscillatory_stiffness/oscillatory_stiffness.yaml": ("config.yaml",),
     "profiles/convergence/convergence.yaml": ("config.yaml",),
     "tests/config/tiny.yaml": (None, "config.yaml"),
 }

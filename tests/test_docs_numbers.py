@@ -300,3 +300,89 @@ def test_quoted_published_numbers_are_the_tables(index: int) -> None:
     page, quote = _quotes()[index]
     text = " ".join((DOCS / page).read_text().split())  # quotes may wrap
     assert quote in text, (page, quote)
+
+
+def test_log_slope_recovers_a_power_law_and_refuses_a_non_positive_modulus() -> None:
+    k = pd.Series([1.0, 2.0, 4.0])
+    slope, err = docs_numbers.log_slope(k, 300.0 * k**0.5, 0.05 * 300.0 * k**0.5)
+    assert slope == pytest.approx(0.5, rel=1e-12)
+    # sigma(ln y) = 0.05 at every point: the slope's error is 0.05 / sqrt(sum (ln k - mean)^2)
+    lk = (k.apply(float)).map(__import__("math").log)
+    assert err == pytest.approx(0.05 / ((lk - lk.mean()) ** 2).sum() ** 0.5, rel=1e-12)
+    assert all(map(pd.isna, docs_numbers.log_slope(k, pd.Series([1.0, -1.0, 2.0]), k)))
+
+
+def test_oscillatory_stiffness_rows_and_exponents(tmp_path: Path) -> None:
+    folder = tmp_path / "osc_k"
+    folder.mkdir()
+    base = dict(phi=0.57, frequency_hz=1000.0, i3_over_i1=0.2, contact_number=2.0,
+                frictional_fraction=0.3, stationary=True, dynamic_viscosity_pa_s=1.0,
+                dynamic_viscosity_err_pa_s=0.1)  # fmt: skip
+    rows = [
+        base | dict(state=s, strain_amplitude=1.0, max_overlap=0.01 / k, storage_modulus_pa=g1,
+                    storage_modulus_err_pa=0.1 * g1, loss_modulus_pa=5000.0,
+                    loss_modulus_err_pa=500.0)
+        for s, k, g1 in (("frictional", 1, 100.0), ("stiff2", 2, 200.0), ("stiff4", 4, 400.0))
+    ] + [base | dict(state="frictionless", strain_amplitude=1.0, max_overlap=0.0,
+                     storage_modulus_pa=1.0, storage_modulus_err_pa=0.1, loss_modulus_pa=1.0,
+                     loss_modulus_err_pa=0.1)]  # fmt: skip
+    pd.DataFrame(rows).to_csv(folder / "oscillatory.csv", index=False)
+    lines = docs_numbers.oscillatory_stiffness(tmp_path, "osc_k", "frictional:1,stiff2:2,stiff4:4")
+    table = [ln for ln in lines if ln.startswith("| 1000 |")]
+    assert [ln.split(" | ")[2] for ln in table] == ["1", "2", "4"]  # the frictionless row is out
+    assert "| 100 +- 10 |" in table[0] and "| 400 +- 40 |" in table[2]
+    assert lines[-1].startswith("- 1000 Hz, gamma0 = 1: d ln G' / d ln k = 1.00 +- 0.10")
+    assert "d ln G'' / d ln k = 0.00 +- 0.10" in lines[-1]
+    with pytest.raises(ValueError, match="no rows of states"):
+        docs_numbers.oscillatory_stiffness(tmp_path, "osc_k", "stiff8:8")
+
+
+def _design_map(folder: Path) -> None:
+    base = dict(layer_material="steel", frequency_hz=1000.0)
+    nan = float("nan")
+    rows = []
+    points = {5e-6: (0.3, 0.015, 0.025), 1e-3: (0.002, 0.0002, 0.0002)}
+    for h, (steady, osc, newt) in points.items():
+        rows += [
+            base | dict(film_thickness_m=h, fluid="stf", film_law="steady", loss_factor=steady,
+                        loss_factor_p05=0.9 * steady, loss_factor_p95=1.1 * steady),
+            base | dict(film_thickness_m=h, fluid="stf", film_law="oscillatory", loss_factor=osc,
+                        loss_factor_p05=0.5 * osc, loss_factor_p95=1.5 * osc),
+            base | dict(film_thickness_m=h, fluid="newtonian", film_law="steady",
+                        loss_factor=newt, loss_factor_p05=nan, loss_factor_p95=nan),
+            base | dict(film_thickness_m=h, fluid="stf", film_law="steady", loss_factor=9.0,
+                        frequency_hz=300.0),
+        ]  # fmt: skip
+    folder.mkdir(parents=True)
+    pd.DataFrame(rows).to_csv(folder / "design_map.csv", index=False)
+
+
+def test_design_map_laws_and_the_readme_line_state_the_advantage_under_each_law(
+    tmp_path: Path,
+) -> None:
+    _design_map(tmp_path / "osc")
+    table = docs_numbers.design_map_laws(tmp_path, "osc", "steel", "1000")
+    assert (
+        table[2] == "| 5e-06 | 0.3 (0.27-0.33) | 0.015 (0.0075-0.0225) | 0.025 | 12x (11-13) "
+        "| 0.6x (0.3-0.9) |"
+    )
+    line = docs_numbers.design_map_advantage(tmp_path, "osc", "steel", "1000")
+    assert (
+        len(line) == 1
+        and "5 um: 12x (11-13) on the steady law, 0.6x (0.3-0.9) on the "
+        "oscillatory law; 1000 um: 10x (9-11)"
+        in line[0]
+    )
+    with pytest.raises(ValueError, match="no oscillatory rows"):
+        docs_numbers.design_map_laws(tmp_path, "osc", "steel", "300")
+
+
+def test_the_readme_s_generated_lines_are_checked_with_the_manual(tmp_path: Path) -> None:
+    docs = tmp_path / "docs"
+    _design_map(docs / "results" / "osc")
+    readme = tmp_path / "README.md"
+    block = _block("design-map-advantage folder=osc material=steel frequency=1000")
+    readme.write_text(f"# r\n{block}\n")
+    assert docs_numbers.main([str(docs), "--check"]) == 1
+    assert docs_numbers.main([str(docs), "--write"]) == 0
+    assert "12x (11-13)" in readme.read_text()

@@ -221,3 +221,31 @@ def test_the_grid_profile_spans_the_plate_band_and_the_linear_regime() -> None:
     assert osc["cycles"] - osc["transient_cycles"] >= 10
     assert osc["states"] == ["frictional", "frictionless"]
     assert len(periodic_plan.oscillatory_runs(check_config(config, SCHEMA))) == 36
+
+
+def test_the_stiffness_profile_changes_only_the_contact_force_scale() -> None:
+    """profiles/oscillatory_stiffness: the production state and copies whose only differences
+    are the contact force scale x2 and x4 (contact_force_per_rate and contact_force_floor
+    together), at the grid's cycles and cell, the two largest amplitudes, no steady runs."""
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    over = yaml.safe_load(
+        (ROOT / "profiles" / "oscillatory_stiffness" / "oscillatory_stiffness.yaml").read_text()
+    )
+    grid = yaml.safe_load(
+        (ROOT / "profiles" / "oscillatory_grid" / "oscillatory_grid.yaml").read_text()
+    )["oscillatory"]
+    config["periodic"]["states"].update(over["periodic"]["states"])
+    config["oscillatory"].update(over["oscillatory"])
+    resolved = check_config(config, SCHEMA)
+    states, osc = resolved["periodic"]["states"], resolved["oscillatory"]
+    base = resolved["numerics"]
+    for name, factor in (("stiff2", 2.0), ("stiff4", 4.0)):
+        own = dict(states[name])
+        assert own.pop("contact_force_per_rate") == factor * base["contact_force_per_rate"]
+        assert own.pop("contact_force_floor") == factor * base["contact_force_floor"]
+        assert own == {"shear_rates_1_per_s": [], "shear_stresses_pa": []}
+        assert periodic_plan.rate_runs(resolved, name) == []
+    assert osc["states"] == ["frictional", "stiff2", "stiff4"]
+    assert (osc["cycles"], osc["transient_cycles"]) == (grid["cycles"], grid["transient_cycles"])
+    assert osc["strain_amplitudes"] == grid["strain_amplitudes"][-2:]
+    assert osc["n_particles"] == 100 and len(periodic_plan.oscillatory_runs(resolved)) == 6

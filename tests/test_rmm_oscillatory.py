@@ -300,3 +300,52 @@ def test_film_law_defaults_to_steady_and_oscillatory_is_accepted_inside_the_band
     ok = _config(fit={"film_law": "oscillatory"}, oscillatory={"enabled": True},
                  rmm={"frequencies_hz": [1000.0]})  # fmt: skip
     assert ok["fit"]["film_law"] == "oscillatory"
+
+
+def test_oscillatory_rows_band_is_the_loss_factor_of_the_law_moved_by_its_errors(tmp_path):
+    """With bands on, an oscillatory row's loss_factor_sd is the delta method's over the two
+    independent errors: a viscous law (G' = 0 with zero error, G'' with 5 % errors) moves only
+    through G'', so the sd is |eta(1.05 G'') - eta(G'')| of two unbanded maps to 1e-9 and
+    p05/p95 are the row's loss factor -/+ 1.645 sd."""
+    import warnings
+
+    from workflow_helpers import plate_cfg
+
+    from stf.plate.cases import run_design_map
+
+    dm = {"materials": ["steel"], "film_thickness_m": [1e-4], "frequencies_hz": [1000.0],
+          "load_amplitude_n_per_m": 1e5, "c_sweep_count": 3, "blast_time_samples": 16,
+          "blast_window_s": 0.005, "blast_times_s": [0.001], "contour_nodes": 48,
+          "max_iterations": 6}  # fmt: skip
+    small = {"layer_count": 3, "observation_half_width_m": 0.2, "frequencies_hz": [1000.0],
+             "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
+             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4,
+                             "law": POWER_LAW}]}  # fmt: skip
+    files = {}
+    for name, scale in (("nominal", 1.0), ("moved", 1.05)):
+        csv = tmp_path / f"{name}.csv"
+        table(lambda f, a: 0.0, lambda f, a, s=scale: s * 3.0 * 2 * np.pi * f,
+              freqs=np.array([300.0, 1000.0])).to_csv(csv, index=False)  # fmt: skip
+        files[name] = tmp_path / f"{name}_law.json"
+        write_oscillatory_law(csv, files[name], 0.57, "frictional")
+
+    def osc_row(method: str, law_file) -> dict:
+        cfg = plate_cfg(small, design_map=dm, uncertainty={"method": method})
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # the inline steady law: NaN bands
+            rows, _ = run_design_map(cfg, str(law_file))
+        j = list(rows["film_law"]).index("oscillatory")
+        return {k: v[j] for k, v in rows.items()}
+
+    banded = osc_row("linearised", files["nominal"])
+    plain = osc_row("none", files["nominal"])
+    moved = osc_row("none", files["moved"])
+    assert "loss_factor_sd" not in plain or np.isnan(plain["loss_factor_sd"])
+    y0 = plain["loss_factor"]
+    assert banded["loss_factor"] == pytest.approx(y0, rel=1e-12)
+    sd = abs(moved["loss_factor"] - y0)
+    assert sd > 0.01 * y0  # a 5 % viscosity change moves the loss factor visibly
+    assert banded["loss_factor_sd"] == pytest.approx(sd, rel=1e-9)
+    assert banded["loss_factor_p95"] - y0 == pytest.approx(1.6448536269514722 * sd, rel=1e-9)
+    assert y0 - banded["loss_factor_p05"] == pytest.approx(1.6448536269514722 * sd, rel=1e-9)
+    assert banded["loss_factor_p50"] == pytest.approx(y0, rel=1e-12)

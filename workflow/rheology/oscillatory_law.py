@@ -34,7 +34,9 @@ w, an elastic G' stays put), so the law is not extrapolated in frequency.
 
 **Uncertainty**: the table's standard errors of G' and G'' at the grid nodes, interpolated
 with the same bilinear weights (linear in the errors: neighbouring nodes taken as fully
-correlated, an upper bound) and divided by w: ``complex_viscosity_error``.
+correlated, an upper bound) and divided by w: ``complex_viscosity_error``. ``shifted_laws``
+gives the two laws of G' + its error and of G'' + its error at every node (the same
+correlation), for a linearised propagation of the two independent errors to a plate output.
 
 JSON keys: ``model`` = ``oscillatory``; ``selected`` {phi, state}: the law the plate reads;
 ``laws``: one entry per (phi, state) with ``frequencies_hz`` [F], ``strain_amplitudes`` [A],
@@ -131,7 +133,21 @@ class OscillatoryLaw:
         self._angle = np.arctan2(g2, g1)
         self._lf = np.log(2 * np.pi * self.frequencies_hz)
         self._la = np.log(self.strain_amplitudes)
+        self._entry = dict(entry)
         self.metadata: dict[str, Any] = dict(d)
+
+    def shifted_laws(self) -> list[OscillatoryLaw]:
+        """[G' + its standard error, G'' + its standard error]: each grid shifted by one
+        error at every node (nodes fully correlated, as ``complex_viscosity_error``)."""
+        out = []
+        for key, err in (("storage_modulus_pa", self.storage_err_pa),
+                         ("loss_modulus_pa", self.loss_err_pa)):  # fmt: skip
+            grid = np.asarray(self._entry[key], dtype=float) + err
+            entry = {**self._entry, key: grid.tolist()}
+            d = {"model": MODEL, "selected": {"phi": self.phi, "state": self.state},
+                 "laws": [entry]}  # fmt: skip
+            out.append(OscillatoryLaw(d))
+        return out
 
     def _weights(self, omega: Any, gamma0: Any):
         """Bilinear weights of (w, gamma0) on the grid: (i0, i1, u) in w, (j0, j1, v) in

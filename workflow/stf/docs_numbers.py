@@ -1,6 +1,6 @@
 """The manual's result tables, generated from the published tables in ``docs/results/``.
 
-A page of ``docs/`` holds a block
+A page of ``docs/`` (or the README beside it) holds a block
 
     <!-- generated:NAME key=value ... (python -m stf.docs_numbers; do not edit) -->
     ...
@@ -434,6 +434,118 @@ def fit_joint_law(results: Path) -> list[str]:
     return [f"- {law_line(models, label)}", f"- {worst_rows(results)}", f"- {plate_law_line(law)}"]
 
 
+# ---- oscillatory cell and the plate's films on it ------------------------------------------
+def log_slope(x: np.ndarray, y: np.ndarray, err: np.ndarray) -> tuple[float, float]:
+    """Weighted least-squares slope of ln y on ln x (sigma of ln y = err / y) and its standard
+    error from the weights (not rescaled by the scatter); NaN unless every y > 0 and there are
+    two x."""
+    x, y, err = (np.asarray(v, dtype=float) for v in (x, y, err))
+    if np.any(y <= 0) or np.unique(x).size < 2:
+        return float("nan"), float("nan")
+    w = (y / np.maximum(err, 1e-300 * y)) ** 2
+    lx, ly = np.log(x), np.log(y)
+    xm = np.sum(w * lx) / np.sum(w)
+    sxx = np.sum(w * (lx - xm) ** 2)
+    slope = np.sum(w * (lx - xm) * ly) / sxx
+    return float(slope), float(1.0 / np.sqrt(sxx))
+
+
+def oscillatory_stiffness(results: Path, folder: str, factors: str) -> list[str]:
+    """A published stiffness series (``folder``/oscillatory.csv; ``factors`` =
+    state:factor,... the contact force scale of each state relative to production): per
+    frequency and amplitude the moduli at each stiffness, and d ln G / d ln k."""
+    scale = {s: float(v) for s, v in (kv.split(":") for kv in factors.split(","))}
+    frame = pd.read_csv(results / folder / "oscillatory.csv")
+    frame = frame[frame["state"].isin(scale)].assign(k=lambda d: d["state"].map(scale))
+    if frame.empty:
+        raise ValueError(f"no rows of states {', '.join(scale)} in {folder}/oscillatory.csv")
+    head = ["f (Hz)", "gamma0", "k / k_prod", "max overlap", "G' (Pa)", "G'' (Pa)",
+            "eta' (Pa s)", "I3/I1", "Z", "f_fric", "stationary"]  # fmt: skip
+    body, notes = [], []
+    for (f, g), sub in frame.groupby(["frequency_hz", "strain_amplitude"]):
+        sub = sub.sort_values("k")
+        body += [
+            [
+                _g(f),
+                _g(g),
+                _g(r.k),
+                f"{r.max_overlap:.4f} a",
+                pm(r.storage_modulus_pa, r.storage_modulus_err_pa),
+                pm(r.loss_modulus_pa, r.loss_modulus_err_pa),
+                pm(r.dynamic_viscosity_pa_s, r.dynamic_viscosity_err_pa_s),
+                f"{r.i3_over_i1:.2f}",
+                f"{r.contact_number:.2f}",
+                f"{r.frictional_fraction:.2f}",
+                _yes(r.stationary),
+            ]  # fmt: skip
+            for r in sub.itertuples()
+        ]
+        parts = []
+        for name, col in (("G'", "storage_modulus"), ("G''", "loss_modulus")):
+            s, e = log_slope(sub["k"], sub[f"{col}_pa"], sub[f"{col}_err_pa"])
+            parts.append(f"d ln {name} / d ln k = {pm(s, e)}")
+        notes.append(f"- {_g(f)} Hz, gamma0 = {_g(g)}: " + ", ".join(parts))
+    return [*_table(head, body), "", *notes]
+
+
+def _map_rows(results: Path, folder: str, material: str, frequency: str) -> pd.DataFrame:
+    frame = pd.read_csv(results / folder / "design_map.csv")
+    rows = frame[(frame["layer_material"] == material)
+                 & np.isclose(frame["frequency_hz"], float(frequency))]  # fmt: skip
+    if not (rows["film_law"] == "oscillatory").any():
+        raise ValueError(f"{folder}/design_map.csv has no oscillatory rows of {material} at "
+                         f"{frequency} Hz")  # fmt: skip
+    return rows
+
+
+def _band(r) -> str:
+    lo, hi = r.get("loss_factor_p05", np.nan), r.get("loss_factor_p95", np.nan)
+    inner = f" ({lo:.3g}-{hi:.3g})" if np.isfinite(lo) and np.isfinite(hi) else ""
+    return f"{r['loss_factor']:.3g}{inner}"
+
+
+def _advantages(rows: pd.DataFrame) -> list[tuple]:
+    """Per film thickness: (h, steady stf row, oscillatory stf row, newtonian row)."""
+    out = []
+    for h, sub in rows.groupby("film_thickness_m"):
+        pick = {(r["fluid"], r["film_law"]): r for _, r in sub.iterrows()}
+        out.append((h, pick[("stf", "steady")], pick[("stf", "oscillatory")],
+                    pick[("newtonian", "steady")]))  # fmt: skip
+    return out
+
+
+def _ratio(stf, newt) -> str:
+    lo = stf.get("loss_factor_p05", np.nan) / newt["loss_factor"]
+    hi = stf.get("loss_factor_p95", np.nan) / newt["loss_factor"]
+    inner = f" ({lo:.2g}-{hi:.2g})" if np.isfinite(lo) and np.isfinite(hi) else ""
+    return f"{stf['loss_factor'] / newt['loss_factor']:.2g}x{inner}"
+
+
+def design_map_laws(results: Path, folder: str, material: str, frequency: str) -> list[str]:
+    """The design map's loss factor of one material and frequency (``folder``/design_map.csv):
+    per film thickness the STF film on the steady and on the oscillatory law (5-95 % bands),
+    the Newtonian film, and the STF's advantage over it under each law."""
+    rows = _map_rows(results, folder, material, frequency)
+    head = ["film (m)", "STF, steady law", "STF, oscillatory law", "Newtonian",
+            "STF / Newtonian, steady", "STF / Newtonian, oscillatory"]  # fmt: skip
+    body = [[_g(h), _band(s), _band(o), f"{n['loss_factor']:.3g}", _ratio(s, n), _ratio(o, n)]
+            for h, s, o, n in _advantages(rows)]  # fmt: skip
+    return _table(head, body)
+
+
+def design_map_advantage(results: Path, folder: str, material: str, frequency: str) -> list[str]:
+    """One line (the README's): the STF's loss-factor advantage over the Newtonian film under
+    each law, at each film thickness of one material and frequency."""
+    rows = _map_rows(results, folder, material, frequency)
+    parts = [f"{_g(h * 1e6)} um: {_ratio(s, n)} on the steady law, {_ratio(o, n)} on the "
+             "oscillatory law" for h, s, o, n in _advantages(rows)]  # fmt: skip
+    return [
+        f"- Design map, {material} at {_g(float(frequency))} Hz (`{folder}/design_map.csv`): "
+        "loss factor of the STF films over the Newtonian films' (5-95 % band of the STF's), "
+        + "; ".join(parts)
+    ]
+
+
 GENERATORS: dict[str, Callable[..., list[str]]] = {
     "periodic-runs": periodic_runs,
     "periodic-spin": periodic_spin,
@@ -447,6 +559,9 @@ GENERATORS: dict[str, Callable[..., list[str]]] = {
     "crosscheck-summary": crosscheck_summary,
     "crosscheck-state": crosscheck_state,
     "fit-joint-law": fit_joint_law,
+    "oscillatory-stiffness": oscillatory_stiffness,
+    "design-map-laws": design_map_laws,
+    "design-map-advantage": design_map_advantage,
 }
 
 
@@ -465,7 +580,9 @@ def render(text: str, results: Path) -> str:
 
 
 def pages(docs: Path) -> list[Path]:
-    return sorted(p for p in docs.rglob("*.md") if "<!-- generated:" in p.read_text())
+    """The manual's pages and the repository's README (beside ``docs``) that hold a block."""
+    found = [*docs.rglob("*.md"), docs.parent / "README.md"]
+    return sorted(p for p in found if p.is_file() and "<!-- generated:" in p.read_text())
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -78,12 +78,17 @@ OSCILLATORY_TABLES = {
     "results/figures/oscillatory_moduli.png": "oscillatory_moduli.png",
     "results/figures/lissajous.png": "lissajous.png",
 }
+#: the oscillatory cell at three contact stiffnesses (profiles/oscillatory_stiffness)
+OSCILLATORY_STIFFNESS_TABLES = {
+    "results/micro/periodic/oscillatory.csv": "oscillatory.csv",
+}
 #: --tables choice -> the tables it publishes
 TABLE_SETS = {
     "study": TABLES,
     "periodic": PERIODIC_TABLES,
     "convergence": CONVERGENCE_TABLES,
     "oscillatory": OSCILLATORY_TABLES,
+    "oscillatory_stiffness": OSCILLATORY_STIFFNESS_TABLES,
 }
 LOG_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ +\d+:\d\d:\d\d \d{4})\]$")
 

@@ -36,10 +36,10 @@ from pathlib import Path
 
 import numpy as np
 
+from rmm.design import Z95
+
 QUANTILES = (0.05, 0.50, 0.95)
 SUFFIXES = ("p05", "p50", "p95")
-#: standard normal quantile of 0.95: y -/+ Z95 sd is the linearised 5-95 % interval
-Z95 = 1.6448536269514722
 METHODS = ("sampling", "linearised", "none")
 
 
