@@ -386,3 +386,38 @@ def test_the_readme_s_generated_lines_are_checked_with_the_manual(tmp_path: Path
     assert docs_numbers.main([str(docs), "--check"]) == 1
     assert docs_numbers.main([str(docs), "--write"]) == 0
     assert "12x (11-13)" in readme.read_text()
+
+
+def test_oscillatory_grid_and_cox_merz_tables_of_one_state(tmp_path: Path) -> None:
+    folder = tmp_path / "og"
+    folder.mkdir()
+    base = dict(phi=0.57, storage_modulus_err_pa=65.0, loss_modulus_pa=6874.0,
+                loss_modulus_err_pa=238.0, dynamic_viscosity_pa_s=1.094,
+                dynamic_viscosity_err_pa_s=0.038, i3_over_i1=0.0158, i3_over_i1_err=0.0051,
+                contact_number=0.11, frictional_fraction=0.01, n_cycles=10,
+                stationary=True)  # fmt: skip
+    rows = [base | dict(state=s, frequency_hz=f, strain_amplitude=g, storage_modulus_pa=g1)
+            for s, f, g, g1 in (("frictional", 1000.0, 0.1, 2474.0),
+                                ("frictional", 100.0, 0.01, 841.0),
+                                ("frictional", 1000.0, 0.01, 842.0),
+                                ("frictionless", 1000.0, 0.01, 1.0))]  # fmt: skip
+    pd.DataFrame(rows).to_csv(folder / "oscillatory.csv", index=False)
+    table = docs_numbers.oscillatory_grid(tmp_path, "og", "frictional")
+    assert [ln.split(" | ")[:3] for ln in table[2:]] == [
+        ["| 100", "0.01", "841 +- 65"], ["| 1000", "0.01", "842 +- 65"],
+        ["| 1000", "0.1", "2474 +- 65"]]  # fmt: skip
+    cm = dict(state="frictional", phi=0.57, strain_amplitude=0.01, peak_rate_1_per_s=62.83,
+              complex_viscosity_pa_s=1.102, complex_viscosity_err_pa_s=0.038,
+              steady_viscosity_err_pa_s=4.2, steady_rate_low_1_per_s=53.378,
+              steady_rate_high_1_per_s=1000.0, complex_over_steady=0.057,
+              complex_over_steady_err=0.013, dynamic_over_steady=0.056,
+              dynamic_over_steady_err=0.013, stationary=False)  # fmt: skip
+    pd.DataFrame([cm | dict(frequency_hz=1000.0, steady_viscosity_pa_s=19.4),
+                  cm | dict(frequency_hz=100.0, steady_viscosity_pa_s=float("nan"))]
+                 ).to_csv(folder / "oscillatory_cox_merz.csv", index=False)  # fmt: skip
+    lines = docs_numbers.oscillatory_cox_merz(tmp_path, "og", "frictional")
+    assert lines[0].count(" | ") == 8  # the escaped |eta*| does not split a column
+    assert lines[2:] == [
+        "| 1000 | 0.01 | 62.8 | 1.102 +- 0.038 | 19.4 +- 4.2 | 53.38-1000 "
+        "| 0.057 +- 0.013 | 0.056 +- 0.013 | no |"
+    ]  # the unbracketed row is out

@@ -488,6 +488,54 @@ def oscillatory_stiffness(results: Path, folder: str, factors: str) -> list[str]
     return [*_table(head, body), "", *notes]
 
 
+def oscillatory_grid(results: Path, folder: str, state: str, phi: str = "0.57") -> list[str]:
+    """A published oscillatory grid (``folder``/oscillatory.csv) of one state and phi: per
+    frequency and amplitude the moduli, eta', I3/I1, contacts and stationarity."""
+    rows = _campaign_rows(results, folder, "oscillatory.csv", phi, state)
+    head = ["f (Hz)", "gamma0", "G' (Pa)", "G'' (Pa)", "eta' (Pa s)", "I3/I1", "Z", "f_fric",
+            "cycles", "stationary"]  # fmt: skip
+    body = [
+        [
+            _g(r.frequency_hz),
+            _g(r.strain_amplitude),
+            pm(r.storage_modulus_pa, r.storage_modulus_err_pa),
+            pm(r.loss_modulus_pa, r.loss_modulus_err_pa),
+            pm(r.dynamic_viscosity_pa_s, r.dynamic_viscosity_err_pa_s),
+            pm(r.i3_over_i1, r.i3_over_i1_err),
+            f"{r.contact_number:.2f}",
+            f"{r.frictional_fraction:.2f}",
+            int(r.n_cycles),
+            _yes(r.stationary),
+        ]  # fmt: skip
+        for r in rows.sort_values(["frequency_hz", "strain_amplitude"]).itertuples()
+    ]
+    return _table(head, body)
+
+
+def oscillatory_cox_merz(results: Path, folder: str, state: str, phi: str = "0.57") -> list[str]:
+    """A published Cox-Merz table (``folder``/oscillatory_cox_merz.csv) of one state and phi:
+    |eta*| and eta' against the steady viscosity at the peak rate, where it is bracketed."""
+    rows = _campaign_rows(results, folder, "oscillatory_cox_merz.csv", phi, state)
+    rows = rows[np.isfinite(rows["steady_viscosity_pa_s"])]
+    head = ["f (Hz)", "gamma0", "peak rate (1/s)", "\\|eta*\\| (Pa s)", "steady eta (Pa s)",
+            "bracket (1/s)", "\\|eta*\\| / eta", "eta' / eta", "stationary"]  # fmt: skip
+    body = [
+        [
+            _g(r.frequency_hz),
+            _g(r.strain_amplitude),
+            f"{r.peak_rate_1_per_s:.3g}",
+            pm(r.complex_viscosity_pa_s, r.complex_viscosity_err_pa_s),
+            pm(r.steady_viscosity_pa_s, r.steady_viscosity_err_pa_s),
+            f"{r.steady_rate_low_1_per_s:.4g}-{r.steady_rate_high_1_per_s:.4g}",
+            pm(r.complex_over_steady, r.complex_over_steady_err),
+            pm(r.dynamic_over_steady, r.dynamic_over_steady_err),
+            _yes(r.stationary),
+        ]  # fmt: skip
+        for r in rows.sort_values(["frequency_hz", "strain_amplitude"]).itertuples()
+    ]
+    return _table(head, body)
+
+
 def _map_rows(results: Path, folder: str, material: str, frequency: str) -> pd.DataFrame:
     frame = pd.read_csv(results / folder / "design_map.csv")
     rows = frame[(frame["layer_material"] == material)
@@ -559,6 +607,8 @@ GENERATORS: dict[str, Callable[..., list[str]]] = {
     "crosscheck-summary": crosscheck_summary,
     "crosscheck-state": crosscheck_state,
     "fit-joint-law": fit_joint_law,
+    "oscillatory-grid": oscillatory_grid,
+    "oscillatory-cox-merz": oscillatory_cox_merz,
     "oscillatory-stiffness": oscillatory_stiffness,
     "design-map-laws": design_map_laws,
     "design-map-advantage": design_map_advantage,
