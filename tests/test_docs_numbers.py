@@ -395,7 +395,7 @@ def test_oscillatory_grid_and_cox_merz_tables_of_one_state(tmp_path: Path) -> No
                 loss_modulus_err_pa=238.0, dynamic_viscosity_pa_s=1.094,
                 dynamic_viscosity_err_pa_s=0.038, i3_over_i1=0.0158, i3_over_i1_err=0.0051,
                 contact_number=0.11, frictional_fraction=0.01, n_cycles=10,
-                stationary=True)  # fmt: skip
+                stationary=True, steps_per_cycle=200448, wall_time_per_cycle_s=24.4)  # fmt: skip
     rows = [base | dict(state=s, frequency_hz=f, strain_amplitude=g, storage_modulus_pa=g1)
             for s, f, g, g1 in (("frictional", 1000.0, 0.1, 2474.0),
                                 ("frictional", 100.0, 0.01, 841.0),
@@ -406,6 +406,7 @@ def test_oscillatory_grid_and_cox_merz_tables_of_one_state(tmp_path: Path) -> No
     assert [ln.split(" | ")[:3] for ln in table[2:]] == [
         ["| 100", "0.01", "841 +- 65"], ["| 1000", "0.01", "842 +- 65"],
         ["| 1000", "0.1", "2474 +- 65"]]  # fmt: skip
+    assert table[2].endswith("| 10 | yes | 200448 | 24 |")
     cm = dict(state="frictional", phi=0.57, strain_amplitude=0.01, peak_rate_1_per_s=62.83,
               complex_viscosity_pa_s=1.102, complex_viscosity_err_pa_s=0.038,
               steady_viscosity_err_pa_s=4.2, steady_rate_low_1_per_s=53.378,

@@ -490,10 +490,11 @@ def oscillatory_stiffness(results: Path, folder: str, factors: str) -> list[str]
 
 def oscillatory_grid(results: Path, folder: str, state: str, phi: str = "0.57") -> list[str]:
     """A published oscillatory grid (``folder``/oscillatory.csv) of one state and phi: per
-    frequency and amplitude the moduli, eta', I3/I1, contacts and stationarity."""
+    frequency and amplitude the moduli, eta', I3/I1, contacts, stationarity and the cost (steps
+    and wall seconds of a cycle: an upper bound of its CPU seconds on shared cores)."""
     rows = _campaign_rows(results, folder, "oscillatory.csv", phi, state)
     head = ["f (Hz)", "gamma0", "G' (Pa)", "G'' (Pa)", "eta' (Pa s)", "I3/I1", "Z", "f_fric",
-            "cycles", "stationary"]  # fmt: skip
+            "cycles", "stationary", "steps / cycle", "wall s / cycle"]  # fmt: skip
     body = [
         [
             _g(r.frequency_hz),
@@ -506,7 +507,9 @@ def oscillatory_grid(results: Path, folder: str, state: str, phi: str = "0.57") 
             f"{r.frictional_fraction:.2f}",
             int(r.n_cycles),
             _yes(r.stationary),
-        ]  # fmt: skip
+            int(r.steps_per_cycle),
+            f"{r.wall_time_per_cycle_s:.0f}",
+        ]
         for r in rows.sort_values(["frequency_hz", "strain_amplitude"]).itertuples()
     ]
     return _table(head, body)
