@@ -22,8 +22,8 @@ rmm.response; no blast: a transient has no strain amplitude at a frequency, so t
 columns are empty). With bands on, an oscillatory row's ``{c_eq_pa_s_per_m, loss_factor}_p05,
 _p50, _p95, _sd`` propagate the law's standard errors of G' and G'' (independent of each
 other, fully correlated over the grid's nodes: rheology.oscillatory_law) by the delta method
-(``linearised_band``). The Newtonian and polymer films do not depend on the STF law: listed
-once, with film_law ``steady``.
+with the larger one-sided change of each (``linearised_band``). The Newtonian and polymer
+films do not depend on the STF law: listed once, with film_law ``steady``.
 
 Columns: ``added_mass_kg_m2`` = (N - 1) rho_film h_f (all films of the stack per plate
 area; the STF and Newtonian films at ``design_map.film_density_kg_m3``);
@@ -313,7 +313,7 @@ def design_map(
         band_points = [p for pts, _ in pending.values() for p in pts]
         add_flexural(bare, f, [*res.values(), *swept, *band_points])
         if osc:
-            add_flexural(bare, f_osc, [p for pts in osc.values() for p in pts])
+            add_flexural(bare, f_osc, [p for pts in osc.values() for p in pts if p is not None])
         _sweep_rows(sweep, mat, f, cs, c_imp, swept)
         for (h, fluid), r in res.items():
             r.pop("eta_harmonic")
@@ -323,7 +323,8 @@ def design_map(
             records += _records(mat, h, fluid, f, r, numerics, "steady")
         for h, (r, *shifted) in osc.items():
             if shifted:
-                r.update(linearised_band(r, shifted, OSCILLATORY_BAND_KEYS))
+                r.update(linearised_band(r, list(zip(shifted[::2], shifted[1::2], strict=True)),
+                                         OSCILLATORY_BAND_KEYS))  # fmt: skip
             records += _records(mat, h, "stf", f_osc, r, numerics, "oscillatory")
     return _columns(records), sweep
 
@@ -333,7 +334,8 @@ def _oscillatory_points(
 ) -> tuple[dict, np.ndarray]:
     """The stf film on an oscillatory ``law`` at each map film thickness, at the map
     frequencies inside the law's range ({} without a law or without such a frequency):
-    h -> [nominal point, *points of the law's shifted_laws() if ``banded``]."""
+    h -> [nominal point, and if ``banded`` the points of the law's shifted_laws(), flattened
+    (G' +, G' -, G'' +, G'' -; None for a law that does not exist)]."""
     from rmm.config import continuum_valid
 
     f = s["frequencies"]
@@ -341,7 +343,11 @@ def _oscillatory_points(
     out = {}
     for h in dm["film_thickness_m"] if inside.size else []:
         pts = []
-        for lw in [law, *(law.shifted_laws() if banded else [])]:
+        shifted = [lw for pair in law.shifted_laws() for lw in pair] if banded else []
+        for lw in [law, *shifted]:
+            if lw is None:
+                pts.append(None)
+                continue
             itf = Interface("stf", film_thickness_m=h, law=lw, law_name="oscillatory",
                             film_density_kg_m3=s["density"])  # fmt: skip
             plate = material_plate(mat, h_layer, count, itf)
@@ -361,14 +367,30 @@ OSCILLATORY_BAND_KEYS = ("c_eq_pa_s_per_m", "loss_factor")
 Z95 = 1.6448536269514722
 
 
-def linearised_band(nominal: Mapping, shifted: list[Mapping], keys) -> dict[str, np.ndarray]:
+def linearised_band(nominal: Mapping, moved: list[tuple], keys) -> dict[str, np.ndarray]:
     """``{key}_p05``, ``_p50``, ``_p95``, ``_sd`` of a point whose inputs have independent
-    errors, each input moved by one error in one of the ``shifted`` points (delta method:
-    var y = sum_k (y_k - y)^2; y -/+ Z95 sd, a Gaussian output)."""
+    errors: ``moved`` holds per input the (plus, minus) points of that input moved by + and -
+    one error (minus None: one-sided). Delta method with the larger one-sided change,
+    d_k = max(|y_k+ - y|, |y_k- - y|) (near an extremum of y, e.g. the damping optimum of the
+    loss factor, a central difference vanishes; the larger side does not),
+    sd = sqrt(sum_k d_k^2), y -/+ Z95 sd (a Gaussian output). NaN where a moved point's
+    equivalent-linear or flexural solve did not converge."""
     out = {}
+    points = [p for pair in moved for p in pair if p is not None]
+    ok = np.logical_and.reduce(
+        [
+            np.asarray(p.get(k, True), dtype=bool)
+            for p in points
+            for k in ("converged", "flexural_converged")
+        ]  # fmt: skip
+    )
     for key in keys:
         y0 = np.asarray(nominal[key], dtype=float)
-        sd = np.sqrt(sum((np.asarray(p[key], dtype=float) - y0) ** 2 for p in shifted))
+        var = np.zeros_like(y0)
+        for pair in moved:
+            d = [np.abs(np.asarray(p[key], dtype=float) - y0) for p in pair if p is not None]
+            var += np.max(d, axis=0) ** 2
+        sd = np.where(ok, np.sqrt(var), np.nan)
         out[f"{key}_p05"], out[f"{key}_p50"] = y0 - Z95 * sd, y0.copy()
         out[f"{key}_p95"], out[f"{key}_sd"] = y0 + Z95 * sd, sd
     return out

@@ -8,6 +8,7 @@ import re
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -303,13 +304,20 @@ def test_quoted_published_numbers_are_the_tables(index: int) -> None:
 
 
 def test_log_slope_recovers_a_power_law_and_refuses_a_non_positive_modulus() -> None:
-    k = pd.Series([1.0, 2.0, 4.0])
+    k = np.array([1.0, 2.0, 4.0])
     slope, err = docs_numbers.log_slope(k, 300.0 * k**0.5, 0.05 * 300.0 * k**0.5)
     assert slope == pytest.approx(0.5, rel=1e-12)
     # sigma(ln y) = 0.05 at every point: the slope's error is 0.05 / sqrt(sum (ln k - mean)^2)
-    lk = (k.apply(float)).map(__import__("math").log)
-    assert err == pytest.approx(0.05 / ((lk - lk.mean()) ** 2).sum() ** 0.5, rel=1e-12)
-    assert all(map(pd.isna, docs_numbers.log_slope(k, pd.Series([1.0, -1.0, 2.0]), k)))
+    lk = np.log(k)
+    assert err == pytest.approx(0.05 / np.sqrt(np.sum((lk - lk.mean()) ** 2)), rel=1e-12)
+    # the weights: y = 1, 2, 2 with the last point 1e5x less certain is the line through the
+    # first two (slope 1), not the unweighted fit (0.5)
+    y = np.array([1.0, 2.0, 2.0])
+    slope, _ = docs_numbers.log_slope(k, y, np.array([1e-4, 2e-4, 20.0]))
+    assert slope == pytest.approx(1.0, abs=1e-6)
+    assert np.polyfit(lk, np.log(y), 1)[0] == pytest.approx(0.5, rel=1e-12)
+    for bad_y, bad_err in (([1.0, -1.0, 2.0], k), (y, [0.1, 0.0, 0.1]), (y, [0.1, np.nan, 0.1])):
+        assert all(map(np.isnan, docs_numbers.log_slope(k, np.array(bad_y), np.array(bad_err))))
 
 
 def test_oscillatory_stiffness_rows_and_exponents(tmp_path: Path) -> None:

@@ -303,10 +303,11 @@ def test_film_law_defaults_to_steady_and_oscillatory_is_accepted_inside_the_band
 
 
 def test_oscillatory_rows_band_is_the_loss_factor_of_the_law_moved_by_its_errors(tmp_path):
-    """With bands on, an oscillatory row's loss_factor_sd is the delta method's over the two
-    independent errors: a viscous law (G' = 0 with zero error, G'' with 5 % errors) moves only
-    through G'', so the sd is |eta(1.05 G'') - eta(G'')| of two unbanded maps to 1e-9 and
-    p05/p95 are the row's loss factor -/+ 1.645 sd."""
+    """With bands on, an oscillatory row's band is the delta method over the two errors: for a
+    law with G' = 3 G'' (both with 5 % errors) the sd of the loss factor and of C is
+    sqrt(d_G'^2 + d_G''^2), d the larger change of two unbanded maps on the law with that
+    modulus moved by +-5 %, to 1e-9; p05/p95 are the value -/+ 1.645 sd; a negative error is
+    refused."""
     import warnings
 
     from workflow_helpers import plate_cfg
@@ -321,31 +322,42 @@ def test_oscillatory_rows_band_is_the_loss_factor_of_the_law_moved_by_its_errors
              "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
              "interfaces": [{"type": "stf", "film_thickness_m": 1e-4,
                              "law": POWER_LAW}]}  # fmt: skip
-    files = {}
-    for name, scale in (("nominal", 1.0), ("moved", 1.05)):
-        csv = tmp_path / f"{name}.csv"
-        table(lambda f, a: 0.0, lambda f, a, s=scale: s * 3.0 * 2 * np.pi * f,
-              freqs=np.array([300.0, 1000.0])).to_csv(csv, index=False)  # fmt: skip
-        files[name] = tmp_path / f"{name}_law.json"
-        write_oscillatory_law(csv, files[name], 0.57, "frictional")
+    freqs = np.array([300.0, 1000.0])
 
-    def osc_row(method: str, law_file) -> dict:
+    def law_file(name: str, s1: float, s2: float):
+        csv = tmp_path / f"{name}.csv"
+        table(lambda f, a: s1 * 3.0 * 3.0 * 2 * np.pi * f, lambda f, a: s2 * 3.0 * 2 * np.pi * f,
+              freqs=freqs).to_csv(csv, index=False)  # fmt: skip
+        out = tmp_path / f"{name}_law.json"
+        write_oscillatory_law(csv, out, 0.57, "frictional")
+        return out
+
+    def osc_row(method: str, path) -> dict:
         cfg = plate_cfg(small, design_map=dm, uncertainty={"method": method})
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)  # the inline steady law: NaN bands
-            rows, _ = run_design_map(cfg, str(law_file))
+            rows, _ = run_design_map(cfg, str(path))
         j = list(rows["film_law"]).index("oscillatory")
         return {k: v[j] for k, v in rows.items()}
 
-    banded = osc_row("linearised", files["nominal"])
-    plain = osc_row("none", files["nominal"])
-    moved = osc_row("none", files["moved"])
-    assert "loss_factor_sd" not in plain or np.isnan(plain["loss_factor_sd"])
-    y0 = plain["loss_factor"]
-    assert banded["loss_factor"] == pytest.approx(y0, rel=1e-12)
-    sd = abs(moved["loss_factor"] - y0)
-    assert sd > 0.01 * y0  # a 5 % viscosity change moves the loss factor visibly
-    assert banded["loss_factor_sd"] == pytest.approx(sd, rel=1e-9)
-    assert banded["loss_factor_p95"] - y0 == pytest.approx(1.6448536269514722 * sd, rel=1e-9)
-    assert y0 - banded["loss_factor_p05"] == pytest.approx(1.6448536269514722 * sd, rel=1e-9)
-    assert banded["loss_factor_p50"] == pytest.approx(y0, rel=1e-12)
+    banded = osc_row("linearised", law_file("nominal", 1.0, 1.0))
+    plain = osc_row("none", law_file("nominal", 1.0, 1.0))
+    assert np.isnan(plain.get("loss_factor_sd", np.nan))
+    moved = {(m, s): osc_row("none", law_file(f"{m}{s}", *((s, 1.0) if m == 1 else (1.0, s))))
+             for m in (1, 2) for s in (1.05, 0.95)}  # fmt: skip
+    for key in ("loss_factor", "c_eq_pa_s_per_m"):
+        y0 = plain[key]
+        assert banded[key] == pytest.approx(y0, rel=1e-12)
+        d = [max(abs(moved[m, 1.05][key] - y0), abs(moved[m, 0.95][key] - y0)) for m in (1, 2)]
+        # both moduli move the point (G' barely moves the loss factor of a film far below the
+        # damping optimum, 2e-4 of it, but enough that leaving it out fails by 7e-6)
+        assert min(d) > 1e-4 * abs(y0)
+        sd = np.hypot(*d)
+        assert banded[f"{key}_sd"] == pytest.approx(sd, rel=1e-9), key
+        assert banded[f"{key}_p95"] - y0 == pytest.approx(1.6448536269514722 * sd, rel=1e-9)
+        assert y0 - banded[f"{key}_p05"] == pytest.approx(1.6448536269514722 * sd, rel=1e-9)
+        assert banded[f"{key}_p50"] == pytest.approx(y0, rel=1e-12)
+    d = json.loads(law_file("neg", 1.0, 1.0).read_text())
+    d["laws"][0]["loss_modulus_err_pa"][0][0] = -1.0
+    with pytest.raises(ValueError, match="loss_modulus_err_pa < 0"):
+        OscillatoryLaw(d)

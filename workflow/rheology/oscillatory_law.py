@@ -35,8 +35,9 @@ w, an elastic G' stays put), so the law is not extrapolated in frequency.
 **Uncertainty**: the table's standard errors of G' and G'' at the grid nodes, interpolated
 with the same bilinear weights (linear in the errors: neighbouring nodes taken as fully
 correlated, an upper bound) and divided by w: ``complex_viscosity_error``. ``shifted_laws``
-gives the two laws of G' + its error and of G'' + its error at every node (the same
-correlation), for a linearised propagation of the two independent errors to a plate output.
+gives, for G' and for G'', the laws of the modulus moved by + and - its error at every node
+(the same correlation; - is None where it would make G'' <= 0), for a linearised propagation
+of the two errors to a plate output.
 
 JSON keys: ``model`` = ``oscillatory``; ``selected`` {phi, state}: the law the plate reads;
 ``laws``: one entry per (phi, state) with ``frequencies_hz`` [F], ``strain_amplitudes`` [A],
@@ -126,6 +127,9 @@ class OscillatoryLaw:
         g1, g2 = grids["storage_modulus_pa"], grids["loss_modulus_pa"]
         if np.any(g2 <= 0):
             raise ValueError(f"oscillatory law ({what}) has loss_modulus_pa <= 0 (an active film)")
+        for key in ("storage_modulus_err_pa", "loss_modulus_err_pa"):
+            if np.any(grids[key] < 0):
+                raise ValueError(f"oscillatory law ({what}) has {key} < 0 (an error is >= 0)")
         self.storage_modulus_pa, self.loss_modulus_pa = g1, g2
         self.storage_err_pa = grids["storage_modulus_err_pa"]
         self.loss_err_pa = grids["loss_modulus_err_pa"]
@@ -136,17 +140,24 @@ class OscillatoryLaw:
         self._entry = dict(entry)
         self.metadata: dict[str, Any] = dict(d)
 
-    def shifted_laws(self) -> list[OscillatoryLaw]:
-        """[G' + its standard error, G'' + its standard error]: each grid shifted by one
-        error at every node (nodes fully correlated, as ``complex_viscosity_error``)."""
+    def shifted_laws(self) -> list[tuple[OscillatoryLaw, OscillatoryLaw | None]]:
+        """[(G' + its error, G' - its error), (G'' + its error, G'' - its error)]: each grid
+        moved by one standard error at every node (nodes fully correlated, as
+        ``complex_viscosity_error``); a minus law is None where G'' - error <= 0 somewhere."""
         out = []
         for key, err in (("storage_modulus_pa", self.storage_err_pa),
                          ("loss_modulus_pa", self.loss_err_pa)):  # fmt: skip
-            grid = np.asarray(self._entry[key], dtype=float) + err
-            entry = {**self._entry, key: grid.tolist()}
-            d = {"model": MODEL, "selected": {"phi": self.phi, "state": self.state},
-                 "laws": [entry]}  # fmt: skip
-            out.append(OscillatoryLaw(d))
+            pair = []
+            for sign in (1.0, -1.0):
+                grid = np.asarray(self._entry[key], dtype=float) + sign * err
+                if key == "loss_modulus_pa" and np.any(grid <= 0):
+                    pair.append(None)
+                    continue
+                entry = {**self._entry, key: grid.tolist()}
+                d = {"model": MODEL, "selected": {"phi": self.phi, "state": self.state},
+                     "laws": [entry]}  # fmt: skip
+                pair.append(OscillatoryLaw(d))
+            out.append((pair[0], pair[1]))
         return out
 
     def _weights(self, omega: Any, gamma0: Any):

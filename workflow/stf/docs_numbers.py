@@ -437,12 +437,12 @@ def fit_joint_law(results: Path) -> list[str]:
 # ---- oscillatory cell and the plate's films on it ------------------------------------------
 def log_slope(x: np.ndarray, y: np.ndarray, err: np.ndarray) -> tuple[float, float]:
     """Weighted least-squares slope of ln y on ln x (sigma of ln y = err / y) and its standard
-    error from the weights (not rescaled by the scatter); NaN unless every y > 0 and there are
-    two x."""
+    error from the weights (not rescaled by the scatter); NaN unless every y > 0, every error
+    is finite and > 0, and there are two x."""
     x, y, err = (np.asarray(v, dtype=float) for v in (x, y, err))
-    if np.any(y <= 0) or np.unique(x).size < 2:
+    if np.any(y <= 0) or not np.all(np.isfinite(err) & (err > 0)) or np.unique(x).size < 2:
         return float("nan"), float("nan")
-    w = (y / np.maximum(err, 1e-300 * y)) ** 2
+    w = (y / err) ** 2
     lx, ly = np.log(x), np.log(y)
     xm = np.sum(w * lx) / np.sum(w)
     sxx = np.sum(w * (lx - xm) ** 2)
@@ -450,13 +450,14 @@ def log_slope(x: np.ndarray, y: np.ndarray, err: np.ndarray) -> tuple[float, flo
     return float(slope), float(1.0 / np.sqrt(sxx))
 
 
-def oscillatory_stiffness(results: Path, folder: str, factors: str) -> list[str]:
-    """A published stiffness series (``folder``/oscillatory.csv; ``factors`` =
+def oscillatory_stiffness(results: Path, folder: str, factors: str, phi: str = "0.57") -> list[str]:
+    """A published stiffness series (``folder``/oscillatory.csv at ``phi``; ``factors`` =
     state:factor,... the contact force scale of each state relative to production): per
     frequency and amplitude the moduli at each stiffness, and d ln G / d ln k."""
     scale = {s: float(v) for s, v in (kv.split(":") for kv in factors.split(","))}
     frame = pd.read_csv(results / folder / "oscillatory.csv")
-    frame = frame[frame["state"].isin(scale)].assign(k=lambda d: d["state"].map(scale))
+    frame = frame[frame["state"].isin(scale) & np.isclose(frame["phi"], float(phi))]
+    frame = frame.assign(k=frame["state"].map(scale))
     if frame.empty:
         raise ValueError(f"no rows of states {', '.join(scale)} in {folder}/oscillatory.csv")
     head = ["f (Hz)", "gamma0", "k / k_prod", "max overlap", "G' (Pa)", "G'' (Pa)",
@@ -558,10 +559,18 @@ def _band(r) -> str:
 def _advantages(rows: pd.DataFrame) -> list[tuple]:
     """Per film thickness: (h, steady stf row, oscillatory stf row, newtonian row)."""
     out = []
+    wanted = (("stf", "steady"), ("stf", "oscillatory"), ("newtonian", "steady"))
     for h, sub in rows.groupby("film_thickness_m"):
-        pick = {(r["fluid"], r["film_law"]): r for _, r in sub.iterrows()}
-        out.append((h, pick[("stf", "steady")], pick[("stf", "oscillatory")],
-                    pick[("newtonian", "steady")]))  # fmt: skip
+        pick = {}
+        for _, r in sub.iterrows():
+            key = (r["fluid"], r["film_law"])
+            if key in pick:
+                raise ValueError(f"design map: two {key[0]} rows of film_law {key[1]} at {h:g} m")
+            pick[key] = r
+        missing = [f"{a} ({b})" for a, b in wanted if (a, b) not in pick]
+        if missing:
+            raise ValueError(f"design map: no {', '.join(missing)} row at {h:g} m")
+        out.append((h, *(pick[k] for k in wanted)))
     return out
 
 
