@@ -207,6 +207,15 @@ def test_plate_file_reads_an_oscillatory_law_json_and_the_blast_refuses_it(tmp_p
 POWER_LAW = {"model": "power_law", "parameters": {"K": 0.5, "n": 1.6},
              "shear_rate_range_1_per_s": [10.0, 1000.0]}  # fmt: skip
 ETA_LOW = 0.5 * 10.0**0.6  # the power law clamped at its lowest fitted rate
+#: a small design map (one material, film and frequency) and plate section for the map's tests
+MAP_GRID = {"materials": ["steel"], "film_thickness_m": [1e-4], "frequencies_hz": [1000.0],
+            "load_amplitude_n_per_m": 1e5, "c_sweep_count": 3, "blast_time_samples": 16,
+            "blast_window_s": 0.005, "blast_times_s": [0.001], "contour_nodes": 48,
+            "max_iterations": 6}  # fmt: skip
+MAP_PLATE = {"layer_count": 3, "observation_half_width_m": 0.2, "frequencies_hz": [1000.0],
+             "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
+             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4,
+                             "law": POWER_LAW}]}  # fmt: skip
 
 
 def test_design_map_has_both_film_laws_and_the_viscous_limit_is_the_newtonian_film(tmp_path):
@@ -224,15 +233,8 @@ def test_design_map_has_both_film_laws_and_the_viscous_limit_is_the_newtonian_fi
           ).to_csv(csv, index=False)  # fmt: skip
     law_file = tmp_path / "oscillatory_law.json"
     write_oscillatory_law(csv, law_file, 0.57, "frictional")
-    dm = {"materials": ["steel"], "film_thickness_m": [1e-4], "frequencies_hz": [1000.0, 3000.0],
-          "load_amplitude_n_per_m": 1e5, "c_sweep_count": 3, "blast_time_samples": 16,
-          "blast_window_s": 0.005, "blast_times_s": [0.001], "contour_nodes": 48,
-          "max_iterations": 6}  # fmt: skip
-    small = {"layer_count": 3, "observation_half_width_m": 0.2, "frequencies_hz": [1000.0],
-             "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
-             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4,
-                             "law": POWER_LAW}]}  # fmt: skip
-    cfg = plate_cfg(small, design_map=dm, uncertainty={"method": "none"})
+    dm = {**MAP_GRID, "frequencies_hz": [1000.0, 3000.0]}
+    cfg = plate_cfg(MAP_PLATE, design_map=dm, uncertainty={"method": "none"})
     rows, _ = run_design_map(cfg, str(law_file))
     plain, _ = run_design_map(cfg)
     film_law = np.array(rows["film_law"])
@@ -314,14 +316,6 @@ def test_oscillatory_rows_band_is_the_loss_factor_of_the_law_moved_by_its_errors
 
     from stf.plate.cases import run_design_map
 
-    dm = {"materials": ["steel"], "film_thickness_m": [1e-4], "frequencies_hz": [1000.0],
-          "load_amplitude_n_per_m": 1e5, "c_sweep_count": 3, "blast_time_samples": 16,
-          "blast_window_s": 0.005, "blast_times_s": [0.001], "contour_nodes": 48,
-          "max_iterations": 6}  # fmt: skip
-    small = {"layer_count": 3, "observation_half_width_m": 0.2, "frequencies_hz": [1000.0],
-             "numerics": {"dip_nodes": 64, "tail_nodes": 48, "x_points": 41},
-             "interfaces": [{"type": "stf", "film_thickness_m": 1e-4,
-                             "law": POWER_LAW}]}  # fmt: skip
     freqs = np.array([300.0, 1000.0])
 
     def law_file(name: str, s1: float, s2: float):
@@ -333,7 +327,7 @@ def test_oscillatory_rows_band_is_the_loss_factor_of_the_law_moved_by_its_errors
         return out
 
     def osc_row(method: str, path) -> dict:
-        cfg = plate_cfg(small, design_map=dm, uncertainty={"method": method})
+        cfg = plate_cfg(MAP_PLATE, design_map=MAP_GRID, uncertainty={"method": method})
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)  # the inline steady law: NaN bands
             rows, _ = run_design_map(cfg, str(path))
