@@ -341,17 +341,19 @@ def _oscillatory_points(
     f = s["frequencies"]
     inside = np.flatnonzero(law.covers(f)) if law is not None else np.array([], dtype=int)
     out = {}
-    for h in dm["film_thickness_m"] if inside.size else []:
+    if not inside.size:
+        return out, f[inside]
+    laws = [law, *(lw for pair in law.shifted_laws() for lw in pair)] if banded else [law]
+    sub = plan.subset(inside)
+    for h in dm["film_thickness_m"]:
         pts = []
-        shifted = [lw for pair in law.shifted_laws() for lw in pair] if banded else []
-        for lw in [law, *shifted]:
+        for lw in laws:
             if lw is None:
                 pts.append(None)
                 continue
             itf = Interface("stf", film_thickness_m=h, law=lw, law_name="oscillatory",
                             film_density_kg_m3=s["density"])  # fmt: skip
             plate = material_plate(mat, h_layer, count, itf)
-            sub = plan.subset(inside)
             pts.append(harmonic_point(plate, f[inside], s["load"], s["numerics"], s["stf"], sub))
         r = pts[0]
         r["added_mass_kg_m2"] = np.full(inside.size, (count - 1) * s["density"] * h)
@@ -382,7 +384,7 @@ def linearised_band(nominal: Mapping, moved: list[tuple], keys) -> dict[str, np.
             np.asarray(p.get(k, True), dtype=bool)
             for p in points
             for k in ("converged", "flexural_converged")
-        ]  # fmt: skip
+        ]
     )
     for key in keys:
         y0 = np.asarray(nominal[key], dtype=float)
