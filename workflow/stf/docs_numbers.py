@@ -450,6 +450,15 @@ def log_slope(x: np.ndarray, y: np.ndarray, err: np.ndarray) -> tuple[float, flo
     return float(slope), float(1.0 / np.sqrt(sxx))
 
 
+def _moduli(r) -> list[str]:
+    """G', G'' and eta' of an oscillatory row, each with its error."""
+    return [
+        pm(r.storage_modulus_pa, r.storage_modulus_err_pa),
+        pm(r.loss_modulus_pa, r.loss_modulus_err_pa),
+        pm(r.dynamic_viscosity_pa_s, r.dynamic_viscosity_err_pa_s),
+    ]
+
+
 def oscillatory_stiffness(results: Path, folder: str, factors: str, phi: str = "0.57") -> list[str]:
     """A published stiffness series (``folder``/oscillatory.csv at ``phi``; ``factors`` =
     state:factor,... the contact force scale of each state relative to production): per
@@ -471,14 +480,12 @@ def oscillatory_stiffness(results: Path, folder: str, factors: str, phi: str = "
                 _g(g),
                 _g(r.k),
                 f"{r.max_overlap:.4f} a",
-                pm(r.storage_modulus_pa, r.storage_modulus_err_pa),
-                pm(r.loss_modulus_pa, r.loss_modulus_err_pa),
-                pm(r.dynamic_viscosity_pa_s, r.dynamic_viscosity_err_pa_s),
+                *_moduli(r),
                 f"{r.i3_over_i1:.2f}",
                 f"{r.contact_number:.2f}",
                 f"{r.frictional_fraction:.2f}",
                 _yes(r.stationary),
-            ]  # fmt: skip
+            ]
             for r in sub.itertuples()
         ]
         parts = []
@@ -500,9 +507,7 @@ def oscillatory_grid(results: Path, folder: str, state: str, phi: str = "0.57") 
         [
             _g(r.frequency_hz),
             _g(r.strain_amplitude),
-            pm(r.storage_modulus_pa, r.storage_modulus_err_pa),
-            pm(r.loss_modulus_pa, r.loss_modulus_err_pa),
-            pm(r.dynamic_viscosity_pa_s, r.dynamic_viscosity_err_pa_s),
+            *_moduli(r),
             pm(r.i3_over_i1, r.i3_over_i1_err),
             f"{r.contact_number:.2f}",
             f"{r.frictional_fraction:.2f}",
