@@ -11,7 +11,7 @@ CORES  ?= 2
 APT_PACKAGES := yade clang-format
 LINT_PACKAGES := clang-format
 
-.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid oscillatory-stiffness dst-058 clean
+.PHONY: all bootstrap system-packages lint-packages verify run test test-slurm lint format lock docs bench report study onset dst debye convergence oscillatory-grid oscillatory-stiffness gap-series dst-058 clean
 
 all: run
 
@@ -152,6 +152,15 @@ oscillatory-stiffness: bootstrap
 	  --tables oscillatory_stiffness -- \
 	  $(BIN)/snakemake results/micro/periodic/oscillatory.csv --cores $(CORES) --keep-going \
 	  --configfile profiles/oscillatory_stiffness/oscillatory_stiffness.yaml
+
+# The Couette gap series (profiles/gap_series/gap_series.yaml: gaps 5-40 diameters at 10 and
+# 1000 1/s, two packings; docs/couette-cell.md; resumable), its wall correction and the periodic
+# bulk it is checked against, into docs/results/gap_series/.
+gap-series: bootstrap
+	$(BIN)/python -m stf.publish --out docs/results/gap_series --tables gap_series -- \
+	  $(BIN)/snakemake results/micro/couette/wall_correction.csv \
+	  results/figures/couette_profiles.png --cores $(CORES) --keep-going \
+	  --configfile profiles/gap_series/gap_series.yaml
 
 # The convergence matrix (profiles/convergence/convergence.yaml: Stokes number, stiffness, size
 # and strain one at a time at phi 0.57 and 0.58; 100 runs, 10-21 CPU-h, i.e. 5-10 h on 2 cores,

@@ -129,14 +129,15 @@ def test_film_law_oscillatory_puts_the_law_under_the_stf_responses_only(tmp_path
 
 def test_the_gap_series_profile_adds_the_couette_stage_and_the_default_run_has_none() -> None:
     """couette.enabled is false by default: the default DAG holds no Couette job;
-    profiles/gap_series enables it: 2 seeds x 4 gaps cells, x 2 rates runs, one table, one
-    figure, and the second seed's packing."""
+    profiles/gap_series enables it: 2 seeds x 4 gaps cells, x 2 rates runs, one table, the
+    wall correction, one figure, and the second seed's packing."""
     default = job_counts(dry_run())
     assert not [rule for rule in default if "couette" in rule]
     counts = job_counts(dry_run("--configfile", "profiles/gap_series/gap_series.yaml"))
     assert counts["couette_cell"] == 2 * 4
     assert counts["couette_shear"] == 2 * 4 * 2
     assert counts["couette_table"] == 1
+    assert counts["couette_wall_correction"] == 1
     assert counts["figure_couette_profiles"] == 1
     assert counts["periodic_packing"] == 1
     assert counts["periodic_shear"] == 2 + 1  # the default run's jobs are unchanged

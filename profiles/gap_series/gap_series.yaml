@@ -1,7 +1,9 @@
 # Gap series of the planar Couette cell: how much of what a wall-bounded gap reads is the wall,
-# an overlay of config.yaml run with
-#   .venv/bin/snakemake results/micro/couette/gap_series.csv results/figures/couette_profiles.png \
-#     --cores 2 --keep-going --configfile profiles/gap_series/gap_series.yaml
+# an overlay of config.yaml run with `make gap-series`, i.e.
+#   python -m stf.publish --out docs/results/gap_series --tables gap_series -- \
+#     .venv/bin/snakemake results/micro/couette/wall_correction.csv \
+#     results/figures/couette_profiles.png --cores 2 --keep-going \
+#     --configfile profiles/gap_series/gap_series.yaml
 # (resumable: rerun the same command). Why: the cone-plate cell reads a thinner suspension than
 # the periodic bulk because its ordered walls deplete and order the layers next to them across a
 # gap of ~5 diameters; rough amorphous walls cut from the suspension itself and gaps up to 40
@@ -21,7 +23,9 @@
 # ~95 CPU-min (~50 min on 2 cores; ~35 CPU-min on an idle machine at 2e6 atom-steps/s). At
 # 1000 1/s the 5-diameter gap jammed in a 0.3-strain trial (the wall stress grew without bound
 # until an overlap reached numerics.max_overlap_bound at strain
-# 0.29): such a run fails with that one line and --keep-going runs the rest.
+# 0.29): such a run fails with that one line and --keep-going runs the rest. The wall
+# correction's bulk reference is the default run's periodic stage (its rate and stress runs,
+# the same force field and numerics), which the correction's rule pulls in.
 couette:
   enabled: true
   gaps_diameters: [5.0, 10.0, 20.0, 40.0]

@@ -63,6 +63,7 @@ set-resources:
   couette_cell: {runtime: 10, mem_mb: 2000}
   couette_shear: {runtime: 240, mem_mb: 4000}        # gap series: <= 2600 spheres, 3 strain units, <= ~15 min at 1 rank
   couette_table: {runtime: 10, mem_mb: 2000}
+  couette_wall_correction: {runtime: 10, mem_mb: 2000}
   crosscheck_packing: {runtime: 30, mem_mb: 2000}
   crosscheck_lammps_matched: {runtime: 240, mem_mb: 4000}
   crosscheck_lammps_production: {runtime: 240, mem_mb: 4000}

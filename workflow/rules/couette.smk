@@ -2,7 +2,8 @@
 # amorphous walls cut from a periodic packing (stf.geometry.couette, docs/couette-cell.md). One
 # cell per (solid fraction, seed, gap), one rate-controlled LAMMPS job per cell and shear rate
 # (stf.geometry.couette_plan), every run's row in results/micro/couette/runs.csv and the seed
-# averages per (gap, rate) in results/micro/couette/gap_series.csv, and the profile figure.
+# averages per (gap, rate) in results/micro/couette/gap_series.csv, the wall correction fitted
+# over the gaps (results/micro/couette/wall_correction.csv), and the profile figure.
 from stf.geometry import couette_plan
 
 CW = config["couette"]
@@ -80,6 +81,21 @@ rule couette_table:
         "../scripts/couette_table.py"
 
 
+rule couette_wall_correction:
+    # eta_app = eta_bulk / (1 + 2 b / H) fitted per rate over the stationary gaps, against the
+    # periodic bulk of the same state, phi and rate (stf.couette_correction)
+    input:
+        code=import_closure("workflow/scripts/couette_wall_correction.py"),
+        gap_series=rules.couette_table.output.table,
+        periodic=rules.periodic_table.output.table,
+    output:
+        table="results/micro/couette/wall_correction.csv",
+    log:
+        "logs/couette/couette_wall_correction.log",
+    script:
+        "../scripts/couette_wall_correction.py"
+
+
 rule figure_couette_profiles:
     # the first seed's runs: one curve per gap and rate
     input:
@@ -105,6 +121,7 @@ rule figure_couette_profiles:
 
 if CW["enabled"]:
     FINAL_TARGETS.extend(rules.couette_table.output)
+    FINAL_TARGETS.extend(rules.couette_wall_correction.output)
     FINAL_TARGETS.extend(
         [f"results/figures/couette_profiles.{ext}" for ext in ("png", "svg")]
     )

@@ -82,6 +82,15 @@ OSCILLATORY_TABLES = {
 OSCILLATORY_STIFFNESS_TABLES = {
     "results/micro/periodic/oscillatory.csv": "oscillatory.csv",
 }
+#: the Couette gap series, its wall correction and the periodic bulk it is checked against
+#: (profiles/gap_series)
+GAP_SERIES_TABLES = {
+    "results/micro/couette/gap_series.csv": "gap_series.csv",
+    "results/micro/couette/runs.csv": "runs.csv",
+    "results/micro/couette/wall_correction.csv": "wall_correction.csv",
+    "results/micro/periodic/viscosity.csv": "periodic_viscosity.csv",
+    "results/figures/couette_profiles.png": "couette_profiles.png",
+}
 #: --tables choice -> the tables it publishes
 TABLE_SETS = {
     "study": TABLES,
@@ -89,6 +98,7 @@ TABLE_SETS = {
     "convergence": CONVERGENCE_TABLES,
     "oscillatory": OSCILLATORY_TABLES,
     "oscillatory_stiffness": OSCILLATORY_STIFFNESS_TABLES,
+    "gap_series": GAP_SERIES_TABLES,
 }
 LOG_STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ +\d+:\d\d:\d\d \d{4})\]$")
 
