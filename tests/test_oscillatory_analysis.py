@@ -70,6 +70,9 @@ def test_a_partial_cycle_is_dropped_and_a_drift_is_not_stationary() -> None:
     theta = 2.0 * math.pi * np.arange(signal.size) / m
     drifting = cycle_moduli(gamma0 * 4.0 * ramp * np.cos(theta), gamma0, m)
     assert not drifting.stationary
+    # the halves' mean ramps differ by 160 / 319 of samples 0..319, the mean is 1 + 159.5 / 319
+    assert drifting.loss_drift == pytest.approx((160 / 319) / (1 + 159.5 / 319), rel=2e-3)
+    assert cycle_moduli(signal, gamma0, m).loss_drift == pytest.approx(0.0, abs=1e-12)
     with pytest.raises(ValueError, match="no whole cycle"):
         cycle_moduli(signal[: m - 1], gamma0, m)
 

@@ -44,6 +44,11 @@ class CycleModuli:
         :data:`HALVES_Z` combined errors (each half's scatter over its cycles)."""
         return halves_agree(self.storage) and halves_agree(self.loss)
 
+    @property
+    def loss_drift(self) -> float:
+        """How far G'' moved over the run: :func:`halves_change` of the loss moduli."""
+        return halves_change(self.loss)
+
 
 #: the halves' means may differ by this many combined standard errors (the per-cycle values
 #: are treated as independent: no blocking, unlike :func:`stf.analysis.two_halves_consistent`)
@@ -59,6 +64,17 @@ def halves_agree(values: np.ndarray, z: float = HALVES_Z) -> bool:
     a, b = values[:half], values[half : 2 * half]
     err = math.hypot(np.std(a, ddof=1) / math.sqrt(half), np.std(b, ddof=1) / math.sqrt(half))
     return bool(abs(a.mean() - b.mean()) <= z * err + 1e-12 * np.abs(values).max())
+
+
+def halves_change(values: np.ndarray) -> float:
+    """(mean of the second half - mean of the first half) / mean of both, the halves of
+    :func:`halves_agree`; NaN with fewer than one cycle per half or a zero mean."""
+    half = values.size // 2
+    if half < 1:
+        return math.nan
+    a, b = values[:half], values[half : 2 * half]
+    mean = float(np.concatenate([a, b]).mean())
+    return float(b.mean() - a.mean()) / mean if mean != 0.0 else math.nan
 
 
 def harmonic(cycles: np.ndarray, order: int) -> tuple[np.ndarray, np.ndarray]:
