@@ -31,6 +31,11 @@ def test_ideal_cone_formula_in_the_no_truncation_limit():
         assert cp.truncation_factor(1e-3, 10.0, n) == pytest.approx(1.0, abs=1e-9)
     big = cp.stress_from_torque(1234.5, 17.0, truncation_radius=0.0)
     assert big == pytest.approx(3.0 * 1234.5 / (2.0 * math.pi * 17.0**3), rel=1e-14)
+    # the rim's clear gap: 20 tan(0.5) = 10.93 a between centre surfaces, less one wall
+    # diameter, is 4.46 small-sphere diameters; the default cell (15 a, 0.7 rad) holds 5.3
+    assert cell.rim_gap_diameters == pytest.approx((20.0 * math.tan(0.5) - 2.0) / 2.0)
+    default = cp.ConePlateCell(cone_radius=15.0, cone_angle=0.7, truncation_gap=10.0)
+    assert default.rim_gap_diameters == pytest.approx(5.317, abs=1e-3)
 
 
 def test_truncation_factor_matches_the_integral_over_the_rate_profile():

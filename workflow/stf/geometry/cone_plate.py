@@ -98,6 +98,12 @@ class ConePlateCell:
         """Gap between the wall-centre surfaces at the rim, R tan(alpha)."""
         return self.cone_radius * self.tan_alpha
 
+    @property
+    def rim_gap_diameters(self) -> float:
+        """Clear gap at the rim between the wall spheres' surfaces, (R tan(alpha) - 2 r_w) / 2,
+        in small-sphere diameters 2a: how many suspension layers the rim holds."""
+        return (self.rim_gap - 2.0 * self.wall_radius) / 2.0
+
     def gap(self, r: np.ndarray | float) -> np.ndarray | float:
         """h(r) = max(r tan(alpha), h_t): height of the cone's centre surface above the plate's."""
         return np.maximum(np.asarray(r) * self.tan_alpha, self.truncation_gap)

@@ -226,6 +226,7 @@ def analyse_run(
         "cone_angle_rad": cell.cone_angle,
         "finite_angle_ratio": cp.finite_angle_ratio(cell.cone_angle),
         "cone_radius": cell.cone_radius,
+        "rim_gap_diameters": cell.rim_gap_diameters,
         "truncation": cell.truncation_gap,
         "truncation_radius": cell.truncation_radius,
         "truncation_factor": cp.truncation_factor(

@@ -47,6 +47,7 @@ ROW_COLUMNS = run_rows.CORE_COLUMNS + [
     "cone_angle_rad",
     "finite_angle_ratio",
     "cone_radius",
+    "rim_gap_diameters",
     "truncation",
     "truncation_radius",
     "truncation_factor",
