@@ -187,12 +187,15 @@ def harmonic_point(
     stf: StfOptions,
     plan,
 ) -> dict[str, np.ndarray]:
-    """``point`` without the blast: the films' C, their geometric-mean |C|, the windowed
-    dissipated fraction and convergence (an oscillatory film's map point)."""
+    """``point`` without the blast: the films' C, their geometric-mean |C| and wall strain
+    amplitude, the windowed dissipated fraction and convergence (an oscillatory film's map
+    point)."""
     fr = frequency_response(plate, frequency_hz, load, numerics, stf, plan=plan)
     return {
         "c": fr.c_eq,
         "c_eq_pa_s_per_m": np.exp(np.mean(np.log(np.abs(fr.c_eq)), axis=0)),
+        # the films' iterated wall strain amplitude gamma0 (geometric mean over the films)
+        "film_strain_amplitude": np.exp(np.mean(np.log(fr.strain_amplitude), axis=0)),
         "dissipated_fraction": fr.dissipated_fraction,
         "converged": fr.converged,
     }

@@ -254,6 +254,20 @@ def test_design_map_has_both_film_laws_and_the_viscous_limit_is_the_newtonian_fi
     for key in ("c_eq_pa_s_per_m", "loss_factor", "dissipated_fraction_x0p2m"):
         col = np.array(rows[key], float)
         assert col[osc][0] == pytest.approx(col[newt][0], rel=1e-9), key
+    # the films' wall strain amplitude: on the oscillatory rows only, and for a viscous
+    # (linear) film proportional to the load at an unchanged loss factor
+    strain = np.array(rows["film_strain_amplitude"], float)
+    assert np.isnan(strain[steady]).all() and strain[osc][0] > 0
+    double = plate_cfg(MAP_PLATE, design_map={**dm, "load_amplitude_n_per_m": 2e5},
+                       uncertainty={"method": "none"})  # fmt: skip
+    rows2, _ = run_design_map(double, str(law_file))
+    osc2 = np.array(rows2["film_law"]) == "oscillatory"
+    assert np.array(rows2["film_strain_amplitude"], float)[osc2][0] == pytest.approx(
+        2.0 * strain[osc][0], rel=1e-9
+    )
+    assert np.array(rows2["loss_factor"], float)[osc2][0] == pytest.approx(
+        np.array(rows["loss_factor"], float)[osc][0], rel=1e-9
+    )
 
 
 def _config(**overlays) -> dict:
