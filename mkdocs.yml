@@ -53,6 +53,7 @@ nav:
       - The study: results/study/README.md
       - Cross-check with a frictional network: results/crosscheck_network/README.md
       - The stress controller on an S-curve: results/dst/README.md
+      - The oscillatory grid and the plate on it: results/oscillatory/README.md
       - Oscillatory G' against contact stiffness: results/oscillatory_stiffness/README.md
   - Running:
       - Configuration: configuration.md
