@@ -17,6 +17,8 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from stf.analysis import ratio_error
+
 #: columns of ``wall_correction.csv``
 CORRECTION_COLUMNS = [
     "state",
@@ -124,12 +126,6 @@ def fit_rate(group: pd.DataFrame) -> dict[str, object]:
     }
 
 
-def ratio(num: float, num_err: float, den: float, den_err: float) -> tuple[float, float]:
-    """num / den and its error, the two independent."""
-    value = num / den
-    return value, abs(value) * math.hypot(num_err / num, den_err / den)
-
-
 def with_periodic(row: dict[str, object], periodic: pd.DataFrame) -> dict[str, object]:
     """``row`` with the periodic bulk at its state, phi and rate (NaN where the table has none)."""
     match = periodic[
@@ -150,16 +146,14 @@ def with_periodic(row: dict[str, object], periodic: pd.DataFrame) -> dict[str, o
     )
     core = float(row["largest_gap_core_relative_viscosity"])
     core_err = float(row["largest_gap_core_relative_viscosity_err"])
-    fit_ratio, fit_ratio_err = ratio(fit, fit_err, eta_p, eta_p_err)
-    core_ratio, core_ratio_err = ratio(core, core_err, eta_p, eta_p_err)
     return row | {
         "periodic_relative_viscosity": eta_p,
         "periodic_relative_viscosity_err": eta_p_err,
-        "bulk_fit_over_periodic": fit_ratio,
-        "bulk_fit_over_periodic_err": fit_ratio_err,
+        "bulk_fit_over_periodic": fit / eta_p,
+        "bulk_fit_over_periodic_err": ratio_error(fit, fit_err, eta_p, eta_p_err),
         "bulk_fit_periodic_sigmas": abs(fit - eta_p) / math.hypot(fit_err, eta_p_err),
-        "core_over_periodic": core_ratio,
-        "core_over_periodic_err": core_ratio_err,
+        "core_over_periodic": core / eta_p,
+        "core_over_periodic_err": ratio_error(core, core_err, eta_p, eta_p_err),
     }
 
 
