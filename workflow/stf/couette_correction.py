@@ -15,9 +15,9 @@ import math
 
 import numpy as np
 import pandas as pd
-from scipy import stats
 
 from stf.analysis import ratio_error
+from stf.convergence import fit_line
 
 #: columns of ``wall_correction.csv``
 CORRECTION_COLUMNS = [
@@ -53,20 +53,6 @@ CORRECTION_COLUMNS = [
 MIN_GAPS = 3
 
 
-def weighted_line(
-    x: np.ndarray, y: np.ndarray, err: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, float]:
-    """Weighted least-squares y = c0 + c1 x: the coefficients, their covariance (from the errors
-    alone, not scaled by chi^2) and chi^2."""
-    design = np.column_stack([np.ones_like(x), x])
-    weights = 1.0 / err**2
-    normal = design.T @ (design * weights[:, None])
-    cov = np.linalg.inv(normal)
-    coef = cov @ (design.T @ (weights * y))
-    chi2 = float(np.sum(weights * (y - design @ coef) ** 2))
-    return coef, cov, chi2
-
-
 def fit_rate(group: pd.DataFrame) -> dict[str, object]:
     """The correction of one rate's rows of the gap series (one row per gap)."""
     group = group.sort_values("gap_diameters")
@@ -99,31 +85,28 @@ def fit_rate(group: pd.DataFrame) -> dict[str, object]:
     if len(used) < MIN_GAPS:
         return row | nan_fit
     eta = used["relative_viscosity"].to_numpy(float)
-    eta_err = used["relative_viscosity_err"].to_numpy(float)
-    # y = 1 / eta_app, its error by the delta method
-    coef, cov, chi2 = weighted_line(
-        1.0 / used["gap_diameters"].to_numpy(float), 1.0 / eta, eta_err / eta**2
-    )
-    dof = len(used) - 2
-    chi2_dof = chi2 / dof
-    # an inconsistent line (chi^2 / dof > 1) widens the errors by the Birge ratio
-    scaled = chi2_dof > 1.0
-    if scaled:
-        cov = cov * chi2_dof
-    c0, c1 = coef
-    if c0 <= 0:
-        return row | nan_fit | {"chi2_per_dof": chi2_dof, "errors_scaled": scaled}
+    gaps = used["gap_diameters"].to_numpy(float)
+    # y = 1 / eta_app, its error by the delta method; one state per gap (no replicates), so
+    # the form's p-value is chi^2 with n - 2 dof and the errors are widened by the Birge ratio
+    line = fit_line(1.0 / gaps, 1.0 / eta, used["relative_viscosity_err"] / eta**2, gaps)
+    fit = {"chi2_per_dof": line.chi2 / line.dof, "errors_scaled": line.chi2 > line.dof}
+    c0, c1 = line.intercept, line.slope
+    if not c0 > 0:
+        return row | nan_fit | fit
     # eta_bulk = 1 / c0, b = c1 / (2 c0), errors by the delta method with the covariance
-    grad_b = np.array([-c1 / (2.0 * c0**2), 1.0 / (2.0 * c0)])
-    return row | {
-        "relative_viscosity_bulk_fit": 1.0 / c0,
-        "relative_viscosity_bulk_fit_err": math.sqrt(cov[0, 0]) / c0**2,
-        "slip_length_fit_diameters": c1 / (2.0 * c0),
-        "slip_length_fit_err_diameters": math.sqrt(float(grad_b @ cov @ grad_b)),
-        "chi2_per_dof": chi2_dof,
-        "form_p_value": float(stats.chi2.sf(chi2, dof)),
-        "errors_scaled": scaled,
-    }
+    grad = np.array([-c1 / (2.0 * c0**2), 1.0 / (2.0 * c0)])
+    cov = np.array([[line.intercept_err**2, line.covariance], [line.covariance, line.slope_err**2]])
+    return (
+        row
+        | fit
+        | {
+            "relative_viscosity_bulk_fit": 1.0 / c0,
+            "relative_viscosity_bulk_fit_err": line.intercept_err / c0**2,
+            "slip_length_fit_diameters": c1 / (2.0 * c0),
+            "slip_length_fit_err_diameters": math.sqrt(float(grad @ cov @ grad)),
+            "form_p_value": line.lack_of_fit_p,
+        }
+    )
 
 
 def with_periodic(row: dict[str, object], periodic: pd.DataFrame) -> dict[str, object]:
